@@ -89,6 +89,32 @@ int Nlp::AddFunction(std::shared_ptr<const NlpFunction> function, std::vector<in
   return num_functions() - 1;
 }
 
+namespace {
+void CheckBounds(const char* what, int index, int size, double lower, double upper) {
+  if (index < 0 || index >= size) {
+    throw InputError(std::string(what) + ": index " + std::to_string(index) + " out of range [0, " +
+                     std::to_string(size) + ")");
+  }
+  if (std::isnan(lower) || std::isnan(upper) || lower > upper) {
+    throw InputError(std::string(what) + ": bounds [" + std::to_string(lower) + ", " +
+                     std::to_string(upper) + "] of index " + std::to_string(index) +
+                     " are NaN or crossed");
+  }
+}
+}  // namespace
+
+void Nlp::SetConstraintBounds(int row, double lower, double upper) {
+  CheckBounds("Nlp::SetConstraintBounds", row, num_constraints(), lower, upper);
+  g_lower_[row] = lower;
+  g_upper_[row] = upper;
+}
+
+void Nlp::SetVariableBounds(int index, double lower, double upper) {
+  CheckBounds("Nlp::SetVariableBounds", index, num_variables(), lower, upper);
+  x_lower_[index] = lower;
+  x_upper_[index] = upper;
+}
+
 int Nlp::AddConstraint(double lower, double upper, const std::string& label) {
   CheckBuilding("AddConstraint");
   const int r = num_constraints();

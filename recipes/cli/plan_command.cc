@@ -178,8 +178,9 @@ int Run() {
         std::cout << "note: acceleration exceeds its limit between TP collocation points: "
                   << FormatNumber(run.execution->max_mean_acceleration_ratio)
                   << " x the limit (joint " << run.execution->mean_acceleration_ratio_joint + 1
-                  << ", mean over a servo period); TP enforces the bound at its collocation "
-                     "points only (raise tp.intervals_per_phase to shrink it; docs/plan.md)\n";
+                  << ", mean over a servo period) after " << run.tp->solves
+                  << " TP solve(s) of the a-posteriori limit check (raise tp.limit_rounds or "
+                     "tp.intervals_per_phase; docs/plan.md)\n";
       }
     } catch (const std::exception& e) {
       execution_error = e.what();

@@ -232,6 +232,11 @@ void LoadTrajectoryPlanning(const Config& cfg, PlanSetup* s) {
     throw InputError("tp.limit_points_between: must be >= 0, got " +
                      std::to_string(o.limit_points_between));
   }
+  o.limit_rounds = cfg.GetInt("tp.limit_rounds", o.limit_rounds);
+  if (o.limit_rounds < 0) {
+    throw InputError("tp.limit_rounds: must be >= 0, got " + std::to_string(o.limit_rounds));
+  }
+  o.check_period_s = PositiveDouble(cfg, "tp.check_period_s", o.check_period_s);
   const bool drop_all = cfg.Has("tp.limits") && cfg.IsNone("tp.limits");
   const Eigen::VectorXd none = Eigen::VectorXd::Constant(n, kInf);
   o.limits.torque =
@@ -298,7 +303,8 @@ const std::vector<std::string>& PlanKnownKeys() {
       "pp", "pp.intervals", "pp.tol_joint_rad", "pp.tol_cartesian_mm", "pp.max_iterations",
       "pp.max_nodes", "pp.guess", "pp.regularization", "pp.umax", "pp.error_samples",
       "tp", "tp.formulation", "tp.objective", "tp.energy_weight", "tp.speed_profile",
-      "tp.ramp_length_mm", "tp.intervals_per_phase", "tp.limit_points_between", "tp.limits", "tp.limits.torque",
+      "tp.ramp_length_mm", "tp.intervals_per_phase", "tp.limit_points_between",
+      "tp.limit_rounds", "tp.check_period_s", "tp.limits", "tp.limits.torque",
       "tp.limits.velocity", "tp.limits.acceleration",
       "execution", "execution.servo_period_s", "execution.simulate",
       "execution.simulation_rate_hz", "execution.controller", "execution.torque_update",

@@ -214,6 +214,12 @@ json TpJson(const PlanSetup& s, const std::optional<recipes::TrajectoryPlanningR
   j["iterations"] = tp->iterations;
   j["max_violation"] = Number(tp->max_violation);
   j["max_violation_label"] = tp->max_violation_label;
+  j["limit_check"] = {{"solves", tp->solves},
+                      {"check_period_s", tp->check_period_s},
+                      {"max_ratio", Number(tp->max_limit_ratio)},
+                      {"where", tp->max_limit_label},
+                      {"within_limits", tp->max_limit_ratio <= 1 + kRatioSlack},
+                      {"min_bound_factor", Number(tp->limit_scale_min)}};
   j["solve_time_s"] = tp->solve_time_s;
   j["eval_time_s"] = tp->eval_time_s;
   j["total_time_s"] = tp->total_time_s;
@@ -325,7 +331,7 @@ std::string SummaryJson(const PlanRun& run) {
 
 bool ServoLimitsRespected(const recipes::ExecutionReport& e) {
   return e.max_position_ratio <= 1 + kRatioSlack && e.max_velocity_ratio <= 1 + kRatioSlack &&
-         e.max_torque_ratio <= 1 + kRatioSlack;
+         e.max_torque_ratio <= 1 + kRatioSlack && e.max_mean_acceleration_ratio <= 1 + kRatioSlack;
 }
 
 std::string FormatRefinementTable(const PlanSetup& setup, const recipes::PathPlanningResult& pp) {

@@ -34,11 +34,10 @@ struct PlanRun {
 /// Slack on a limit ratio (the acceptance: ratios <= 1 + 1e-6).
 constexpr double kRatioSlack = 1e-6;
 
-/// The verdict on limits at the servo rate: position, velocity and torque ratios <= 1 + 1e-6. The
-/// acceleration of the controller's cubic Hermite interpolant is piecewise linear with jumps at
-/// the plan's samples (execution.h), so it overshoots the bound TP enforces at its collocation
-/// points by an amount set by the interpolant rather than the plan: it is reported
-/// (`execution.acceleration_within_limit`) but does not fail the run.
+/// The verdict on limits at the servo rate: position, velocity, torque and mean-per-period
+/// acceleration ratios <= 1 + 1e-6. The peak acceleration of the controller's cubic Hermite
+/// interpolant (piecewise linear, jumping at the plan's samples; execution.h) overshoots by an
+/// amount set by the interpolant rather than the plan: it is reported but does not fail the run.
 bool ServoLimitsRespected(const recipes::ExecutionReport& report);
 
 /// The refinement table (iteration, nodes, max joint error, max Cartesian error), with the

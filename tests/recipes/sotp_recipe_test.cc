@@ -285,6 +285,16 @@ TEST(SotpRecipe, ReducedTrajectoryRespectsLimitsAndExecutesWithinAccuracy) {
   EXPECT_LE(ex.max_torque_ratio, 1 + kRatioSlack);
   EXPECT_LE(ex.max_velocity_ratio, 1 + kRatioSlack);
   EXPECT_GT(ex.servo_samples, static_cast<int>(tp.duration_s / 0.004));
+  // The acceleration the drive delivers over each servo period (the model's 10 rad/s^2): the
+  // TP's a-posteriori limit check tightens the intervals whose interpolant broke it (1.057x with
+  // the limits at the collocation points only).
+  RecordProperty("servo_mean_acceleration_ratio", Num(ex.max_mean_acceleration_ratio));
+  RecordProperty("tp_solves", tp.solves);
+  EXPECT_LE(ex.max_mean_acceleration_ratio, 1 + kRatioSlack);
+  EXPECT_LE(tp.max_limit_ratio, 1 + kRatioSlack) << tp.max_limit_label;
+  EXPECT_GT(tp.solves, 1) << "the circle needs the check (the first solve breaks the limit)";
+  EXPECT_LT(tp.limit_scale_min, 1.0);
+  EXPECT_GT(tp.limit_scale_min, 0.9);
 }
 
 // --- 3. Closed form, one prismatic joint. --------------------------------------------------
@@ -395,9 +405,11 @@ void ExpectClosedForm(const OneJointRun& run, const char* tag) {
 }
 
 // Intervals per phase of the reduced form. Measured (19 phases, Release): relative error of T
-// 6.1e-5 (200 mm) and 1.4e-5 / 2.2e-6 / 1.0e-6 (10 mm) at N = 3 / 6 / 8; the 200 mm error does
-// not fall with N (6.1e-5 at N = 3..10; T is that much below T*: the limits hold at the
-// collocation points only, and the acceleration switch at s = 10 mm falls inside phase 0).
+// 1.4e-5 / 2.2e-6 / 1.0e-6 (10 mm) at N = 3 / 6 / 8. At 200 mm the acceleration switch at
+// s = 10 mm falls inside phase 0; with the limits at the collocation points only T came out
+// 6.1e-5 *below* T* (the interpolant broke the limit around the switch); with the a-posteriori
+// limit check (tp.limit_rounds) the interval holding the switch is tightened and T is 4.7e-4
+// above T*, as a plan that respects the limit everywhere must be.
 constexpr int kOneJointIntervalsPerPhase = 6;
 // The full form at the paper's N = 3: with N >= 4 it fails on this one-joint model (see
 // DISABLED_OneJointFullFormulationWithMoreIntervals).
@@ -584,6 +596,22 @@ TEST(SotpRecipe, FullAndReducedAgreeOnDuration) {
   ASSERT_TRUE(r.full.solved) << r.full.status << ": " << r.full.message;
   EXPECT_LE(r.rel_diff, 0.005) << "full " << r.full.duration_s << " s, reduced "
                                << r.reduced.duration_s << " s";
+}
+
+// Every derivative of both TP NLPs (Jacobian and Lagrangian Hessian: inverse dynamics in nested
+// Jets, the path constraint, the time scaling) against central differences at the guess.
+TEST(SotpRecipe, TrajectoryDerivativesMatchFiniteDifferences) {
+  ASSERT_TRUE(Line().pp.converged) << Line().pp.message;
+  for (TpFormulation f : {TpFormulation::kReduced, TpFormulation::kFull}) {
+    TrajectoryPlanningOptions o = LineTpOptions(f);
+    o.check_derivatives = true;
+    o.warm_start_full = false;
+    o.solver_options.max_iterations = 0;
+    std::ostringstream log;
+    const TrajectoryPlanningResult r =
+        PlanTrajectory(Rocr6(), Line().path, Line().orientation, Line().pp, o, &log);
+    EXPECT_LT(r.derivative_error, 1e-5) << ToString(f) << "\n" << log.str();
+  }
 }
 
 // --- 5. Bad input. -------------------------------------------------------------------------

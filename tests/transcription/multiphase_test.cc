@@ -159,5 +159,56 @@ TEST(Multiphase, BuildRejectsBadLinkagesAndMeshCounts) {
   EXPECT_THROW(tr->Build(p, {Mesh::Uniform(4), Mesh::Uniform(4)}), InputError);
 }
 
+struct Control {
+  template <typename T>
+  bool operator()(const T*, const T* u, const T*, const T&, T* out) const {
+    out[0] = u[0];
+    return true;
+  }
+};
+
+// path_row finds the rows of a path constraint at a collocation point, and bounds changed
+// after the build (Nlp::SetConstraintBounds, SetVariableBounds) take effect in the solve:
+// block-move's control is u = 6 - 12 t, so a bound |u| <= 3 at the first node binds there.
+TEST(Multiphase, PathRowsCanBeRetightenedAfterTheBuild) {
+  Problem p = TwoPhaseBlockMove(0.5);
+  BoundedFunction c;
+  c.name = "u-limit";
+  c.function = MakePointFunction<2, 1, 0>(Control{}, 1);
+  c.lower = Eigen::VectorXd::Constant(1, -100.0);
+  c.upper = Eigen::VectorXd::Constant(1, 100.0);
+  c.skip_last_point = true;
+  p.phases[0].path.push_back(c);
+  p.LinkConsecutivePhases();
+  auto cp = MakeTranscription(TranscriptionKind::kHermiteSimpson)
+                ->Build(p, {Mesh::Uniform(4), Mesh::Uniform(4)});
+  Nlp& nlp = cp->nlp();
+  const int last = cp->num_points(0) - 1;
+  EXPECT_EQ(cp->path_row(0, last, 0), -1);  // skipped
+  const int row = cp->path_row(0, 0, 0);
+  ASSERT_GE(row, 0);
+  EXPECT_NE(nlp.constraint_label(row).find("point 0"), std::string::npos) << nlp.constraint_label(row);
+  EXPECT_NE(nlp.constraint_label(row).find("u-limit"), std::string::npos);
+  EXPECT_EQ(cp->path_row(0, 1, 0), row + 1);
+  nlp.SetConstraintBounds(row, -3.0, 3.0);
+  SolverOptions options;
+  options.tolerance = 1e-10;
+  const SolveResult r = MakeSolver("ipopt")->Solve(nlp, options);
+  ASSERT_TRUE(r.success()) << r.FullReport();
+  EXPECT_NEAR(r.x[cp->control_index(0, 0)], 3.0, 1e-6);
+  EXPECT_GT(cp->Objective(r.x), 12.0);  // the unconstrained optimum is no longer feasible
+
+  // A variable bound the same way: fix the first control at 2.
+  nlp.SetVariableBounds(cp->control_index(0, 0), 2.0, 2.0);
+  const SolveResult r2 = MakeSolver("ipopt")->Solve(nlp, options);
+  ASSERT_TRUE(r2.success()) << r2.FullReport();
+  EXPECT_NEAR(r2.x[cp->control_index(0, 0)], 2.0, 1e-9);
+
+  EXPECT_THROW(nlp.SetConstraintBounds(nlp.num_constraints(), 0, 1), InputError);
+  EXPECT_THROW(nlp.SetConstraintBounds(row, 1, 0), InputError);
+  EXPECT_THROW(nlp.SetVariableBounds(-1, 0, 1), InputError);
+  EXPECT_THROW(nlp.SetVariableBounds(0, std::nan(""), 1), InputError);
+}
+
 }  // namespace
 }  // namespace sotp

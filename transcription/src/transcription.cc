@@ -166,8 +166,11 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
             std::make_shared<internal::PhasePointFunction>(ph.lagrange, lay.sigma[pt], true), in,
             pre + "lagrange@" + std::to_string(pt));
       }
-      for (const BoundedFunction& c : ph.path) {
+      lay.path_rows.emplace_back(ph.path.size(), -1);
+      for (size_t ci = 0; ci < ph.path.size(); ++ci) {
+        const BoundedFunction& c = ph.path[ci];
         if ((c.skip_first_point && pt == 0) || (c.skip_last_point && pt == n_pts - 1)) continue;
+        lay.path_rows[pt][ci] = nlp.num_constraints();
         const int fid = nlp.AddFunction(
             std::make_shared<internal::PhasePointFunction>(c.function, lay.sigma[pt], false),
             in, pre + c.name + "@" + std::to_string(pt));

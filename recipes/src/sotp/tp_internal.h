@@ -15,6 +15,16 @@
 
 namespace sotp::recipes::internal {
 
+/// The plan's limit ratios between the collocation points: the trajectory sampled every
+/// `period` with the method's interpolants, |tau|/tau_max and |qd|/qd_max at the samples and the
+/// mean acceleration over each step, |Δqd|/Δt/qdd_max (which bounds the mean over any coarser
+/// servo period), per phase, mesh interval and row [tau, qd, qdd].
+struct LimitCheck {
+  double period = 0.0;
+  std::vector<Eigen::MatrixXd> ratio;  ///< per phase: intervals x 3n
+  double max_ratio = 0.0;
+  int max_phase = 0, max_interval = 0, max_row = 0;
+};
 struct TpContext {
   std::shared_ptr<const models::RobotModel> model;
   std::shared_ptr<const Path> path;
@@ -32,7 +42,25 @@ struct TpContext {
   double energy_weight = 0.0;  // weight of ∫|tau|^2 in the objective (0: none)
   bool minimize_time = true;
   std::ostream* progress = nullptr;
+  /// Factors on the limits at each collocation point, per phase (points x 3n, columns [tau, qd,
+  /// qdd]): 1 unless the a-posteriori limit check has tightened them. Empty: all 1.
+  std::vector<Eigen::MatrixXd> limit_scale;
+  /// Solution to start from (the same phases and meshes), or null for the built-in guess.
+  const Solution* warm = nullptr;
+  /// If set, receives the solution of the NLP.
+  Solution* solution_out = nullptr;
+  /// If set, receives the dense limit check of the solution (see LimitCheck).
+  LimitCheck* check_out = nullptr;
+  /// The limits [tau, qd, qdd] (3n), unscaled.
+  Eigen::VectorXd Limits() const;
+  /// limit_scale at point `pt` of phase j (1 when empty).
+  double LimitScale(int j, int pt, int row) const {
+    return limit_scale.empty() ? 1.0 : limit_scale[j](pt, row);
+  }
 };
+
+LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
+                            const std::vector<double>& key_times);
 
 /// Turns a solution into trajectory samples, key-node times and the cruise speed. With
 /// period <= 0 the samples are the collocation points (node, midpoint, node, ...); otherwise
@@ -55,6 +83,12 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
 void FillTrajectory(const std::vector<double>& t, const std::vector<double>& s,
                     const std::vector<Eigen::VectorXd>& q, const std::vector<Eigen::VectorXd>& qd,
                     const std::vector<Eigen::VectorXd>& tau, PlannedTrajectory* out);
+
+/// Plans with `plan`, checks the limits densely (CheckLimitsDense) and, while a ratio exceeds
+/// 1 + 1e-6 and rounds are left (options.limit_rounds), divides the bound of every exceeded
+/// phase and row by its ratio and re-solves from the last solution.
+TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
+                                             TrajectoryPlanningResult (*plan)(const TpContext&));
 
 TrajectoryPlanningResult PlanFull(const TpContext& c);
 TrajectoryPlanningResult PlanReduced(const TpContext& c);

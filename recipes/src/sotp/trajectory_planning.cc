@@ -46,6 +46,8 @@ SpeedProfile ParseSpeedProfile(const std::string& s) {
 std::string TrajectoryPlanningOptions::Validate(int dof) const {
   if (intervals_per_phase < 1) return "tp.intervals_per_phase must be >= 1";
   if (limit_points_between < 0) return "tp.limit_points_between must be >= 0";
+  if (limit_rounds < 0) return "tp.limit_rounds must be >= 0";
+  if (!(check_period_s > 0)) return "tp.check_period_s must be > 0";
   if (!(energy_weight >= 0)) return "tp.energy_weight must be >= 0";
   if (objective == TpObjective::kTimeEnergy && energy_weight == 0) {
     return "tp.energy_weight must be > 0 for objective time-energy (use objective: time)";
@@ -83,10 +85,15 @@ std::vector<double> PhaseSampleTimes(const PhaseSolution& ps, double period, boo
     }
     return t;
   }
-  const int steps = std::max(1, static_cast<int>(std::ceil((ps.tf - ps.t0) / period - 1e-9)));
-  for (int k = first ? 0 : 1; k <= steps; ++k) {
-    t.push_back(k == steps ? ps.tf : ps.t0 + k * period);
+  // On the global grid k * period (so a controller sampling at that period from t = 0 meets
+  // the plan's own samples), plus the phase ends.
+  constexpr double kEps = 1e-9;
+  if (first) t.push_back(ps.t0);
+  for (long k = static_cast<long>(std::floor(ps.t0 / period + kEps)) + 1;
+       k * period < ps.tf - kEps * period; ++k) {
+    if (k * period > ps.t0 + kEps * period) t.push_back(k * period);
   }
+  t.push_back(ps.tf);
   return t;
 }
 
@@ -106,6 +113,63 @@ void FillTrajectory(const std::vector<double>& t, const std::vector<double>& s,
   }
 }
 
+Eigen::VectorXd TpContext::Limits() const {
+  const JointLimits& lim = options.limits;
+  Eigen::VectorXd l(3 * lim.torque.size());
+  l << lim.torque, lim.velocity, lim.acceleration;
+  return l;
+}
+
+LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
+                            const std::vector<double>& key_times) {
+  const Eigen::VectorXd lim = c.Limits();
+  const int n = c.model->dof(), phases = static_cast<int>(key_times.size()) - 1;
+  const int N = c.options.intervals_per_phase;
+  LimitCheck check;
+  check.period = c.options.check_period_s;
+  check.ratio.assign(phases, Eigen::MatrixXd::Zero(N, 3 * n));
+  // Global interval index (phase * N + interval) of time t.
+  auto interval_of = [&](double t) {
+    const auto it = std::upper_bound(key_times.begin() + 1, key_times.end() - 1, t);
+    const int j = static_cast<int>(it - key_times.begin()) - 1;
+    const double D = key_times[j + 1] - key_times[j];
+    const int k = D > 0 ? static_cast<int>(std::floor((t - key_times[j]) / D * N)) : 0;
+    return j * N + std::clamp(k, 0, N - 1);
+  };
+  auto record = [&](int g, int row, double value) {
+    if (!std::isfinite(lim[row])) return;
+    double& r = check.ratio[g / N](g % N, row);
+    r = std::max(r, std::abs(value) / lim[row]);
+  };
+  for (int k = 0; k < dense.samples(); ++k) {
+    const int g = interval_of(dense.t[k]);
+    for (int i = 0; i < n; ++i) {
+      record(g, i, dense.tau(k, i));
+      record(g, n + i, dense.qd(k, i));
+    }
+    if (k == 0) continue;
+    const double dt = dense.t[k] - dense.t[k - 1];
+    if (!(dt > 1e-12)) continue;
+    // The step's mean acceleration belongs to every interval the step overlaps.
+    const int ga = interval_of(dense.t[k - 1] + 1e-12), gb = interval_of(dense.t[k] - 1e-12);
+    for (int i = 0; i < n; ++i) {
+      const double a = (dense.qd(k, i) - dense.qd(k - 1, i)) / dt;
+      for (int gg = ga; gg <= gb; ++gg) record(gg, 2 * n + i, a);
+    }
+  }
+  for (int j = 0; j < phases; ++j) {
+    Eigen::Index k = 0, row = 0;
+    const double m = check.ratio[j].maxCoeff(&k, &row);
+    if (m > check.max_ratio) {
+      check.max_ratio = m;
+      check.max_phase = j;
+      check.max_interval = static_cast<int>(k);
+      check.max_row = static_cast<int>(row);
+    }
+  }
+  return check;
+}
+
 TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
                                  const TpExtractor& extract,
                                  const Transcription::Extension& extend) {
@@ -113,7 +177,7 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   const auto transcription = MakeTranscription(TranscriptionKind::kHermiteSimpson);
   const std::vector<Mesh> meshes(problem.phases.size(),
                                  Mesh::Uniform(c.options.intervals_per_phase));
-  auto cp = transcription->Build(problem, meshes, nullptr, extend);
+  auto cp = transcription->Build(problem, meshes, c.warm, extend);
   Nlp& nlp = cp->nlp();
   TrajectoryPlanningResult r;
   r.formulation = c.options.formulation;
@@ -151,6 +215,13 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   const Eigen::VectorXd x = sr.x.size() == nlp.num_variables() ? sr.x : nlp.initial_point();
   const Solution sol = cp->Reconstruct(x);
   r.objective = cp->Objective(x);
+  if (c.check_out) {
+    PlannedTrajectory dense;
+    std::vector<double> kt, kv;
+    double cruise = 0.0;
+    extract(sol, c.options.check_period_s, &dense, &kt, &kv, &cruise);
+    *c.check_out = CheckLimitsDense(c, dense, kt);
+  }
   PlannedTrajectory tr;  // at the collocation points: node, midpoint, node, ...
   std::vector<double> key_times, key_speeds;
   extract(sol, 0.0, &tr, &key_times, &key_speeds, &r.cruise_speed_mm_s);
@@ -164,6 +235,7 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
                 (tr.tau.row(i).squaredNorm() + 4 * tr.tau.row(i + 1).squaredNorm() +
                  tr.tau.row(i + 2).squaredNorm());
   }
+  if (c.solution_out) *c.solution_out = sol;
   r.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (c.progress) {
     char line[256];
@@ -172,6 +244,90 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
                   "energy %.4g (N m)^2 s\n",
                   ToString(c.options.formulation).c_str(), r.status.c_str(), r.iterations,
                   r.solve_time_s, r.eval_time_s, r.duration_s, r.energy);
+    *c.progress << line << std::flush;
+  }
+  return r;
+}
+
+std::string LimitRowName(int row, int n) {
+  static const char* kinds[] = {"tau", "qd", "qdd"};
+  return kinds[row / n] + std::to_string(row % n + 1);
+}
+
+TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
+                                             TrajectoryPlanningResult (*plan)(const TpContext&)) {
+  const int n = c.model->dof(), phases = static_cast<int>(c.key_s.size()) - 1;
+  constexpr double kSlack = 1e-6;    // the ratio a check passes with
+  constexpr double kMargin = 1e-5;   // extra tightening, so one round usually suffices
+  const int N = c.options.intervals_per_phase;
+  c.limit_scale.assign(phases, Eigen::MatrixXd::Ones(2 * N + 1, 3 * n));
+  Solution last, warm;
+  LimitCheck check;
+  c.solution_out = &last;
+  c.check_out = &check;
+  TrajectoryPlanningResult r;
+  double solve_s = 0, eval_s = 0;
+  int iterations = 0, round = 0;
+  for (;; ++round) {
+    r = plan(c);
+    solve_s += r.solve_time_s;
+    eval_s += r.eval_time_s;
+    iterations += r.iterations;
+    if (!r.solved || check.max_ratio <= 1 + kSlack || round >= c.options.limit_rounds) break;
+    int tightened = 0;
+    for (int j = 0; j < phases; ++j) {
+      for (int k = 0; k < N; ++k) {
+        for (int row = 0; row < 3 * n; ++row) {
+          const double ratio = check.ratio[j](k, row);
+          if (!(ratio > 1 + kSlack)) continue;
+          for (int pt = 2 * k; pt <= 2 * k + 2; ++pt) c.limit_scale[j](pt, row) /= ratio * (1 + kMargin);
+          ++tightened;
+        }
+      }
+    }
+    if (c.progress) {
+      char line[320];
+      std::snprintf(line, sizeof(line),
+                    "TP limit check (%s, every %.4g s): %s reaches %.6f x its limit in phase %d, "
+                    "interval %d, between the collocation points; tightening the bounds of %d "
+                    "interval limits and re-solving from this solution\n",
+                    ToString(c.options.formulation).c_str(), check.period,
+                    LimitRowName(check.max_row, n).c_str(), check.max_ratio, check.max_phase,
+                    check.max_interval, tightened);
+      *c.progress << line << std::flush;
+    }
+    warm = last;
+    c.warm = &warm;
+    if (round == 0 && c.options.solver == "ipopt") {
+      // Start near the last optimum rather than re-centring (Ipopt pushes the start into the
+      // interior by bound_push and begins at mu_init = 0.1); options the user set still win.
+      auto& bo = c.options.solver_options.backend_options;
+      for (const char* key : {"mu_init", "bound_push", "bound_frac"}) {
+        const bool user = std::any_of(bo.begin(), bo.end(), [&](const auto& kv) {
+          return kv.first == key;
+        });
+        if (!user) bo.insert(bo.begin(), {key, "1e-6"});
+      }
+    }
+  }
+  r.solves = round + 1;
+  r.iterations = iterations;
+  r.solve_time_s = solve_s;
+  r.eval_time_s = eval_s;
+  r.check_period_s = check.period;
+  r.max_limit_ratio = check.max_ratio;
+  r.max_limit_label = phases > 0 ? LimitRowName(check.max_row, n) + " in phase " +
+                                       std::to_string(check.max_phase) + ", interval " +
+                                       std::to_string(check.max_interval)
+                                 : "";
+  r.limit_scale_min = 1.0;
+  for (const Eigen::MatrixXd& m : c.limit_scale) r.limit_scale_min = std::min(r.limit_scale_min, m.minCoeff());
+  if (c.progress && c.options.limit_rounds > 0) {
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "TP limit check (%s, every %.4g s): max ratio %.7f (%s) after %d solve%s\n",
+                  ToString(c.options.formulation).c_str(), check.period, check.max_ratio,
+                  r.max_limit_label.c_str(), r.solves, r.solves == 1 ? "" : "s");
     *c.progress << line << std::flush;
   }
   return r;
@@ -231,7 +387,7 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
   }
   TrajectoryPlanningResult r;
   if (options.formulation == TpFormulation::kReduced) {
-    r = internal::PlanReduced(c);
+    r = internal::SolveWithLimitCheck(c, internal::PlanReduced);
   } else {
     double warm_s = 0.0;
     if (options.warm_start_full) {
@@ -239,6 +395,7 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
       // time-law family: its key-node times and speeds make the full problem's guess.
       internal::TpContext cr = c;
       cr.options.formulation = TpFormulation::kReduced;
+      cr.options.limit_rounds = 0;
       const TrajectoryPlanningResult red = internal::PlanReduced(cr);
       warm_s = red.total_time_s;
       if (red.solved && red.key_times.size() == pp.key_s.size()) {
@@ -246,7 +403,7 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
         c.guess_key_v = red.key_speeds;
       }
     }
-    r = internal::PlanFull(c);
+    r = internal::SolveWithLimitCheck(c, internal::PlanFull);
     r.warm_start_time_s = warm_s;
   }
   r.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -29,13 +29,9 @@ struct ArcDynamics {  // [s, sd]' = [sd, sdd]
 TrajectoryPlanningResult PlanReduced(const TpContext& c) {
   const int n = c.model->dof();
   const int phases = static_cast<int>(c.key_s.size()) - 1;
-  const JointLimits& lim = c.options.limits;
   Problem problem;
   problem.name = "trajectory-planning (reduced)";
   std::vector<ReducedFunctions> functions;
-  Eigen::VectorXd limit_lower(3 * n), limit_upper(3 * n);
-  limit_lower << -lim.torque, -lim.velocity, -lim.acceleration;
-  limit_upper << lim.torque, lim.velocity, lim.acceleration;
   for (int j = 0; j < phases; ++j) {
     const double s0 = c.key_s[j], s1 = c.key_s[j + 1];
     Phase ph("phase " + std::to_string(j), 2, 1, 0);
@@ -57,10 +53,8 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
     const ReducedFunctions rf = MakeReducedFunctions(c.model, c.cubics[j], c.energy_weight);
     functions.push_back(rf);
     terms.function = rf.joint_terms;
-    terms.lower.resize(3 * n);
-    terms.upper.resize(3 * n);
-    terms.lower << -lim.torque, -lim.velocity, -lim.acceleration;
-    terms.upper << lim.torque, lim.velocity, lim.acceleration;
+    terms.upper = c.Limits();
+    terms.lower = -terms.upper;
     for (const char* kind : {"tau", "qd", "qdd"}) {
       for (int i = 0; i < n; ++i) terms.component_names.push_back(kind + std::to_string(i + 1));
     }
@@ -86,9 +80,20 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
   }
   problem.LinkConsecutivePhases();
 
-  // The limits between the collocation points, on the interpolated (s, sd, sdd).
+  // Limits tightened by the a-posteriori check, and the limits between the collocation points
+  // on the interpolated (s, sd, sdd).
   const int between = c.options.limit_points_between;
+  const Eigen::VectorXd limits = c.Limits();
   const Transcription::Extension extend = [&](CollocationProblem& cp, Nlp& nlp) {
+    for (int j = 0; j < phases && !c.limit_scale.empty(); ++j) {
+      for (int pt = 0; pt < cp.num_points(j); ++pt) {
+        const int row0 = cp.path_row(j, pt, 0);
+        for (int r = 0; r < 3 * n; ++r) {
+          const double b = limits[r] * c.LimitScale(j, pt, r);
+          if (row0 >= 0 && b < limits[r]) nlp.SetConstraintBounds(row0 + r, -b, b);
+        }
+      }
+    }
     if (between <= 0) return;
     for (int j = 0; j < phases; ++j) {
       const Mesh& mesh = cp.meshes()[j];
@@ -107,8 +112,9 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
                                       std::to_string(k) + " at " + std::to_string(a) + " / joint / ";
             const int fid = nlp.AddFunction(functions[j].between(a, mesh.width(k)), in, where);
             for (int r = 0; r < 3 * n; ++r) {
-              if (!std::isfinite(limit_lower[r]) && !std::isfinite(limit_upper[r])) continue;
-              const int row = nlp.AddConstraint(limit_lower[r], limit_upper[r],
+              if (!std::isfinite(limits[r])) continue;
+              const double bound = limits[r] * c.LimitScale(j, 2 * k + half, r);
+              const int row = nlp.AddConstraint(-bound, bound,
                                                 where + problem.phases[j].path[0].component_names[r]);
               nlp.AddTerm(row, fid, r, 1.0);
             }

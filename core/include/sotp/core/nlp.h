@@ -66,6 +66,11 @@ class Nlp {
   /// Adds a constant to the objective.
   void AddObjectiveConstant(double c) { objective_constant_ += c; }
 
+  /// Replaces the bounds of constraint `row` / variable `index` (before or after Finalize: bounds
+  /// do not change the patterns). @throws sotp::InputError for a bad index, NaN or lower > upper.
+  void SetConstraintBounds(int row, double lower, double upper);
+  void SetVariableBounds(int index, double lower, double upper);
+
   /// Fixes the sparsity patterns and scatter maps. No building afterwards.
   /// @throws sotp::InputError on inconsistent input (bad indices, NaN bounds, lower > upper).
   void Finalize();

@@ -68,6 +68,18 @@ struct TrajectoryPlanningOptions {
   /// 0 = at the collocation points only (default). On the ROCR6 circle, 1 (the quarter points)
   /// brings the servo-period acceleration from 1.05 to 1.005 times its limit for ~4x the TP time.
   int limit_points_between = 0;
+  /// A-posteriori limit check. The limits are constraints at the collocation points only, and
+  /// the interpolated motion can exceed them slightly in between. After a solve the plan is
+  /// sampled every `check_period_s` with the method's interpolants; wherever |tau|, |qd| or the
+  /// mean |qdd| over a sample step exceeds its limit, the bounds at the collocation points of
+  /// that mesh interval are divided by the exceedance (x (1 + 1e-5)) and the problem re-solved
+  /// from the last solution, at most `limit_rounds` times (0: no re-solve; the check is still
+  /// reported). Default 5. ROCR6 circle: acceleration 1.057 -> 0.999996 x its limit in 3
+  /// re-solves (7-9 Ipopt iterations each), duration +0.01 %.
+  int limit_rounds = 5;
+  /// Sample step of that check, s (> 0). Default 1 ms: the mean acceleration over any coarser
+  /// servo period is then bounded by the checked one.
+  double check_period_s = 0.001;
   /// Limits the trajectory must respect (n each; +inf for none).
   JointLimits limits;
   std::string solver = "ipopt";
@@ -108,6 +120,13 @@ struct TrajectoryPlanningResult {
   std::vector<double> key_times;  ///< time at each key node, s
   std::vector<double> key_speeds; ///< arc speed at each key node, mm/s
   double warm_start_time_s = 0;   ///< full formulation: the reduced pre-solve (in total_time_s)
+  /// The limit check: NLP solves made (1 + re-solves; iterations and times above are summed
+  /// over them), its sample step, the largest ratio to a limit on the final plan and where.
+  int solves = 1;
+  double check_period_s = 0;
+  double max_limit_ratio = 0;
+  std::string max_limit_label;  ///< e.g. "qdd3 in phase 0"
+  double limit_scale_min = 1;   ///< smallest factor a bound was tightened to (1: none)
   PlannedTrajectory trajectory;   ///< samples every sample_period_s (see the options)
 };
 

@@ -59,6 +59,11 @@ class CollocationProblem {
   /// Collocation points per phase and the normalized time of each.
   int num_points(int phase) const { return static_cast<int>(layout_[phase].sigma.size()); }
   double point_sigma(int phase, int point) const { return layout_[phase].sigma[point]; }
+  /// First NLP constraint row of path constraint `path` (index into Phase::path) at collocation
+  /// point `point` of `phase` (its outputs are consecutive rows), or -1 where it is skipped.
+  int path_row(int phase, int point, int path) const {
+    return layout_[phase].path_rows[point][path];
+  }
   /// Point index of node k.
   int node_point(int k) const { return kind_ == TranscriptionKind::kHermiteSimpson ? 2 * k : k; }
 
@@ -68,6 +73,7 @@ class CollocationProblem {
     int t0 = 0;                    // t0, tf, p follow
     std::vector<int> point_start;  // per collocation point: x then u
     std::vector<double> sigma;     // normalized time per point
+    std::vector<std::vector<int>> path_rows;  // per point, per path constraint: first row or -1
   };
   CollocationProblem() = default;
 
