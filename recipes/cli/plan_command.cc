@@ -191,6 +191,22 @@ int Run() {
     std::cout << "execution check skipped: no solved trajectory\n";
   }
   run.total_time_s = Seconds(start);
+  if (setup.compare_formulations && run.tp) {
+    recipes::TrajectoryPlanningOptions other = setup.tp;
+    other.formulation = setup.tp.formulation == recipes::TpFormulation::kReduced
+                            ? recipes::TpFormulation::kFull
+                            : recipes::TpFormulation::kReduced;
+    std::cout << "comparison: TP again with the " << recipes::ToString(other.formulation)
+              << " formulation\n";
+    run.tp_other = recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp,
+                                           other, &std::cout);
+    for (const auto* r : {&*run.tp, &*run.tp_other}) {
+      std::cout << "comparison: " << recipes::ToString(r->formulation) << " " << r->status
+                << ", duration " << FormatNumber(r->duration_s) << " s, objective "
+                << FormatNumber(r->objective) << ", TP " << FormatNumber(r->total_time_s) << " s ("
+                << r->solves << " solves, " << r->iterations << " iterations)\n";
+    }
+  }
   if (setup.baseline) {
     recipes::BaselineOptions bo;
     bo.initial_nodes = setup.pp.initial_intervals + 1;

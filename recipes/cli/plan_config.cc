@@ -310,7 +310,8 @@ const std::vector<std::string>& PlanKnownKeys() {
       "execution.simulation_rate_hz", "execution.controller", "execution.torque_update",
       "execution.natural_frequency_rad_s", "execution.damping_ratio", "execution.mass_scale",
       "execution.accuracy_mm",
-      "solver", "solver.name", "solver.options.*", "baseline"};
+      "solver", "solver.name", "solver.options.*", "baseline",
+      "compare_formulations"};
   return keys;
 }
 
@@ -343,6 +344,7 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
   LoadExecution(cfg, &s);
 
   s.baseline = cfg.GetBool("baseline", false);
+  s.compare_formulations = cfg.GetBool("compare_formulations", false);
   s.paper_case = rocr6 && IsPaperCircle(s);
   return s;
 }

@@ -59,6 +59,9 @@ struct PlanSetup {
   /// Limits of the execution check: position from the model and qmax, the rest as in `tp`.
   recipes::JointLimits execution_limits;
   bool baseline = false;
+  /// `compare_formulations: on`: after the plan, solve TP again with the other formulation
+  /// (full <-> reduced) and report both (not part of the plan's timing or outputs).
+  bool compare_formulations = false;
   /// The paper's case: the ROCR6 on the eq. 65 circle (Table 1 and t_opt are printed beside ours).
   bool paper_case = false;
 };

@@ -297,6 +297,32 @@ std::string SummaryJson(const PlanRun& run) {
                  {"execution_s", run.execution_time_s},
                  {"total_s", run.total_time_s}};
   j["total_time_s"] = run.total_time_s;
+  if (run.tp && run.tp_other) {
+    const auto& a = *run.tp;
+    const auto& b = *run.tp_other;
+    auto brief = [](const recipes::TrajectoryPlanningResult& r) {
+      return nlohmann::json{{"formulation", recipes::ToString(r.formulation)},
+                            {"status", r.status},
+                            {"duration_s", Number(r.duration_s)},
+                            {"objective", Number(r.objective)},
+                            {"iterations", r.iterations},
+                            {"solves", r.solves},
+                            {"max_limit_ratio", Number(r.max_limit_ratio)},
+                            {"solve_time_s", r.solve_time_s},
+                            {"total_time_s", r.total_time_s}};
+    };
+    const auto& reduced = a.formulation == recipes::TpFormulation::kReduced ? a : b;
+    const auto& full = a.formulation == recipes::TpFormulation::kReduced ? b : a;
+    j["tp_comparison"] = {
+        {"plan", brief(a)},
+        {"other", brief(b)},
+        {"duration_rel_difference",
+         Number(reduced.duration_s > 0
+                    ? std::abs(full.duration_s - reduced.duration_s) / reduced.duration_s
+                    : 0.0)},
+        {"reduced_speedup",
+         Number(reduced.total_time_s > 0 ? full.total_time_s / reduced.total_time_s : 0.0)}};
+  }
   if (run.baseline) {
     const recipes::BaselineResult& b = *run.baseline;
     nlohmann::json its = nlohmann::json::array();
@@ -395,6 +421,10 @@ std::string FormatTimingTable(const PlanRun& run) {
   }
   row("execution", run.execution_time_s, -1);
   row("total", run.total_time_s, -1);
+  if (run.tp_other) {
+    const std::string name = "TP " + recipes::ToString(run.tp_other->formulation);
+    row(name.c_str(), run.tp_other->total_time_s, run.tp_other->solve_time_s);
+  }
   if (run.baseline) row("baseline (a)", run.baseline->total_time_s, -1);
   return os.str();
 }

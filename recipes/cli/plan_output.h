@@ -23,6 +23,8 @@ struct PlanRun {
   std::optional<recipes::TrajectoryPlanningResult> tp;
   std::optional<recipes::ExecutionReport> execution;
   std::optional<recipes::BaselineResult> baseline;  ///< when `baseline: on`
+  /// TP with the other formulation, when `compare_formulations: on`.
+  std::optional<recipes::TrajectoryPlanningResult> tp_other;
   double execution_time_s = 0;  ///< wall time of the execution check, s
   double total_time_s = 0;      ///< wall time of the whole run (config to results), s
   /// "ok", or the first part that failed: pp-failed, pp-not-converged, tp-failed,

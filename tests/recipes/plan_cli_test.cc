@@ -117,6 +117,13 @@ TEST_F(PlanCli, PaperCircleWritesEveryFile) {
   EXPECT_LE(e["max_cartesian_deviation_mm"].get<double>(), 0.02);
   EXPECT_LE(e["max_torque_ratio"].get<double>(), 1 + 1e-6);
   EXPECT_LE(e["max_velocity_ratio"].get<double>(), 1 + 1e-6);
+  EXPECT_LE(e["max_mean_acceleration_ratio"].get<double>(), 1 + 1e-6);
+  EXPECT_TRUE(e["acceleration_within_limit"]);
+  const auto& lc = j["tp"]["limit_check"];
+  EXPECT_TRUE(lc["within_limits"]) << lc.dump();
+  EXPECT_GE(lc["solves"].get<int>(), 1);
+  EXPECT_LE(lc["max_ratio"].get<double>(), 1 + 1e-6);
+  EXPECT_DOUBLE_EQ(lc["check_period_s"].get<double>(), 0.001);
   EXPECT_TRUE(e["simulated"]);
   EXPECT_TRUE(e["simulation"]["max_tracking_error_mm"].is_number());
   EXPECT_TRUE(j["total_time_s"].is_number());
@@ -178,6 +185,37 @@ TEST_F(PlanCli, BadValuesNameTheKey) {
   ExpectBadInput(kCircle, "solver.name", {"--set", "solver.name=cplex"});
   ExpectBadInput(kCircle, "pp: expected a map", {"--set", "pp=3"});
   ExpectBadInput(kCircle, "path.radius", {"--set", "path.radius=0"});
+}
+
+// `compare_formulations: on` solves TP again with the other formulation and reports both; on a
+// short line they agree on the duration within the issue's 0.5 %.
+TEST_F(PlanCli, CompareFormulationsReportsBoth) {
+  const std::string line = R"(model: rocr6
+path: {type: line, start: [350, 350, 300], end: [320, 365, 300]}
+q0: [-2.61, 0.47, 0.96, 0.14, -1.57, -2.61]
+pp: {intervals: 4}
+execution: {simulate: false}
+compare_formulations: on
+)";
+  const RunResult r = RunSotp({"plan", WriteConfig(line), "--out", Out(), "--no-plots"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("comparison: full"), std::string::npos) << r.output;
+  const auto j = Summary();
+  ASSERT_TRUE(j.contains("tp_comparison")) << j.dump(2);
+  const auto& c = j["tp_comparison"];
+  EXPECT_EQ(c["plan"]["formulation"], "reduced");
+  EXPECT_EQ(c["other"]["formulation"], "full");
+  for (const char* k : {"plan", "other"}) {
+    const std::string status = c[k]["status"];
+    EXPECT_TRUE(status == "solved" || status == "acceptable") << k << ": " << status;
+    EXPECT_LE(c[k]["max_limit_ratio"].get<double>(), 1 + 1e-6) << k;
+  }
+  EXPECT_LE(c["duration_rel_difference"].get<double>(), 0.005);
+  EXPECT_GT(c["reduced_speedup"].get<double>(), 1.0);
+}
+
+TEST_F(PlanCli, CompareFormulationsValueIsChecked) {
+  ExpectBadInput(kCircle, "compare_formulations", {"--set", "compare_formulations=maybe"});
 }
 
 TEST_F(PlanCli, BaselineValueIsChecked) {

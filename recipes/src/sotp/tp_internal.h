@@ -2,6 +2,8 @@
 // Internal: what the two TP formulations share: their inputs, and the solve-and-report step.
 
 #include <functional>
+#include <initializer_list>
+#include <utility>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -83,6 +85,10 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
 void FillTrajectory(const std::vector<double>& t, const std::vector<double>& s,
                     const std::vector<Eigen::VectorXd>& q, const std::vector<Eigen::VectorXd>& qd,
                     const std::vector<Eigen::VectorXd>& tau, PlannedTrajectory* out);
+
+/// Adds Ipopt backend options the user has not set (no-op for other solvers).
+void AddIpoptDefaults(TrajectoryPlanningOptions* options,
+                      std::initializer_list<std::pair<const char*, const char*>> defaults);
 
 /// Plans with `plan`, checks the limits densely (CheckLimitsDense) and, while a ratio exceeds
 /// 1 + 1e-6 and rounds are left (options.limit_rounds), divides the bound of every exceeded

@@ -249,6 +249,17 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   return r;
 }
 
+void AddIpoptDefaults(TrajectoryPlanningOptions* options,
+                      std::initializer_list<std::pair<const char*, const char*>> defaults) {
+  if (options->solver != "ipopt") return;
+  auto& bo = options->solver_options.backend_options;
+  for (const auto& [key, value] : defaults) {
+    const bool user =
+        std::any_of(bo.begin(), bo.end(), [&](const auto& kv) { return kv.first == key; });
+    if (!user) bo.insert(bo.begin(), {key, value});  // later entries (the user's) win anyway
+  }
+}
+
 std::string LimitRowName(int row, int n) {
   static const char* kinds[] = {"tau", "qd", "qdd"};
   return kinds[row / n] + std::to_string(row % n + 1);
@@ -298,16 +309,12 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
     }
     warm = last;
     c.warm = &warm;
-    if (round == 0 && c.options.solver == "ipopt") {
+    if (round == 0) {
       // Start near the last optimum rather than re-centring (Ipopt pushes the start into the
-      // interior by bound_push and begins at mu_init = 0.1); options the user set still win.
-      auto& bo = c.options.solver_options.backend_options;
-      for (const char* key : {"mu_init", "bound_push", "bound_frac"}) {
-        const bool user = std::any_of(bo.begin(), bo.end(), [&](const auto& kv) {
-          return kv.first == key;
-        });
-        if (!user) bo.insert(bo.begin(), {key, "1e-6"});
-      }
+      // interior by bound_push and begins at mu_init = 0.1). The full problem needs some room:
+      // at 1e-6 its re-solve on a 34 mm line ended locally infeasible, at 1e-3 it converges.
+      const char* v = c.options.formulation == TpFormulation::kReduced ? "1e-6" : "1e-3";
+      AddIpoptDefaults(&c.options, {{"mu_init", v}, {"bound_push", v}, {"bound_frac", v}});
     }
   }
   r.solves = round + 1;
@@ -403,6 +410,17 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
         c.guess_key_v = red.key_speeds;
       }
     }
+    // The full problem reaches its optimum's objective to 1e-7 long before Ipopt's tol = 1e-8
+    // on the scaled KKT error: its path constraint pins q at every collocation point (a
+    // high-index DAE in the states q, qd), and the last digits of dual infeasibility crawl
+    // (98 mm line: 147 iterations to Ipopt's default "acceptable", 33 with these, the same
+    // duration and objective to 2e-5; circle: 279 instead of > 2000). Stop, as "acceptable",
+    // once the objective changes by less than 1e-5 (relative) over 5 iterations with the scaled
+    // KKT error below 1e-4 and the constraints within 1e-6; options the user set win.
+    internal::AddIpoptDefaults(&c.options, {{"acceptable_obj_change_tol", "1e-5"},
+                                            {"acceptable_iter", "5"},
+                                            {"acceptable_tol", "1e-4"},
+                                            {"acceptable_constr_viol_tol", "1e-6"}});
     r = internal::SolveWithLimitCheck(c, internal::PlanFull);
     r.warm_start_time_s = warm_s;
   }
