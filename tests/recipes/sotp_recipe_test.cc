@@ -411,8 +411,7 @@ void ExpectClosedForm(const OneJointRun& run, const char* tag) {
 // limit check (tp.limit_rounds) the interval holding the switch is tightened and T is 4.7e-4
 // above T*, as a plan that respects the limit everywhere must be.
 constexpr int kOneJointIntervalsPerPhase = 6;
-// The full form at the paper's N = 3: with N >= 4 it fails on this one-joint model (see
-// DISABLED_OneJointFullFormulationWithMoreIntervals).
+// The full form at the paper's N = 3 (N = 8: OneJointFullFormulationWithMoreIntervals).
 constexpr int kOneJointFullIntervalsPerPhase = 3;
 
 TEST(SotpRecipe, OneJointMinimumTimeMatchesClosedFormWhenCruising) {
@@ -428,9 +427,9 @@ TEST(SotpRecipe, OneJointMinimumTimeMatchesClosedFormWithoutCruise) {
 }
 
 TEST(SotpRecipe, OneJointFullFormulationMatchesClosedForm) {
-  // Measured: 6.1e-5 (200 mm) and 1.3e-5 (10 mm) relative error, ~0.5 s each, with the full
-  // form of db21c10 (arc length and speed as states, warm start from the reduced TP). At commit
-  // 3d324ad the full form failed here with "too few degrees of freedom" already at N = 3.
+  // Measured: 1.0e-3 (200 mm, T above T*: the limit check tightens the interval holding the
+  // acceleration switch) and 1.4e-5 (10 mm) relative error. At commit 3d324ad the full form
+  // failed here with "too few degrees of freedom" already at N = 3.
   const OneJointRun cruise =
       RunOneJoint(200.0, TpFormulation::kFull, kOneJointFullIntervalsPerPhase);
   ExpectClosedForm(cruise, "full_200mm");
@@ -438,11 +437,10 @@ TEST(SotpRecipe, OneJointFullFormulationMatchesClosedForm) {
   ExpectClosedForm(bang, "full_10mm");
 }
 
-// The full form with the reduced form's intervals per phase. Disabled: after the projection fix
-// (see OneJointPathPlanningSolves) the 200 mm case passes at N = 8 (rel. error 6.1e-5), but the
-// 10 mm case ends at a point of local infeasibility (phase 7 interpolation row, Ipopt status 2).
-// Open: the full form's convergence on short, ramp-only paths.
-TEST(SotpRecipe, DISABLED_OneJointFullFormulationWithMoreIntervals) {
+// The full form at N = 8. Measured: 3.2e-4 (200 mm) and 2.1e-4 (10 mm) relative error. It was
+// disabled while the 10 mm case ended locally infeasible; the full form's "acceptable" stop on a
+// stalled objective (trajectory_planning.cc) and the limit check's warm re-solves fixed that.
+TEST(SotpRecipe, OneJointFullFormulationWithMoreIntervals) {
   const OneJointRun cruise = RunOneJoint(200.0, TpFormulation::kFull, 8);
   ExpectClosedForm(cruise, "full_200mm_N8");
   const OneJointRun bang = RunOneJoint(10.0, TpFormulation::kFull, 8);
