@@ -64,3 +64,13 @@ if(TARGET sotp_recipes AND TARGET sotp::models)
   sotp_target_defaults(sotp_recipe_test)
   gtest_discover_tests(sotp_recipe_test PROPERTIES LABELS recipes TIMEOUT 120)
 endif()
+
+# The full TP's dynamics residual: its exact structure-exploiting Jacobian and Hessian against
+# nested-Jet AD of models::rnea and against central differences (internal header tp_functions.h).
+if(TARGET sotp_recipes AND TARGET sotp::models)
+  add_executable(dynamics_residual_test dynamics_residual_test.cc)
+  target_link_libraries(dynamics_residual_test PRIVATE sotp_recipes sotp::models GTest::gtest_main)
+  target_include_directories(dynamics_residual_test PRIVATE ${PROJECT_SOURCE_DIR}/recipes/src/sotp)
+  sotp_target_defaults(dynamics_residual_test)
+  gtest_discover_tests(dynamics_residual_test PROPERTIES LABELS recipes TIMEOUT 60)
+endif()

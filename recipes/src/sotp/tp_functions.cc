@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <memory>
 
 #include "model_workspaces.h"
+#include "rnea_hessian.h"
 #include "sotp/core/point_function.h"
 #include "sotp/models/dynamics.h"
 
@@ -71,7 +73,10 @@ struct RneaFunctor {
   }
 };
 
-// ID(q, qd, a) - tau on the full point inputs; the AD runs over [q, qd, a] only.
+// ID(q, qd, a) - tau on the full point inputs; the derivatives are taken over [q, qd, a] only.
+// Up to InverseDynamicsDerivatives::kMaxDof joints they come from its structure-exploiting exact
+// passes (rnea_hessian.h; on ROCR6 the Hessian is ~20x, the Jacobian ~3x faster than the
+// nested-Jet AD of models::rnea it replaces); larger models fall back to that AD.
 template <int kChunk>
 class DynamicsResidual final : public NlpFunction {
  public:
@@ -80,6 +85,10 @@ class DynamicsResidual final : public NlpFunction {
         rnea_(RneaFunctor<kChunk>{model, std::make_shared<ModelWorkspaces<kChunk>>(*model)},
               3 * n_, n_),
         y_(3 * n_), jac_(3 * n_ * n_), hess_(9 * n_ * n_) {
+    // The model outlives derivs_: rnea_'s functor holds it.
+    if (InverseDynamicsDerivatives::Supports(*model)) {
+      derivs_ = std::make_unique<InverseDynamicsDerivatives>(*model);
+    }
     // ID = M(q) a + h(q, qd): linear in a and M does not depend on qd, so with chunks
     // [q | qd | a] of n inputs each the (a, a) and (a, qd) blocks vanish.
     if (kChunk == n_) {
@@ -98,7 +107,11 @@ class DynamicsResidual final : public NlpFunction {
   }
   bool EvaluateJacobian(const double* z, double* out, double* jac) const override {
     Gather(z);
-    if (!rnea_.EvaluateJacobian(y_.data(), out, jac_.data())) return false;
+    if (derivs_) {
+      derivs_->Jacobian(y_.data(), y_.data() + n_, y_.data() + 2 * n_, out, jac_.data());
+    } else if (!rnea_.EvaluateJacobian(y_.data(), out, jac_.data())) {
+      return false;
+    }
     const int ni = num_inputs(), ny = 3 * n_;
     std::fill(jac, jac + n_ * ni, 0.0);
     for (int i = 0; i < n_; ++i) {
@@ -110,7 +123,11 @@ class DynamicsResidual final : public NlpFunction {
   }
   bool EvaluateHessian(const double* z, const double* w, double* hess) const override {
     Gather(z);
-    if (!rnea_.EvaluateHessian(y_.data(), w, hess_.data())) return false;
+    if (derivs_) {
+      derivs_->WeightedHessian(y_.data(), y_.data() + n_, y_.data() + 2 * n_, w, hess_.data());
+    } else if (!rnea_.EvaluateHessian(y_.data(), w, hess_.data())) {
+      return false;
+    }
     const int ni = num_inputs(), ny = 3 * n_;
     std::fill(hess, hess + ni * ni, 0.0);
     for (int a = 0; a < ny; ++a) {
@@ -139,6 +156,7 @@ class DynamicsResidual final : public NlpFunction {
   int n_;
   FullPointLayout l_;
   AutoDiffFunction<RneaFunctor<kChunk>, kChunk> rnea_;
+  std::unique_ptr<InverseDynamicsDerivatives> derivs_;  // null: fall back to rnea_
   mutable std::vector<double> y_, jac_, hess_;
 };
 

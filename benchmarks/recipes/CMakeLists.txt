@@ -1,0 +1,11 @@
+# The full TP's dynamics residual: Jacobian and Hessian per call, nested-Jet AD of models::rnea
+# (the implementation before) vs the structure-exploiting passes of rnea_hessian.h. A plain
+# executable printing one table with the ratios; needs the internal recipe headers.
+if(NOT TARGET sotp_recipes OR NOT TARGET sotp::models)
+  return()
+endif()
+add_executable(sotp_dynamics_residual_bench dynamics_residual_bench.cc)
+target_link_libraries(sotp_dynamics_residual_bench PRIVATE sotp_recipes sotp::models)
+target_include_directories(sotp_dynamics_residual_bench PRIVATE
+  ${PROJECT_SOURCE_DIR}/recipes/src/sotp)
+sotp_target_defaults(sotp_dynamics_residual_bench)

@@ -1,0 +1,266 @@
+// The full TP's dynamics residual ID(q, qd, qdd) - tau (tp_functions.h): its structure-
+// exploiting exact Jacobian and Hessian (rnea_hessian.h) against forward-over-forward nested-Jet
+// AD of models::rnea over all of [q, qd, qdd] (the implementation before, without even the
+// zero-block shortcuts), and against central differences of the Jacobian.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "model_workspaces.h"
+#include "sotp/core/autodiff.h"
+#include "sotp/models/dynamics.h"
+#include "sotp/models/registry.h"
+#include "sotp/models/robot_model.h"
+#include "tp_functions.h"
+
+namespace sotp::recipes::internal {
+namespace {
+
+using ModelPtr = std::shared_ptr<const models::RobotModel>;
+
+// The reference: RNEA(q, qd, a) on [q, qd, a] with all model terms, as DynamicsResidual had it.
+template <int kChunk>
+struct ReferenceRnea {
+  ModelPtr model;
+  std::shared_ptr<ModelWorkspaces<kChunk>> ws;
+  template <typename T>
+  bool operator()(const T* z, T* out) const {
+    const int n = model->dof();
+    auto& v = ws->template vectors<T>();
+    for (int i = 0; i < n; ++i) {
+      v[0](i) = z[i];
+      v[1](i) = z[n + i];
+      v[2](i) = z[2 * n + i];
+    }
+    auto& tau = ws->template tau<T>();
+    models::rnea(*model, ws->template data<T>(), v[0], v[1], v[2], tau);
+    for (int i = 0; i < n; ++i) out[i] = tau(i);
+    return true;
+  }
+};
+
+// Reference Jacobian (n x 3n) and Hessian (3n x 3n) over y = [q, qd, a].
+struct Reference {
+  virtual ~Reference() = default;
+  virtual void Jacobian(const double* y, double* out, double* jac) const = 0;
+  virtual void Hessian(const double* y, const double* w, double* hess) const = 0;
+};
+template <int kChunk>
+struct ReferenceN final : Reference {
+  explicit ReferenceN(const ModelPtr& m)
+      : ad(ReferenceRnea<kChunk>{m, std::make_shared<ModelWorkspaces<kChunk>>(*m)}, 3 * m->dof(),
+           m->dof()) {}
+  void Jacobian(const double* y, double* out, double* jac) const override {
+    ad.EvaluateJacobian(y, out, jac);
+  }
+  void Hessian(const double* y, const double* w, double* hess) const override {
+    ad.EvaluateHessian(y, w, hess);
+  }
+  AutoDiffFunction<ReferenceRnea<kChunk>, kChunk> ad;
+};
+
+std::unique_ptr<Reference> MakeReference(const ModelPtr& m) {
+  if (m->dof() == 6) return std::make_unique<ReferenceN<6>>(m);
+  return std::make_unique<ReferenceN<8>>(m);
+}
+
+// [q, qd, a] -> point input index
+int MapY(const FullPointLayout& l, int j) {
+  const int n = l.n;
+  return j < n ? l.q + j : j < 2 * n ? l.qd + j - n : l.qdd + j - 2 * n;
+}
+
+double MaxAbs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+// A 7-joint chain: ROCR6 plus a prismatic tip joint, with armature and friction on every joint
+// (exercises the prismatic recursion, the 8-wide instantiation and the drive terms).
+ModelPtr SevenJointModel() {
+  models::RobotModelSpec spec = models::MakeModel("rocr6")->ToSpec();
+  models::Joint j;
+  j.name = "slide";
+  j.link_name = "slider";
+  j.type = models::JointType::kPrismatic;
+  j.origin.p = Eigen::Vector3d(0.02, -0.01, 0.05);
+  j.origin.R =
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d(1.0, 2.0, 0.5).normalized()).toRotationMatrix();
+  j.axis = Eigen::Vector3d(0.2, -0.3, 1.0).normalized();
+  j.inertia.mass = 0.7;
+  j.inertia.com = Eigen::Vector3d(0.01, 0.02, 0.03);
+  j.inertia.rotational = Eigen::Vector3d(2e-3, 3e-3, 1e-3).asDiagonal();
+  spec.joints.push_back(j);
+  for (size_t i = 0; i < spec.joints.size(); ++i) {
+    spec.joints[i].drive.armature = 0.05 + 0.01 * static_cast<double>(i);
+    spec.joints[i].drive.viscous = 0.3;
+    spec.joints[i].drive.coulomb = 1.5;
+    spec.joints[i].drive.coulomb_smoothing = 0.05;
+  }
+  return std::make_shared<const models::RobotModel>(spec);
+}
+
+// A 3-joint chain with a prismatic middle joint (the 6-wide instantiation below its width).
+ModelPtr ThreeJointModel() {
+  models::RobotModelSpec spec;
+  spec.name = "rpr";
+  for (int i = 0; i < 3; ++i) {
+    models::Joint j;
+    j.name = "j" + std::to_string(i);
+    j.link_name = "l" + std::to_string(i);
+    j.type = i == 1 ? models::JointType::kPrismatic : models::JointType::kRevolute;
+    j.origin.p = Eigen::Vector3d(0.1 * i, 0.05, 0.2);
+    j.origin.R = Eigen::AngleAxisd(0.4 * (i + 1), Eigen::Vector3d(1.0, -1.0, 0.3).normalized())
+                     .toRotationMatrix();
+    j.axis = i == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(0.3, 1.0, 0.1).normalized();
+    j.inertia.mass = 1.0 + i;
+    j.inertia.com = Eigen::Vector3d(0.05, -0.02, 0.1 * (i + 1));
+    j.inertia.rotational = Eigen::Vector3d(0.02, 0.03, 0.01).asDiagonal();
+    j.drive.armature = 0.1;
+    j.drive.viscous = 0.2 * i;
+    j.drive.coulomb = 0.8;
+    j.drive.coulomb_smoothing = 0.02;
+    spec.joints.push_back(j);
+  }
+  return std::make_shared<const models::RobotModel>(spec);
+}
+
+struct Case {
+  std::string name;
+  ModelPtr model;
+};
+
+std::vector<Case> Cases() {
+  return {{"rocr6", models::MakeModel("rocr6")},
+          {"puma560", models::MakeModel("puma560")},
+          {"ur5", models::MakeModel("ur5")},
+          {"seven_joint_prismatic", SevenJointModel()},
+          {"three_joint_prismatic", ThreeJointModel()}};
+}
+
+constexpr int kStates = 25;
+
+// Random point inputs; some velocities are inside the Coulomb smoothing band, where its tanh
+// has curvature.
+std::vector<double> RandomPoint(const FullPointLayout& l, std::mt19937& rng, int k) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> z(l.num_inputs);
+  for (double& x : z) x = 2.0 * u(rng);
+  for (int i = 0; i < l.n; ++i) {
+    z[l.q + i] = 3.1 * u(rng);
+    z[l.qd + i] = (k % 3 == 0 ? 0.03 : 2.0) * u(rng);
+    z[l.qdd + i] = 6.0 * u(rng);
+    z[l.tau + i] = 50.0 * u(rng);
+  }
+  return z;
+}
+
+TEST(DynamicsResidual, ModelsUnderTestHaveDriveTerms) {
+  // ROCR6 has no armature or friction, so the drive terms are covered by the other models.
+  int with_drive = 0;
+  for (const Case& c : Cases()) with_drive += c.model->has_drive_terms() ? 1 : 0;
+  EXPECT_GE(with_drive, 3);
+}
+
+TEST(DynamicsResidual, MatchesNestedJetAutoDiff) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const Case& c : Cases()) {
+    const int n = c.model->dof(), ny = 3 * n;
+    const FullPointLayout l = FullPointLayout::Make(n);
+    const auto f = MakeDynamicsResidual(c.model, l);
+    const auto ref = MakeReference(c.model);
+    const int ni = l.num_inputs;
+    double worst_h = 0.0, worst_j = 0.0;
+    for (int k = 0; k < kStates; ++k) {
+      const std::vector<double> z = RandomPoint(l, rng, k);
+      std::vector<double> w(n);
+      for (double& x : w) x = u(rng);
+      std::vector<double> y(ny);
+      for (int j = 0; j < ny; ++j) y[j] = z[MapY(l, j)];
+
+      std::vector<double> out(n), out_ref(n), jac(n * ni), jac_ref(n * ny);
+      ASSERT_TRUE(f->EvaluateJacobian(z.data(), out.data(), jac.data()));
+      ref->Jacobian(y.data(), out_ref.data(), jac_ref.data());
+      std::vector<double> jac_ref_full(n * ni, 0.0), out_eval(n);
+      ASSERT_TRUE(f->Evaluate(z.data(), out_eval.data()));
+      for (int i = 0; i < n; ++i) {
+        EXPECT_NEAR(out[i], out_ref[i] - z[l.tau + i], 1e-10 * (1.0 + std::abs(out_ref[i])));
+        EXPECT_NEAR(out[i], out_eval[i], 1e-10 * (1.0 + std::abs(out_ref[i])));
+        for (int j = 0; j < ny; ++j) jac_ref_full[i * ni + MapY(l, j)] = jac_ref[i * ny + j];
+        jac_ref_full[i * ni + l.tau + i] = -1.0;
+      }
+      const double jscale = MaxAbs(jac_ref_full);
+      for (size_t e = 0; e < jac.size(); ++e) {
+        worst_j = std::max(worst_j, std::abs(jac[e] - jac_ref_full[e]) / jscale);
+      }
+
+      std::vector<double> hess(ni * ni), hess_ref(ny * ny), hess_ref_full(ni * ni, 0.0);
+      ASSERT_TRUE(f->EvaluateHessian(z.data(), w.data(), hess.data()));
+      ref->Hessian(y.data(), w.data(), hess_ref.data());
+      for (int a = 0; a < ny; ++a) {
+        for (int b = 0; b < ny; ++b) {
+          hess_ref_full[MapY(l, a) * ni + MapY(l, b)] = hess_ref[a * ny + b];
+        }
+      }
+      const double hscale = MaxAbs(hess_ref_full);
+      ASSERT_GT(hscale, 0.0);
+      for (size_t e = 0; e < hess.size(); ++e) {
+        worst_h = std::max(worst_h, std::abs(hess[e] - hess_ref_full[e]) / hscale);
+      }
+    }
+    EXPECT_LE(worst_j, 1e-9) << c.name;
+    EXPECT_LE(worst_h, 1e-9) << c.name;
+    std::cout << c.name << ": max |dJ| / max |J| = " << worst_j
+              << ", max |dH| / max |H| = " << worst_h << "\n";
+  }
+}
+
+TEST(DynamicsResidual, HessianMatchesCentralDifferencesOfTheJacobian) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const Case& c : Cases()) {
+    const int n = c.model->dof();
+    const FullPointLayout l = FullPointLayout::Make(n);
+    const auto f = MakeDynamicsResidual(c.model, l);
+    const int ni = l.num_inputs;
+    double worst = 0.0;
+    for (int k = 0; k < kStates; ++k) {
+      const std::vector<double> z = RandomPoint(l, rng, k);
+      std::vector<double> w(n);
+      for (double& x : w) x = u(rng);
+      std::vector<double> hess(ni * ni), fd(ni * ni);
+      ASSERT_TRUE(f->EvaluateHessian(z.data(), w.data(), hess.data()));
+      // Column j of the Hessian is d(J^T w)/dz_j.
+      std::vector<double> zp = z, out(n), jp(n * ni), jm(n * ni);
+      for (int j = 0; j < ni; ++j) {
+        const double h = 1e-6 * (1.0 + std::abs(z[j]));
+        zp[j] = z[j] + h;
+        ASSERT_TRUE(f->EvaluateJacobian(zp.data(), out.data(), jp.data()));
+        zp[j] = z[j] - h;
+        ASSERT_TRUE(f->EvaluateJacobian(zp.data(), out.data(), jm.data()));
+        zp[j] = z[j];
+        for (int r = 0; r < ni; ++r) {
+          double s = 0.0;
+          for (int i = 0; i < n; ++i) s += w[i] * (jp[i * ni + r] - jm[i * ni + r]);
+          fd[r * ni + j] = s / (2.0 * h);
+        }
+      }
+      const double scale = MaxAbs(hess);
+      for (size_t e = 0; e < hess.size(); ++e) {
+        worst = std::max(worst, std::abs(hess[e] - fd[e]) / scale);
+      }
+    }
+    EXPECT_LE(worst, 1e-6) << c.name;
+    std::cout << c.name << ": max |H - FD| / max |H| = " << worst << "\n";
+  }
+}
+
+}  // namespace
+}  // namespace sotp::recipes::internal
