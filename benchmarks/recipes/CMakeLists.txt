@@ -9,3 +9,8 @@ target_link_libraries(sotp_dynamics_residual_bench PRIVATE sotp_recipes sotp::mo
 target_include_directories(sotp_dynamics_residual_bench PRIVATE
   ${PROJECT_SOURCE_DIR}/recipes/src/sotp)
 sotp_target_defaults(sotp_dynamics_residual_bench)
+
+# SOTP vs. the time-domain baseline on the ROCR6 circle for several start meshes, one process.
+add_executable(sotp_baseline_bench baseline_bench.cc)
+target_link_libraries(sotp_baseline_bench PRIVATE sotp_recipes sotp::models)
+sotp_target_defaults(sotp_baseline_bench)

@@ -160,16 +160,41 @@ class DynamicsResidual final : public NlpFunction {
   mutable std::vector<double> y_, jac_, hess_;
 };
 
-struct ControlEnergy {  // w * sum of the first n controls squared
-  int n;
-  double w;
-  template <typename T>
-  bool operator()(const T* /*x*/, const T* u, const T* /*p*/, const T& /*t*/, T* out) const {
-    out[0] = u[0] * u[0];
-    for (int i = 1; i < n; ++i) out[0] += u[i] * u[i];
-    out[0] = out[0] * w;
+// w * sum of the first `count` controls squared on z = [x, u, p, t]: quadratic, so its
+// derivatives are written out (AD of it over all point inputs cost ~5 % of a full TP run).
+class ControlEnergy final : public NlpFunction {
+ public:
+  ControlEnergy(int nx, int nu, int np, int count, double w)
+      : nx_(nx), ni_(nx + nu + np + 1), count_(count), w_(w) {}
+  int num_inputs() const override { return ni_; }
+  int num_outputs() const override { return 1; }
+  bool HasHessian() const override { return true; }
+  bool Evaluate(const double* z, double* out) const override {
+    double sum = 0.0;
+    for (int i = 0; i < count_; ++i) sum += z[nx_ + i] * z[nx_ + i];
+    out[0] = w_ * sum;
     return true;
   }
+  bool EvaluateJacobian(const double* z, double* out, double* jac) const override {
+    Evaluate(z, out);
+    std::fill(jac, jac + ni_, 0.0);
+    for (int i = 0; i < count_; ++i) jac[nx_ + i] = 2.0 * w_ * z[nx_ + i];
+    return true;
+  }
+  bool EvaluateHessian(const double*, const double* weights, double* hess) const override {
+    std::fill(hess, hess + ni_ * ni_, 0.0);
+    for (int i = 0; i < count_; ++i) hess[(nx_ + i) * ni_ + nx_ + i] = 2.0 * w_ * weights[0];
+    return true;
+  }
+  std::vector<bool> JacobianStructure() const override {
+    std::vector<bool> st(ni_, false);
+    for (int i = 0; i < count_; ++i) st[nx_ + i] = true;
+    return st;
+  }
+
+ private:
+  int nx_, ni_, count_;
+  double w_;
 };
 
 // Reduced: tau, qd, qdd along the PP cubic, inputs [s, sd, sdd, t]. Along a fixed joint path
@@ -344,7 +369,7 @@ std::shared_ptr<NlpFunction> MakeDynamicsResidual(std::shared_ptr<const models::
 }
 
 std::shared_ptr<NlpFunction> MakeControlEnergy(int nx, int nu, int np, int count, double weight) {
-  return MakePointFunction(ControlEnergy{count, weight}, nx, nu, np, 1);
+  return std::make_shared<ControlEnergy>(nx, nu, np, count, weight);
 }
 
 namespace {
