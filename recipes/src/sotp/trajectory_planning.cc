@@ -309,12 +309,13 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
     }
     warm = last;
     c.warm = &warm;
-    if (round == 0) {
+    if (round == 0 && c.options.formulation == TpFormulation::kReduced) {
       // Start near the last optimum rather than re-centring (Ipopt pushes the start into the
-      // interior by bound_push and begins at mu_init = 0.1). The full problem needs some room:
-      // at 1e-6 its re-solve on a 34 mm line ended locally infeasible, at 1e-3 it converges.
-      const char* v = c.options.formulation == TpFormulation::kReduced ? "1e-6" : "1e-3";
-      AddIpoptDefaults(&c.options, {{"mu_init", v}, {"bound_push", v}, {"bound_frac", v}});
+      // interior by bound_push and begins at mu_init = 0.1): circle re-solves 19 -> 9, 7, 5
+      // iterations. Not for the full problem: there it ended locally infeasible (1e-6, 34 mm
+      // line) or crawled (1e-3, circle: 1087 iterations against 57 with Ipopt's defaults).
+      AddIpoptDefaults(&c.options, {{"mu_init", "1e-6"}, {"bound_push", "1e-6"},
+                                    {"bound_frac", "1e-6"}});
     }
   }
   r.solves = round + 1;
