@@ -115,9 +115,12 @@ class IpoptSolver final : public NlpSolver {
  protected:
   void DoValidateOptions(const SolverOptions& options) const override {
     if (options.backend_options.empty()) return;
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false, false);
+    // Ipopt's option registry is the same for every application; building one costs ~10 ms,
+    // so the registry of one application, made once, serves every validation (read only).
+    static const Ipopt::SmartPtr<Ipopt::IpoptApplication> registry =
+        new Ipopt::IpoptApplication(false, false);
     for (const auto& [key, value] : options.backend_options) {
-      CheckIpoptOption(*app->RegOptions(), key, value);
+      CheckIpoptOption(*registry->RegOptions(), key, value);
     }
   }
 
