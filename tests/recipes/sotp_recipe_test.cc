@@ -697,6 +697,22 @@ TEST(SotpRecipe, BaselineRefinesAndSolvesTheUniformMesh) {
 
 // The circle needs refinement in the time domain as well (measured: 20 -> 37 nodes in 2 reduced
 // TP solves, ~2 s), so the node counts are seen to grow there.
+// A TP that fails on a mesh already fine enough cannot be mended by refining: the baseline stops
+// there (it used to re-solve the same mesh until its iteration or time budget ran out).
+TEST(SotpRecipe, BaselineStopsWhenTpFailsOnAFineEnoughMesh) {
+  const CircleCase& c = Circle();
+  BaselineOptions bo;
+  bo.tp.formulation = TpFormulation::kReduced;
+  bo.tp.limits = ModelLimits(*Rocr6(), models::Rocr6Qmax());
+  bo.tp.solver_options.max_iterations = 1;  // every TP solve fails
+  bo.qmax = models::Rocr6Qmax();
+  const BaselineResult b = RunBaseline(Rocr6(), c.path, c.orientation, c.q0, bo);
+  EXPECT_FALSE(b.converged);
+  EXPECT_NE(b.message.find("meets the path tolerances"), std::string::npos) << b.message;
+  EXPECT_LT(b.iterations.size(), static_cast<size_t>(bo.max_iterations)) << b.message;
+  EXPECT_EQ(b.iterations.back().tp_status, "max-iterations");
+}
+
 TEST(SotpRecipe, BaselineRefinesTheCircleWithGrowingMeshes) {
   const CircleCase& c = Circle();
   BaselineOptions bo;

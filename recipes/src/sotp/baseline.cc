@@ -170,6 +170,16 @@ BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
       result.message = "not converged after " + std::to_string(it) + " TP solves";
       break;
     }
+    bool over = false;
+    for (size_t k = 0; k < joint.size(); ++k) {
+      over = over || joint[k] > options.tol_joint_rad || cart[k] > options.tol_cartesian_mm;
+    }
+    if (!over) {  // the TP failed on a mesh that is fine enough: refining cannot help
+      result.message = "stopped: TP " + rec.tp_status + " after " + std::to_string(it) +
+                       " TP solves, on a mesh of " + std::to_string(rec.nodes) +
+                       " nodes that meets the path tolerances";
+      break;
+    }
     std::vector<double> next;
     for (size_t k = 0; k + 1 < nodes.size(); ++k) {
       const double ratio = std::max(joint[k] / options.tol_joint_rad,
