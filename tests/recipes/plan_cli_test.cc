@@ -214,6 +214,28 @@ compare_formulations: on
   EXPECT_GT(c["reduced_speedup"].get<double>(), 1.0);
 }
 
+// When a limit-check re-solve fails, the previous plan (a solution of the problem as posed) is
+// kept and the message says so. Ipopt's warm options 1e-6 make the full form's first re-solve on
+// this line end locally infeasible (measured; that is why the full form re-solves with Ipopt's
+// defaults).
+TEST_F(PlanCli, FailedLimitCheckResolveKeepsThePreviousPlan) {
+  const std::string line = R"(model: rocr6
+path: {type: line, start: [350, 350, 300], end: [320, 365, 300]}
+q0: [-2.61, 0.47, 0.96, 0.14, -1.57, -2.61]
+pp: {intervals: 4}
+tp: {formulation: full}
+execution: {simulate: false}
+solver: {name: ipopt, options: {mu_init: 1.0e-6, bound_push: 1.0e-6, bound_frac: 1.0e-6}}
+)";
+  const RunResult r = RunSotp({"plan", WriteConfig(line), "--out", Out(), "--no-plots"});
+  EXPECT_NE(r.output.find("keeping the previous plan"), std::string::npos) << r.output;
+  const auto j = Summary();
+  EXPECT_TRUE(j["tp"]["solved"]) << j["tp"].dump(2);
+  EXPECT_NE(j["tp"]["message"].get<std::string>().find("previous plan kept"), std::string::npos)
+      << j["tp"]["message"];
+  EXPECT_GE(j["tp"]["limit_check"]["solves"].get<int>(), 2);
+}
+
 TEST_F(PlanCli, CompareFormulationsValueIsChecked) {
   ExpectBadInput(kCircle, "compare_formulations", {"--set", "compare_formulations=maybe"});
 }

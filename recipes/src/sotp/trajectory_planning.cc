@@ -276,7 +276,9 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
   LimitCheck check;
   c.solution_out = &last;
   c.check_out = &check;
-  TrajectoryPlanningResult r;
+  TrajectoryPlanningResult r, kept;
+  LimitCheck kept_check;
+  std::vector<Eigen::MatrixXd> kept_scale;
   double solve_s = 0, eval_s = 0;
   int iterations = 0, round = 0;
   for (;; ++round) {
@@ -284,7 +286,24 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
     solve_s += r.solve_time_s;
     eval_s += r.eval_time_s;
     iterations += r.iterations;
+    if (!r.solved && round > 0) {
+      // A re-solve with tightened bounds failed: the previous plan is still a solution of the
+      // problem as posed, only closer to the limits between points; keep it and say so.
+      if (c.progress) {
+        *c.progress << "TP limit check (" << ToString(c.options.formulation) << "): re-solve "
+                    << round << " ended " << r.status << "; keeping the previous plan\n";
+      }
+      r = kept;
+      r.message += " (limit check: re-solve " + std::to_string(round) + " failed, " +
+                   "previous plan kept)";
+      check = kept_check;
+      c.limit_scale = kept_scale;
+      break;
+    }
     if (!r.solved || check.max_ratio <= 1 + kSlack || round >= c.options.limit_rounds) break;
+    kept = r;
+    kept_check = check;
+    kept_scale = c.limit_scale;
     int tightened = 0;
     for (int j = 0; j < phases; ++j) {
       for (int k = 0; k < N; ++k) {
