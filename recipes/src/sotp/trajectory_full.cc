@@ -129,7 +129,8 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
           if (!(b < limits[r])) continue;
           // A point's variables are [x, u], in the order of the point layout.
           const int block = r / n, i = r % n;
-          const int v = cp.state_index(j, pt) + (block == 0 ? lay.tau : block == 1 ? lay.qd : lay.qdd) + i;
+          const int offset = block == 0 ? lay.tau : block == 1 ? lay.qd : lay.qdd;
+          const int v = cp.state_index(j, pt) + offset + i;
           nlp.SetVariableBounds(v, std::max(nlp.variable_lower()[v], -b),
                                 std::min(nlp.variable_upper()[v], b));
         }

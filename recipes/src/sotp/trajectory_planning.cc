@@ -310,7 +310,9 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
         for (int row = 0; row < 3 * n; ++row) {
           const double ratio = check.ratio[j](k, row);
           if (!(ratio > 1 + kSlack)) continue;
-          for (int pt = 2 * k; pt <= 2 * k + 2; ++pt) c.limit_scale[j](pt, row) /= ratio * (1 + kMargin);
+          for (int pt = 2 * k; pt <= 2 * k + 2; ++pt) {
+            c.limit_scale[j](pt, row) /= ratio * (1 + kMargin);
+          }
           ++tightened;
         }
       }
@@ -348,7 +350,9 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                                        std::to_string(check.max_interval)
                                  : "";
   r.limit_scale_min = 1.0;
-  for (const Eigen::MatrixXd& m : c.limit_scale) r.limit_scale_min = std::min(r.limit_scale_min, m.minCoeff());
+  for (const Eigen::MatrixXd& m : c.limit_scale) {
+    r.limit_scale_min = std::min(r.limit_scale_min, m.minCoeff());
+  }
   if (c.progress && c.options.limit_rounds > 0) {
     char line[256];
     std::snprintf(line, sizeof(line),

@@ -114,8 +114,8 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
             for (int r = 0; r < 3 * n; ++r) {
               if (!std::isfinite(limits[r])) continue;
               const double bound = limits[r] * c.LimitScale(j, 2 * k + half, r);
-              const int row = nlp.AddConstraint(-bound, bound,
-                                                where + problem.phases[j].path[0].component_names[r]);
+              const std::string& name = problem.phases[j].path[0].component_names[r];
+              const int row = nlp.AddConstraint(-bound, bound, where + name);
               nlp.AddTerm(row, fid, r, 1.0);
             }
           }
