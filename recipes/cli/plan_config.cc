@@ -342,6 +342,9 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
   LoadPathPlanning(cfg, &s);
   LoadTrajectoryPlanning(cfg, &s);
   LoadExecution(cfg, &s);
+  // The plan is sampled on the controller's grid, so the servo samples coincide with the
+  // plan's own (and the limit check's 1 ms grid contains them when the period is a multiple).
+  s.tp.sample_period_s = s.execution.servo_period_s;
 
   s.baseline = cfg.GetBool("baseline", false);
   s.compare_formulations = cfg.GetBool("compare_formulations", false);

@@ -236,6 +236,27 @@ solver: {name: ipopt, options: {mu_init: 1.0e-6, bound_push: 1.0e-6, bound_frac:
   EXPECT_GE(j["tp"]["limit_check"]["solves"].get<int>(), 2);
 }
 
+// The plan is sampled on the controller's grid (execution.servo_period_s), so the servo samples
+// are the plan's own and the mean acceleration per servo period stays within the limit.
+TEST_F(PlanCli, TrajectoryIsSampledOnTheServoGrid) {
+  const std::string line = R"(model: rocr6
+path: {type: line, start: [350, 350, 300], end: [320, 365, 300]}
+q0: [-2.61, 0.47, 0.96, 0.14, -1.57, -2.61]
+pp: {intervals: 4}
+execution: {simulate: false, servo_period_s: 0.002}
+)";
+  const RunResult r = RunSotp({"plan", WriteConfig(line), "--out", Out(), "--no-plots"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(fs::path(Out()) / "trajectory.csv");
+  std::string header, row0, row1;
+  std::getline(in, header);
+  std::getline(in, row0);
+  std::getline(in, row1);
+  EXPECT_DOUBLE_EQ(std::stod(row1.substr(0, row1.find(','))), 0.002) << row1;
+  const auto j = Summary();
+  EXPECT_LE(j["execution"]["max_mean_acceleration_ratio"].get<double>(), 1 + 1e-6);
+}
+
 TEST_F(PlanCli, CompareFormulationsValueIsChecked) {
   ExpectBadInput(kCircle, "compare_formulations", {"--set", "compare_formulations=maybe"});
 }
