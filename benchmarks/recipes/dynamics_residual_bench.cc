@@ -24,25 +24,6 @@ namespace {
 using namespace sotp;
 using namespace sotp::recipes::internal;
 
-template <int kChunk>
-struct OldRnea {
-  std::shared_ptr<const models::RobotModel> model;
-  std::shared_ptr<ModelWorkspaces<kChunk>> ws;
-  template <typename T>
-  bool operator()(const T* z, T* out) const {
-    const int n = model->dof();
-    auto& v = ws->template vectors<T>();
-    for (int i = 0; i < n; ++i) {
-      v[0](i) = z[i];
-      v[1](i) = z[n + i];
-      v[2](i) = z[2 * n + i];
-    }
-    auto& tau = ws->template tau<T>();
-    models::rnea(*model, ws->template data<T>(), v[0], v[1], v[2], tau);
-    for (int i = 0; i < n; ++i) out[i] = tau(i);
-    return true;
-  }
-};
 
 // Mean microseconds per call over about `seconds`, cycling through the inputs.
 double Time(double seconds, int count, const std::function<void(int)>& call) {
@@ -62,8 +43,8 @@ double Time(double seconds, int count, const std::function<void(int)>& call) {
 template <int kChunk>
 int Run(const std::shared_ptr<const models::RobotModel>& model, double seconds) {
   const int n = model->dof(), ny = 3 * n;
-  AutoDiffFunction<OldRnea<kChunk>, kChunk> old(
-      OldRnea<kChunk>{model, std::make_shared<ModelWorkspaces<kChunk>>(*model)}, ny, n);
+  AutoDiffFunction<RneaFunctor<kChunk>, kChunk> old(
+      RneaFunctor<kChunk>{model, std::make_shared<ModelWorkspaces<kChunk>>(*model)}, ny, n);
   if (kChunk == n) {
     old.SetZeroHessianBlock(2, 2);
     old.SetZeroHessianBlock(2, 1);

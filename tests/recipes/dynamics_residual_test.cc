@@ -23,26 +23,6 @@ namespace {
 
 using ModelPtr = std::shared_ptr<const models::RobotModel>;
 
-// The reference: RNEA(q, qd, a) on [q, qd, a] with all model terms, as DynamicsResidual had it.
-template <int kChunk>
-struct ReferenceRnea {
-  ModelPtr model;
-  std::shared_ptr<ModelWorkspaces<kChunk>> ws;
-  template <typename T>
-  bool operator()(const T* z, T* out) const {
-    const int n = model->dof();
-    auto& v = ws->template vectors<T>();
-    for (int i = 0; i < n; ++i) {
-      v[0](i) = z[i];
-      v[1](i) = z[n + i];
-      v[2](i) = z[2 * n + i];
-    }
-    auto& tau = ws->template tau<T>();
-    models::rnea(*model, ws->template data<T>(), v[0], v[1], v[2], tau);
-    for (int i = 0; i < n; ++i) out[i] = tau(i);
-    return true;
-  }
-};
 
 // Reference Jacobian (n x 3n) and Hessian (3n x 3n) over y = [q, qd, a].
 struct Reference {
@@ -53,7 +33,7 @@ struct Reference {
 template <int kChunk>
 struct ReferenceN final : Reference {
   explicit ReferenceN(const ModelPtr& m)
-      : ad(ReferenceRnea<kChunk>{m, std::make_shared<ModelWorkspaces<kChunk>>(*m)}, 3 * m->dof(),
+      : ad(RneaFunctor<kChunk>{m, std::make_shared<ModelWorkspaces<kChunk>>(*m)}, 3 * m->dof(),
            m->dof()) {}
   void Jacobian(const double* y, double* out, double* jac) const override {
     ad.EvaluateJacobian(y, out, jac);
@@ -61,7 +41,7 @@ struct ReferenceN final : Reference {
   void Hessian(const double* y, const double* w, double* hess) const override {
     ad.EvaluateHessian(y, w, hess);
   }
-  AutoDiffFunction<ReferenceRnea<kChunk>, kChunk> ad;
+  AutoDiffFunction<RneaFunctor<kChunk>, kChunk> ad;
 };
 
 std::unique_ptr<Reference> MakeReference(const ModelPtr& m) {

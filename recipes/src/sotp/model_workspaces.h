@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "sotp/core/autodiff.h"
+#include "sotp/models/dynamics.h"
 #include "sotp/models/robot_data.h"
 
 namespace sotp::recipes::internal {
@@ -54,6 +55,29 @@ class ModelWorkspaces {
   models::Vec<double> tau0_;
   models::Vec<J1> tau1_;
   models::Vec<J2> tau2_;
+};
+
+/// AD functor: RNEA(q, qd, a) with all model terms on z = [q, qd, a] (3n) -> tau (n), in the
+/// workspaces of its scalar type. The full TP's fallback for models beyond the structured
+/// derivatives (rnea_hessian.h), and the nested-Jet reference they are tested and timed against.
+template <int kChunk>
+struct RneaFunctor {
+  std::shared_ptr<const models::RobotModel> model;
+  std::shared_ptr<ModelWorkspaces<kChunk>> ws;
+  template <typename T>
+  bool operator()(const T* z, T* out) const {
+    const int n = model->dof();
+    auto& v = ws->template vectors<T>();
+    for (int i = 0; i < n; ++i) {
+      v[0](i) = z[i];
+      v[1](i) = z[n + i];
+      v[2](i) = z[2 * n + i];
+    }
+    auto& tau = ws->template tau<T>();
+    models::rnea(*model, ws->template data<T>(), v[0], v[1], v[2], tau);
+    for (int i = 0; i < n; ++i) out[i] = tau(i);
+    return true;
+  }
 };
 
 }  // namespace sotp::recipes::internal

@@ -52,26 +52,6 @@ class StateRate final : public NlpFunction {
   std::vector<int> src_;
 };
 
-// RNEA(q, qd, a) on the gathered inputs [q, qd, a].
-template <int kChunk>
-struct RneaFunctor {
-  std::shared_ptr<const models::RobotModel> model;
-  std::shared_ptr<ModelWorkspaces<kChunk>> ws;
-  template <typename T>
-  bool operator()(const T* z, T* out) const {
-    const int n = model->dof();
-    auto& v = ws->template vectors<T>();
-    for (int i = 0; i < n; ++i) {
-      v[0](i) = z[i];
-      v[1](i) = z[n + i];
-      v[2](i) = z[2 * n + i];
-    }
-    auto& tau = ws->template tau<T>();
-    models::rnea(*model, ws->template data<T>(), v[0], v[1], v[2], tau);
-    for (int i = 0; i < n; ++i) out[i] = tau(i);
-    return true;
-  }
-};
 
 // ID(q, qd, a) - tau on the full point inputs; the derivatives are taken over [q, qd, a] only.
 // Up to InverseDynamicsDerivatives::kMaxDof joints they come from its structure-exploiting exact
