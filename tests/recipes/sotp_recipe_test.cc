@@ -697,15 +697,21 @@ TEST(SotpRecipe, BaselineRefinesAndSolvesTheUniformMesh) {
 
 // The circle needs refinement in the time domain as well (measured: 20 -> 37 nodes in 2 reduced
 // TP solves, ~2 s), so the node counts are seen to grow there.
+// The baseline on the circle with the reduced TP and the model's limits.
+BaselineOptions CircleBaselineOptions() {
+  BaselineOptions bo;
+  bo.tp.formulation = TpFormulation::kReduced;
+  bo.tp.limits = ModelLimits(*Rocr6(), models::Rocr6Qmax());
+  bo.qmax = models::Rocr6Qmax();
+  return bo;
+}
+
 // A TP that fails on a mesh already fine enough cannot be mended by refining: the baseline stops
 // there (it used to re-solve the same mesh until its iteration or time budget ran out).
 TEST(SotpRecipe, BaselineStopsWhenTpFailsOnAFineEnoughMesh) {
   const CircleCase& c = Circle();
-  BaselineOptions bo;
-  bo.tp.formulation = TpFormulation::kReduced;
-  bo.tp.limits = ModelLimits(*Rocr6(), models::Rocr6Qmax());
+  BaselineOptions bo = CircleBaselineOptions();
   bo.tp.solver_options.max_iterations = 1;  // every TP solve fails
-  bo.qmax = models::Rocr6Qmax();
   const BaselineResult b = RunBaseline(Rocr6(), c.path, c.orientation, c.q0, bo);
   EXPECT_FALSE(b.converged);
   EXPECT_NE(b.message.find("meets the path tolerances"), std::string::npos) << b.message;
@@ -715,10 +721,7 @@ TEST(SotpRecipe, BaselineStopsWhenTpFailsOnAFineEnoughMesh) {
 
 TEST(SotpRecipe, BaselineRefinesTheCircleWithGrowingMeshes) {
   const CircleCase& c = Circle();
-  BaselineOptions bo;
-  bo.tp.formulation = TpFormulation::kReduced;
-  bo.tp.limits = ModelLimits(*Rocr6(), models::Rocr6Qmax());
-  bo.qmax = models::Rocr6Qmax();
+  const BaselineOptions bo = CircleBaselineOptions();
   const BaselineResult b = RunBaseline(Rocr6(), c.path, c.orientation, c.q0, bo);
   RecordProperty("baseline_nodes", b.nodes);
   RecordProperty("baseline_iterations", static_cast<int>(b.iterations.size()));
