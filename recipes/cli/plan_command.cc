@@ -89,7 +89,7 @@ void SetStatus(PlanRun* run) {
   if (!run->tp && run->status.empty()) set("tp-failed", "trajectory planning did not run");
   if (run->execution) {
     const auto& e = *run->execution;
-    if (!ServoLimitsRespected(e)) set("limits-violated", "execution check: " + e.OneLine());
+    if (!e.within_limits) set("limits-violated", "execution check: " + e.OneLine());
     if (!e.within_accuracy) {
       set("accuracy-exceeded", "execution check: max deviation " +
                                    FormatNumber(e.max_cartesian_deviation_mm) + " mm > accuracy " +

@@ -250,7 +250,7 @@ json ExecutionJson(const PlanRun& run) {
   j["acceleration_ratio_joint"] = r.acceleration_ratio_joint + 1;
   j["max_position_ratio"] = Number(r.max_position_ratio);
   j["position_ratio_joint"] = r.position_ratio_joint + 1;
-  j["limits_respected"] = ServoLimitsRespected(r);
+  j["limits_respected"] = r.within_limits;
   j["max_mean_acceleration_ratio"] = Number(r.max_mean_acceleration_ratio);
   j["mean_acceleration_ratio_joint"] = r.mean_acceleration_ratio_joint + 1;
   j["acceleration_within_limit"] = r.max_mean_acceleration_ratio <= 1 + kRatioSlack;
@@ -354,11 +354,6 @@ std::string SummaryJson(const PlanRun& run) {
 }
 
 }  // namespace
-
-bool ServoLimitsRespected(const recipes::ExecutionReport& e) {
-  return e.max_position_ratio <= 1 + kRatioSlack && e.max_velocity_ratio <= 1 + kRatioSlack &&
-         e.max_torque_ratio <= 1 + kRatioSlack && e.max_mean_acceleration_ratio <= 1 + kRatioSlack;
-}
 
 std::string FormatRefinementTable(const PlanSetup& setup, const recipes::PathPlanningResult& pp) {
   std::ostringstream os;

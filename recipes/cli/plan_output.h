@@ -34,13 +34,7 @@ struct PlanRun {
 };
 
 /// Slack on a limit ratio (the acceptance: ratios <= 1 + 1e-6).
-constexpr double kRatioSlack = 1e-6;
-
-/// The verdict on limits at the servo rate: position, velocity, torque and mean-per-period
-/// acceleration ratios <= 1 + 1e-6. The peak acceleration of the controller's cubic Hermite
-/// interpolant (piecewise linear, jumping at the plan's samples; execution.h) overshoots by an
-/// amount set by the interpolant rather than the plan: it is reported but does not fail the run.
-bool ServoLimitsRespected(const recipes::ExecutionReport& report);
+constexpr double kRatioSlack = recipes::kLimitRatioSlack;
 
 /// The refinement table (iteration, nodes, max joint error, max Cartesian error), with the
 /// paper's Table 1 beside it for the paper's case.

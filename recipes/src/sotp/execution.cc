@@ -248,7 +248,7 @@ ExecutionReport CheckExecution(const models::RobotModel& model, const Path& path
         report.position_ratio_time_s = servo.t[j];
       }
     }
-  constexpr double kSlack = 1.0 + 1e-6;
+  constexpr double kSlack = 1.0 + kLimitRatioSlack;
   report.within_limits = report.max_torque_ratio <= kSlack && report.max_velocity_ratio <= kSlack &&
                          report.max_mean_acceleration_ratio <= kSlack &&
                          report.max_position_ratio <= kSlack;

@@ -91,8 +91,9 @@ void AddIpoptDefaults(TrajectoryPlanningOptions* options,
                       std::initializer_list<std::pair<const char*, const char*>> defaults);
 
 /// Plans with `plan`, checks the limits densely (CheckLimitsDense) and, while a ratio exceeds
-/// 1 + 1e-6 and rounds are left (options.limit_rounds), divides the bound of every exceeded
-/// phase and row by its ratio and re-solves from the last solution.
+/// 1 + kLimitRatioSlack and rounds are left (options.limit_rounds), divides the bounds of every
+/// exceeded mesh interval and row by its ratio and re-solves from the last solution. A failed
+/// re-solve keeps the previous plan.
 TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                                              TrajectoryPlanningResult (*plan)(const TpContext&));
 

@@ -268,7 +268,7 @@ std::string LimitRowName(int row, int n) {
 TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                                              TrajectoryPlanningResult (*plan)(const TpContext&)) {
   const int n = c.model->dof(), phases = static_cast<int>(c.key_s.size()) - 1;
-  constexpr double kSlack = 1e-6;    // the ratio a check passes with
+  constexpr double kSlack = kLimitRatioSlack;  // the ratio a check passes with
   constexpr double kMargin = 1e-5;   // extra tightening, so one round usually suffices
   const int N = c.options.intervals_per_phase;
   c.limit_scale.assign(phases, Eigen::MatrixXd::Ones(2 * N + 1, 3 * n));
@@ -426,7 +426,6 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
       // time-law family: its key-node times and speeds make the full problem's guess.
       internal::TpContext cr = c;
       cr.options.formulation = TpFormulation::kReduced;
-      cr.options.limit_rounds = 0;
       const TrajectoryPlanningResult red = internal::PlanReduced(cr);
       warm_s = red.total_time_s;
       if (red.solved && red.key_times.size() == pp.key_s.size()) {
@@ -434,7 +433,7 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
         c.guess_key_v = red.key_speeds;
       }
     }
-    // The full problem reaches its optimum's objective to 1e-7 long before Ipopt's tol = 1e-8
+    // The full problem reaches its optimum's objective to 1e-5 long before Ipopt's tol = 1e-8
     // on the scaled KKT error: its path constraint pins q at every collocation point (a
     // high-index DAE in the states q, qd), and the last digits of dual infeasibility crawl
     // (98 mm line: 147 iterations to Ipopt's default "acceptable", 33 with these, the same

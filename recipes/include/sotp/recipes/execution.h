@@ -125,7 +125,9 @@ struct ExecutionReport {
   double max_position_ratio = 0.0;
   int position_ratio_joint = 0;
   double position_ratio_time_s = 0.0;
-  /// True when every servo ratio is ≤ 1 + 1e-6.
+  /// The verdict: torque, velocity, mean-per-period acceleration and position ratios all
+  /// ≤ 1 + kLimitRatioSlack. The Hermite peak acceleration (max_acceleration_ratio) is set by the
+  /// controller's interpolant rather than the plan and is reported only.
   bool within_limits = true;
 
   ServoTrajectory servo;              ///< the resampled trajectory (J samples; tau = planned, linear)

@@ -22,6 +22,10 @@ struct PlannedTrajectory {
   double duration() const { return t.size() ? t[t.size() - 1] - t[0] : 0.0; }
 };
 
+/// A limit counts as respected while value / limit <= 1 + kLimitRatioSlack (the TP limit check,
+/// the execution check and the `sotp plan` verdict all use this).
+constexpr double kLimitRatioSlack = 1e-6;
+
 /// Joint limits the plan must respect (n each; +inf where there is none).
 struct JointLimits {
   Eigen::VectorXd position_lower, position_upper;  ///< rad
