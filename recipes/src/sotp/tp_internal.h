@@ -61,6 +61,22 @@ struct TpContext {
   }
 };
 
+/// Calls f(phase, point, row, bound) for every limit (row of [tau, qd, qdd]) at a collocation
+/// point that the limit check has tightened below its value; `bound` is the tightened value.
+template <typename F>
+void ForEachTightenedLimit(const TpContext& c, const CollocationProblem& cp, F f) {
+  if (c.limit_scale.empty()) return;
+  const Eigen::VectorXd limits = c.Limits();
+  for (int j = 0; j < static_cast<int>(c.limit_scale.size()); ++j) {
+    for (int pt = 0; pt < cp.num_points(j); ++pt) {
+      for (int r = 0; r < limits.size(); ++r) {
+        const double b = limits[r] * c.LimitScale(j, pt, r);
+        if (b < limits[r]) f(j, pt, r, b);
+      }
+    }
+  }
+}
+
 LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
                             const std::vector<double>& key_times);
 

@@ -120,22 +120,15 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
   problem.LinkConsecutivePhases();  // q, qd, s, sd and time (eqs. 39, 50)
 
   // Limits tightened by the a-posteriori check: bounds on tau and qdd (controls) and qd (states).
-  const Eigen::VectorXd limits = c.Limits();
   const Transcription::Extension extend = [&](CollocationProblem& cp, Nlp& nlp) {
-    for (int j = 0; j < phases && !c.limit_scale.empty(); ++j) {
-      for (int pt = 0; pt < cp.num_points(j); ++pt) {
-        for (int r = 0; r < 3 * n; ++r) {
-          const double b = limits[r] * c.LimitScale(j, pt, r);
-          if (!(b < limits[r])) continue;
-          // A point's variables are [x, u], in the order of the point layout.
-          const int block = r / n, i = r % n;
-          const int offset = block == 0 ? lay.tau : block == 1 ? lay.qd : lay.qdd;
-          const int v = cp.state_index(j, pt) + offset + i;
-          nlp.SetVariableBounds(v, std::max(nlp.variable_lower()[v], -b),
-                                std::min(nlp.variable_upper()[v], b));
-        }
-      }
-    }
+    ForEachTightenedLimit(c, cp, [&](int j, int pt, int r, double b) {
+      // A point's variables are [x, u], in the order of the point layout.
+      const int block = r / n, i = r % n;
+      const int offset = block == 0 ? lay.tau : block == 1 ? lay.qd : lay.qdd;
+      const int v = cp.state_index(j, pt) + offset + i;
+      nlp.SetVariableBounds(v, std::max(nlp.variable_lower()[v], -b),
+                            std::min(nlp.variable_upper()[v], b));
+    });
   };
 
   return SolveTp(c, problem, [&](const Solution& sol, double period, PlannedTrajectory* traj,

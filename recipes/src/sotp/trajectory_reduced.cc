@@ -85,15 +85,10 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
   const int between = c.options.limit_points_between;
   const Eigen::VectorXd limits = c.Limits();
   const Transcription::Extension extend = [&](CollocationProblem& cp, Nlp& nlp) {
-    for (int j = 0; j < phases && !c.limit_scale.empty(); ++j) {
-      for (int pt = 0; pt < cp.num_points(j); ++pt) {
-        const int row0 = cp.path_row(j, pt, 0);
-        for (int r = 0; r < 3 * n; ++r) {
-          const double b = limits[r] * c.LimitScale(j, pt, r);
-          if (row0 >= 0 && b < limits[r]) nlp.SetConstraintBounds(row0 + r, -b, b);
-        }
-      }
-    }
+    ForEachTightenedLimit(c, cp, [&](int j, int pt, int r, double b) {
+      const int row0 = cp.path_row(j, pt, 0);  // the "joint" terms [tau, qd, qdd]
+      if (row0 >= 0) nlp.SetConstraintBounds(row0 + r, -b, b);
+    });
     if (between <= 0) return;
     for (int j = 0; j < phases; ++j) {
       const Mesh& mesh = cp.meshes()[j];
