@@ -90,27 +90,32 @@ int Nlp::AddFunction(std::shared_ptr<const NlpFunction> function, std::vector<in
 }
 
 namespace {
-void CheckBounds(const char* what, int index, int size, double lower, double upper) {
+// Bounds [lower, upper] of the `kind` ("variable", "constraint") labelled `label` must be an
+// interval (the message is built only on failure: Finalize checks every row).
+void CheckBounds(const char* kind, const std::string& label, double lower, double upper) {
+  if (std::isnan(lower) || std::isnan(upper) || lower > upper) {
+    throw InputError(std::string(kind) + " " + label + ": bounds [" + std::to_string(lower) + ", " +
+                     std::to_string(upper) + "] are empty or NaN");
+  }
+}
+void CheckIndex(const char* what, int index, int size) {
   if (index < 0 || index >= size) {
     throw InputError(std::string(what) + ": index " + std::to_string(index) + " out of range [0, " +
                      std::to_string(size) + ")");
-  }
-  if (std::isnan(lower) || std::isnan(upper) || lower > upper) {
-    throw InputError(std::string(what) + ": bounds [" + std::to_string(lower) + ", " +
-                     std::to_string(upper) + "] of index " + std::to_string(index) +
-                     " are NaN or crossed");
   }
 }
 }  // namespace
 
 void Nlp::SetConstraintBounds(int row, double lower, double upper) {
-  CheckBounds("Nlp::SetConstraintBounds", row, num_constraints(), lower, upper);
+  CheckIndex("Nlp::SetConstraintBounds", row, num_constraints());
+  CheckBounds("constraint", g_labels_[row], lower, upper);
   g_lower_[row] = lower;
   g_upper_[row] = upper;
 }
 
 void Nlp::SetVariableBounds(int index, double lower, double upper) {
-  CheckBounds("Nlp::SetVariableBounds", index, num_variables(), lower, upper);
+  CheckIndex("Nlp::SetVariableBounds", index, num_variables());
+  CheckBounds("variable", x_labels_[index], lower, upper);
   x_lower_[index] = lower;
   x_upper_[index] = upper;
 }
@@ -174,19 +179,13 @@ void Nlp::Finalize() {
   CheckBuilding("Finalize");
   const int n = num_variables();
   for (int j = 0; j < n; ++j) {
-    if (std::isnan(x_lower_[j]) || std::isnan(x_upper_[j]) || x_lower_[j] > x_upper_[j]) {
-      throw InputError("variable " + x_labels_[j] + ": bounds [" + std::to_string(x_lower_[j]) +
-                       ", " + std::to_string(x_upper_[j]) + "] are empty or NaN");
-    }
+    CheckBounds("variable", x_labels_[j], x_lower_[j], x_upper_[j]);
     if (!std::isfinite(x_initial_[j])) {
       throw InputError("variable " + x_labels_[j] + ": initial value is not finite");
     }
   }
   for (int r = 0; r < num_constraints(); ++r) {
-    if (std::isnan(g_lower_[r]) || std::isnan(g_upper_[r]) || g_lower_[r] > g_upper_[r]) {
-      throw InputError("constraint " + g_labels_[r] + ": bounds [" + std::to_string(g_lower_[r]) +
-                       ", " + std::to_string(g_upper_[r]) + "] are empty or NaN");
-    }
+    CheckBounds("constraint", g_labels_[r], g_lower_[r], g_upper_[r]);
   }
 
   // Buffers per function.
