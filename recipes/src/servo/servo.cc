@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../paths/internal/checks.h"
+#include "../paths/internal/hermite.h"
 #include "sotp/recipes/servo.h"
 
 namespace sotp::recipes {
@@ -75,16 +76,12 @@ ServoTrajectory ResampleAtServoRate(const Eigen::VectorXd& t, const Eigen::Matri
     while (t[k + 1] == t[k] && k > 0) --k;  // only reachable when the last interval is degenerate
     const double h = t[k + 1] - t[k];
     const double x = std::clamp((tj - t[k]) / h, 0.0, 1.0);
-    const double x2 = x * x, x3 = x2 * x;
-    // Hermite basis and its first two derivatives in x.
-    const double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = -2 * x3 + 3 * x2,
-                 h11 = x3 - x2;
-    const double d00 = 6 * x2 - 6 * x, d10 = 3 * x2 - 4 * x + 1, d01 = -d00, d11 = 3 * x2 - 2 * x;
-    const double e00 = 12 * x - 6, e10 = 6 * x - 4, e01 = -e00, e11 = 6 * x - 2;
+    double b[4], db[4], ddb[4];
+    internal::HermiteBasis(x, b, db, ddb);
     const auto q0 = q.row(k), q1 = q.row(k + 1), v0 = qd.row(k), v1 = qd.row(k + 1);
-    out.q.row(j) = h00 * q0 + h * h10 * v0 + h01 * q1 + h * h11 * v1;
-    out.qd.row(j) = (d00 * q0 + d01 * q1) / h + d10 * v0 + d11 * v1;
-    out.qdd.row(j) = (e00 * q0 + e01 * q1) / (h * h) + (e10 * v0 + e11 * v1) / h;
+    out.q.row(j) = b[0] * q0 + h * b[1] * v0 + b[2] * q1 + h * b[3] * v1;
+    out.qd.row(j) = (db[0] * q0 + db[2] * q1) / h + db[1] * v0 + db[3] * v1;
+    out.qdd.row(j) = (ddb[0] * q0 + ddb[2] * q1) / (h * h) + (ddb[1] * v0 + ddb[3] * v1) / h;
     if (tau) out.tau.row(j) = (1.0 - x) * tau->row(k) + x * tau->row(k + 1);
   }
   return out;

@@ -36,8 +36,5 @@ class AffineArcLength final : public ArcLengthMap {
   double offset_, scale_;
 };
 
-/// Cubic Hermite basis h00, h10, h01, h11 and their first and second derivatives at t in
-/// [0, 1] (the TP guesses use it for a smooth time law between key nodes).
-void HermiteBasis(double t, double h[4], double dh[4], double ddh[4]);
 
 }  // namespace sotp::recipes::internal

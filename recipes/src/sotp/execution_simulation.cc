@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../paths/internal/checks.h"
+#include "../paths/internal/hermite.h"
 #include "execution_internal.h"
 #include "sotp/core/errors.h"
 #include "sotp/models/dynamics.h"
@@ -41,16 +42,13 @@ void HermiteReference::Evaluate(double t, Eigen::VectorXd* q, Eigen::VectorXd* q
   const Eigen::Index k = Interval(t);
   const double h = t_[k + 1] - t_[k];
   const double x = std::clamp((t - t_[k]) / h, 0.0, 1.0);
-  const double x2 = x * x, x3 = x2 * x;
-  const double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = -2 * x3 + 3 * x2,
-               h11 = x3 - x2;
-  const double d00 = 6 * x2 - 6 * x, d10 = 3 * x2 - 4 * x + 1, d01 = -d00, d11 = 3 * x2 - 2 * x;
-  const double s00 = 12 * x - 6, s10 = 6 * x - 4, s01 = -s00, s11 = 6 * x - 2;
+  double b[4], db[4], ddb[4];
+  HermiteBasis(x, b, db, ddb);
   const auto q0 = q_.row(k).transpose(), q1 = q_.row(k + 1).transpose();
   const auto m0 = qd_.row(k).transpose(), m1 = qd_.row(k + 1).transpose();
-  *q = h00 * q0 + h10 * h * m0 + h01 * q1 + h11 * h * m1;
-  *qd = (d00 * q0 + d01 * q1) / h + d10 * m0 + d11 * m1;
-  *qdd = (s00 * q0 + s01 * q1) / (h * h) + (s10 * m0 + s11 * m1) / h;
+  *q = b[0] * q0 + b[1] * h * m0 + b[2] * q1 + b[3] * h * m1;
+  *qd = (db[0] * q0 + db[2] * q1) / h + db[1] * m0 + db[3] * m1;
+  *qdd = (ddb[0] * q0 + ddb[2] * q1) / (h * h) + (ddb[1] * m0 + ddb[3] * m1) / h;
 }
 
 bool HermiteReference::Torque(double t, Eigen::VectorXd* tau) const {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../paths/internal/hermite.h"
 #include "arc_length_map.h"
 #include "pose_constraint.h"
 #include "projected_function.h"
