@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "sotp/core/errors.h"
+#include "sotp/core/quadrature.h"
 #include "sotp/examples/problems.h"
 #include "sotp/solvers/registry.h"
 #include "sotp/transcription/mesh_refinement.h"
@@ -185,6 +186,20 @@ TEST(RefineMesh, UsesTheCustomErrorFunctionAndOnlySplitsFlaggedIntervals) {
   EXPECT_NEAR(final_mesh.tau[1], 0.125, 1e-15);
   EXPECT_NEAR(final_mesh.tau[2], 0.25, 1e-15);
   EXPECT_NEAR(r.solution.objective, 12.0, 1e-8);
+}
+
+// The Gauss–Legendre rule the error estimates integrate with: exact up to degree 15 on [a, b].
+TEST(Quadrature, GaussLegendre8IsExactToDegree15) {
+  const double a = 0.3, b = 2.1;
+  for (int d = 0; d <= 15; ++d) {
+    double sum = 0.0;
+    for (int k = 0; k < GaussLegendre8::kPoints; ++k) {
+      const double x = 0.5 * (a + b) + 0.5 * (b - a) * GaussLegendre8::kNodes[k];
+      sum += 0.5 * (b - a) * GaussLegendre8::kWeights[k] * std::pow(x, d);
+    }
+    const double exact = (std::pow(b, d + 1) - std::pow(a, d + 1)) / (d + 1);
+    EXPECT_NEAR(sum, exact, 1e-13 * std::abs(exact)) << "degree " << d;
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <Eigen/SparseLU>
 
 #include "internal/checks.h"
+#include "sotp/core/quadrature.h"
 #include "sotp/recipes/path.h"
 
 namespace sotp::recipes {
@@ -26,13 +27,6 @@ namespace {
 using internal::Num;
 
 constexpr int kSub = 8;  // arc-length sub-intervals per spline piece
-// 8-point Gauss–Legendre nodes and weights on [-1, 1].
-constexpr double kGx[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                           -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                           0.7966664774136267,  0.9602898564975363};
-constexpr double kGw[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                           0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                           0.2223810344533745, 0.1012285362903763};
 
 class SplinePath final : public Path {
  public:
@@ -59,7 +53,9 @@ class SplinePath final : public Path {
   static double ArcLength(const Piece& p, double u_lo, double u_hi) {
     const double half = 0.5 * (u_hi - u_lo), mid = 0.5 * (u_hi + u_lo) - p.u0;
     double sum = 0.0;
-    for (int k = 0; k < 8; ++k) sum += kGw[k] * Speed(p, mid + half * kGx[k]).norm();
+    for (int k = 0; k < GaussLegendre8::kPoints; ++k) {
+      sum += GaussLegendre8::kWeights[k] * Speed(p, mid + half * GaussLegendre8::kNodes[k]).norm();
+    }
     return half * sum;
   }
 
@@ -182,10 +178,10 @@ std::unique_ptr<Path> MakeSplinePath(const std::vector<Eigen::Vector3d>& waypoin
     for (int k = 0; k < kSub; ++k) {
       const double ua = p.u0 + p.h * k / kSub, ub = p.u0 + p.h * (k + 1) / kSub;
       double min_speed = SplinePath::Speed(p, ub - p.u0).norm();
-      for (int g = 0; g < 8; ++g)
-        min_speed = std::min(
-            min_speed, SplinePath::Speed(p, 0.5 * (ua + ub) - p.u0 + 0.5 * (ub - ua) * kGx[g])
-                           .norm());
+      for (int g = 0; g < GaussLegendre8::kPoints; ++g) {
+        const double u = 0.5 * (ua + ub) - p.u0 + 0.5 * (ub - ua) * GaussLegendre8::kNodes[g];
+        min_speed = std::min(min_speed, SplinePath::Speed(p, u).norm());
+      }
       if (!(min_speed > 1e-6))
         internal::Fail("waypoints[" + std::to_string(i) + "]", internal::Vec(P[i]),
                        "the spline through the points has a cusp after this point");

@@ -11,6 +11,7 @@
 #include "tp_functions.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/point_function.h"
+#include "sotp/core/quadrature.h"
 #include "sotp/models/ik.h"
 #include "sotp/models/kinematics.h"
 #include "sotp/solvers/registry.h"
@@ -24,12 +25,6 @@ double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-constexpr double kGaussNodes[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                                   -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                                   0.7966664774136267,  0.9602898564975363};
-constexpr double kGaussWeights[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                                     0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                                     0.2223810344533745, 0.1012285362903763};
 
 struct JointRate {  // dq/ds = u
   int n;
@@ -260,8 +255,8 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
       double joint = 0.0;
       Eigen::VectorXd dev = Eigen::VectorXd::Zero(n);
       double cart = 0.0;
-      for (int g = 0; g < 8; ++g) {
-        const double s = 0.5 * (a + b) + 0.5 * h * kGaussNodes[g];
+      for (int g = 0; g < GaussLegendre8::kPoints; ++g) {
+        const double s = 0.5 * (a + b) + 0.5 * h * GaussLegendre8::kNodes[g];
         const Eigen::VectorXd qt = ps.State(s);
         const auto ideal = models::SolveIk(*model, Target(*path, orientation, R0, s), qt, ik,
                                            !orientation);
@@ -269,7 +264,7 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
           dev.setConstant(INFINITY);
           break;
         }
-        dev += (0.5 * kGaussWeights[g]) * (qt - ideal.q).cwiseAbs();
+        dev += (0.5 * GaussLegendre8::kWeights[g]) * (qt - ideal.q).cwiseAbs();
         cart = std::max(cart, (models::tool_position_mm(*model, qt) - path->position(s)).norm());
       }
       joint = dev.maxCoeff();
