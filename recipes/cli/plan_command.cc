@@ -193,9 +193,11 @@ int Run() {
   run.total_time_s = Seconds(start);
   if (setup.compare_formulations && run.tp) {
     recipes::TrajectoryPlanningOptions other = setup.tp;
-    other.formulation = setup.tp.formulation == recipes::TpFormulation::kReduced
+    // The paper's full form against the plan's path-parameterized one, or the default
+    // (convex) against a full plan.
+    other.formulation = setup.tp.formulation != recipes::TpFormulation::kFull
                             ? recipes::TpFormulation::kFull
-                            : recipes::TpFormulation::kReduced;
+                            : recipes::TpFormulation::kConvex;
     std::cout << "comparison: TP again with the " << recipes::ToString(other.formulation)
               << " formulation\n";
     run.tp_other = recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp,

@@ -227,6 +227,7 @@ void LoadTrajectoryPlanning(const Config& cfg, PlanSetup* s) {
                      FormatNumber(o.ramp_length_mm));
   }
   o.intervals_per_phase = PositiveInt(cfg, "tp.intervals_per_phase", o.intervals_per_phase);
+  o.grid_per_phase = PositiveInt(cfg, "tp.grid_per_phase", o.grid_per_phase);
   o.limit_points_between = cfg.GetInt("tp.limit_points_between", o.limit_points_between);
   if (o.limit_points_between < 0) {
     throw InputError("tp.limit_points_between: must be >= 0, got " +
@@ -303,7 +304,7 @@ const std::vector<std::string>& PlanKnownKeys() {
       "pp", "pp.intervals", "pp.tol_joint_rad", "pp.tol_cartesian_mm", "pp.max_iterations",
       "pp.max_nodes", "pp.guess", "pp.regularization", "pp.umax", "pp.error_samples",
       "tp", "tp.formulation", "tp.objective", "tp.energy_weight", "tp.speed_profile",
-      "tp.ramp_length_mm", "tp.intervals_per_phase", "tp.limit_points_between",
+      "tp.ramp_length_mm", "tp.intervals_per_phase", "tp.grid_per_phase", "tp.limit_points_between",
       "tp.limit_rounds", "tp.check_period_s", "tp.limits", "tp.limits.torque",
       "tp.limits.velocity", "tp.limits.acceleration",
       "execution", "execution.servo_period_s", "execution.simulate",

@@ -23,7 +23,7 @@ namespace sotp::cli {
 
 /// Default of `tp.formulation`. The full multiphase formulation does not converge on the ROCR6
 /// circle yet; switch this to kFull once it does.
-constexpr recipes::TpFormulation kDefaultTpFormulation = recipes::TpFormulation::kReduced;
+constexpr recipes::TpFormulation kDefaultTpFormulation = recipes::TpFormulation::kConvex;
 
 /// PP solver tolerances used unless `solver.options` sets them: the key nodes are the TP's
 /// boundary conditions, so PP must be solved tighter than the path tolerance it is refined to.

@@ -311,8 +311,9 @@ std::string SummaryJson(const PlanRun& run) {
                             {"solve_time_s", r.solve_time_s},
                             {"total_time_s", r.total_time_s}};
     };
-    const auto& reduced = a.formulation == recipes::TpFormulation::kReduced ? a : b;
-    const auto& full = a.formulation == recipes::TpFormulation::kReduced ? b : a;
+    // "reduced": the path-parameterized one of the two (convex or reduced), against the full.
+    const auto& reduced = a.formulation != recipes::TpFormulation::kFull ? a : b;
+    const auto& full = a.formulation != recipes::TpFormulation::kFull ? b : a;
     j["tp_comparison"] = {
         {"plan", brief(a)},
         {"other", brief(b)},

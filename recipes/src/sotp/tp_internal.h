@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "sotp/core/ocp.h"
@@ -77,6 +78,9 @@ void ForEachTightenedLimit(const TpContext& c, const CollocationProblem& cp, F f
   }
 }
 
+/// "tau3", "qd1", "qdd6": the name of row `row` of [tau, qd, qdd] for n joints.
+std::string LimitRowName(int row, int n);
+
 LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
                             const std::vector<double>& key_times);
 
@@ -91,6 +95,9 @@ using TpExtractor =
 /// Sample times of one phase: its collocation points, or every `period` s; the phase start is
 /// skipped for all but the first phase (it equals the previous phase's end).
 std::vector<double> PhaseSampleTimes(const PhaseSolution& ps, double period, bool first);
+/// The same for a time span [t0, tf] and period > 0: the global grid k * period inside it, then
+/// tf, and t0 first if `first`.
+std::vector<double> GridSampleTimes(double t0, double tf, double period, bool first);
 
 /// Transcribes (Hermite–Simpson, intervals_per_phase per phase), solves and reports.
 TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,

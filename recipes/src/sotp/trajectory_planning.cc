@@ -13,11 +13,14 @@
 #include "sotp/models/dynamics.h"
 #include "sotp/solvers/registry.h"
 #include "sotp/transcription/transcription.h"
+#include "tp_convex.h"
 #include "tp_internal.h"
 
 namespace sotp::recipes {
 
-std::string ToString(TpFormulation f) { return f == TpFormulation::kFull ? "full" : "reduced"; }
+std::string ToString(TpFormulation f) {
+  return f == TpFormulation::kFull ? "full" : f == TpFormulation::kReduced ? "reduced" : "convex";
+}
 std::string ToString(TpObjective o) {
   return o == TpObjective::kTimeEnergy ? "time-energy"
          : o == TpObjective::kTime     ? "time"
@@ -28,7 +31,9 @@ std::string ToString(SpeedProfile p) { return p == SpeedProfile::kConstant ? "co
 TpFormulation ParseTpFormulation(const std::string& s) {
   if (s == "full") return TpFormulation::kFull;
   if (s == "reduced") return TpFormulation::kReduced;
-  throw InputError("tp.formulation: unknown value '" + s + "' (expected 'full' or 'reduced')");
+  if (s == "convex") return TpFormulation::kConvex;
+  throw InputError("tp.formulation: unknown value '" + s +
+                   "' (expected 'convex', 'reduced' or 'full')");
 }
 TpObjective ParseTpObjective(const std::string& s) {
   if (s == "time-energy") return TpObjective::kTimeEnergy;
@@ -45,6 +50,7 @@ SpeedProfile ParseSpeedProfile(const std::string& s) {
 
 std::string TrajectoryPlanningOptions::Validate(int dof) const {
   if (intervals_per_phase < 1) return "tp.intervals_per_phase must be >= 1";
+  if (grid_per_phase < 1) return "tp.grid_per_phase must be >= 1";
   if (limit_points_between < 0) return "tp.limit_points_between must be >= 0";
   if (limit_rounds < 0) return "tp.limit_rounds must be >= 0";
   if (!(check_period_s > 0)) return "tp.check_period_s must be > 0";
@@ -85,15 +91,20 @@ std::vector<double> PhaseSampleTimes(const PhaseSolution& ps, double period, boo
     }
     return t;
   }
+  return GridSampleTimes(ps.t0, ps.tf, period, first);
+}
+
+std::vector<double> GridSampleTimes(double t0, double tf, double period, bool first) {
   // On the global grid k * period (so a controller sampling at that period from t = 0 meets
-  // the plan's own samples), plus the phase ends.
+  // the plan's own samples), plus the span's ends.
+  std::vector<double> t;
   constexpr double kEps = 1e-9;
-  if (first) t.push_back(ps.t0);
-  for (long k = static_cast<long>(std::floor(ps.t0 / period + kEps)) + 1;
-       k * period < ps.tf - kEps * period; ++k) {
-    if (k * period > ps.t0 + kEps * period) t.push_back(k * period);
+  if (first) t.push_back(t0);
+  for (long k = static_cast<long>(std::floor(t0 / period + kEps)) + 1;
+       k * period < tf - kEps * period; ++k) {
+    if (k * period > t0 + kEps * period) t.push_back(k * period);
   }
-  t.push_back(ps.tf);
+  t.push_back(tf);
   return t;
 }
 
@@ -417,7 +428,9 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
     c.guess_key_v.push_back(c.law.Speed(s));
   }
   TrajectoryPlanningResult r;
-  if (options.formulation == TpFormulation::kReduced) {
+  if (options.formulation == TpFormulation::kConvex) {
+    r = internal::PlanConvex(c);
+  } else if (options.formulation == TpFormulation::kReduced) {
     r = internal::SolveWithLimitCheck(c, internal::PlanReduced);
   } else {
     double warm_s = 0.0;

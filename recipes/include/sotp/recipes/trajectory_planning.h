@@ -3,7 +3,12 @@
 /// Stage 2 of the SOTP scheme (paper §3): the time law along the key nodes found by path
 /// planning, under the robot's dynamics and limits.
 ///
-/// Two formulations give the same answer:
+/// Three formulations give the same answer:
+///  - convex (the default of `sotp plan`): b = (ds/dt)^2 on a grid in s along the PP joint path,
+///    with d2s/dt2 constant per grid segment (Verscheure et al. 2009). Every torque, velocity
+///    and acceleration limit is linear in b, the time is convex, and the NLP has one variable
+///    per grid node; only the limit rows that can bind enter it, and the limits between the
+///    rows are certified densely (see `grid_per_phase`, `limit_rounds`);
 ///  - full (the paper's eqs. 42-53): a multiphase Hermite–Simpson problem in time with one phase
 ///    per pair of adjacent key nodes, states (q, dq/dt), controls (tau, d2q/dt2) with the
 ///    dynamics in implicit (inverse-dynamics) form ID(q, qd, qdd) = tau as a path equality,
@@ -39,7 +44,7 @@
 
 namespace sotp::recipes {
 
-enum class TpFormulation { kFull, kReduced };
+enum class TpFormulation { kFull, kReduced, kConvex };
 enum class TpObjective { kTimeEnergy, kTime, kEnergy };
 enum class SpeedProfile { kConstant, kFree };
 std::string ToString(TpFormulation f);
@@ -60,8 +65,11 @@ struct TrajectoryPlanningOptions {
   /// Path length at each end over which the tool accelerates from / decelerates to rest, mm
   /// (constant profile; rounded out to whole phases, at least one each). <= 0: 10 % of the path.
   double ramp_length_mm = 0.0;
-  /// Hermite–Simpson intervals per phase (paper: N = 3), >= 1.
+  /// Hermite–Simpson intervals per phase (paper: N = 3), >= 1. Full and reduced formulations.
   int intervals_per_phase = 3;
+  /// Convex formulation: grid segments per key-node interval (>= 1), each with a constant
+  /// d2s/dt2. More segments move the duration toward the continuous optimum along q~(s).
+  int grid_per_phase = 4;
   /// Reduced formulation: the torque, velocity and acceleration limits are also imposed at this
   /// many equally spaced points inside each half-interval (between a node and the midpoint),
   /// through the method's interpolants, so they hold between the collocation points too.

@@ -1,0 +1,250 @@
+#include "convex_profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "sotp/models/dynamics.h"
+
+namespace sotp::recipes::internal {
+
+int Grid::SegmentOf(double x) const {
+  const auto it = std::upper_bound(s.begin(), s.end(), x);
+  return std::clamp(static_cast<int>(it - s.begin()) - 1, 0, segments() - 1);
+}
+
+SegmentInputs Grid::Inputs(int i, double b_ref, double a_ref) const {
+  SegmentInputs in;
+  in.b_ref = b_ref;
+  in.a_ref = a_ref;
+  const int v[4] = {bvar[i], bvar[i + 1], al[i] >= 0 ? num_b + al[i] : -1,
+                    ar[i] >= 0 ? num_b + ar[i] : -1};
+  for (int k = 0; k < 4; ++k) {
+    if (v[k] < 0) continue;
+    const auto it = std::find(in.vars.begin(), in.vars.end(), v[k]);
+    in.slot[k] = static_cast<int>(it - in.vars.begin());
+    if (it == in.vars.end()) in.vars.push_back(v[k]);
+  }
+  return in;
+}
+
+Grid MakeGrid(const TpContext& c, int per_phase) {
+  Grid g;
+  const int phases = static_cast<int>(c.key_s.size()) - 1;
+  if (phases == 1) per_phase = std::max(per_phase, 2);  // a node off rest, so the arm can move
+  for (int j = 0; j < phases; ++j) {
+    g.key_node.push_back(static_cast<int>(g.s.size()));
+    for (int k = 0; k < per_phase; ++k) {
+      g.s.push_back(c.key_s[j] + (c.key_s[j + 1] - c.key_s[j]) * k / per_phase);
+      g.phase.push_back(j);
+    }
+  }
+  g.key_node.push_back(static_cast<int>(g.s.size()));
+  g.s.push_back(c.key_s.back());
+  const int M = g.segments();
+  // Under a constant profile the phases between the ramps cruise: one b, a = 0.
+  auto cruise_phase = [&](int j) { return c.constant_speed && !c.ramps.IsRamp(j, phases); };
+  g.bvar.assign(M + 1, -1);
+  int cruise_var = -1;
+  for (int i = 1; i < M; ++i) {
+    const bool in_cruise = cruise_phase(g.phase[i - 1]) || cruise_phase(g.phase[i]);
+    if (in_cruise && cruise_var >= 0) {
+      g.bvar[i] = cruise_var;
+      continue;
+    }
+    g.bvar[i] = g.num_b++;
+    if (in_cruise) cruise_var = g.bvar[i];
+  }
+  g.al.assign(M, -1);
+  g.ar.assign(M, -1);
+  for (int j = 0; j < phases; ++j) {
+    if (cruise_phase(j)) continue;
+    const int base = g.num_a;
+    g.num_a += per_phase + 1;
+    for (int k = 0; k < per_phase; ++k) {
+      g.al[j * per_phase + k] = base + k;
+      g.ar[j * per_phase + k] = base + k + 1;
+    }
+  }
+  return g;
+}
+
+Profile MakeProfile(const Grid& grid, const Eigen::VectorXd& x, double b_ref, double a_ref) {
+  Profile p;
+  p.grid = &grid;
+  const int M = grid.segments();
+  p.b.assign(M + 1, 0.0);
+  p.al.assign(M, 0.0);
+  p.ar.assign(M, 0.0);
+  for (int i = 0; i <= M; ++i) {
+    if (grid.bvar[i] >= 0) p.b[i] = std::max(0.0, x[grid.bvar[i]] * b_ref);
+  }
+  for (int i = 0; i < M; ++i) {
+    if (grid.al[i] >= 0) p.al[i] = x[grid.num_b + grid.al[i]] * a_ref;
+    if (grid.ar[i] >= 0) p.ar[i] = x[grid.num_b + grid.ar[i]] * a_ref;
+  }
+  p.t.assign(M + 1, 0.0);
+  for (int i = 0; i < M; ++i) p.t[i + 1] = p.t[i] + p.TimeTo(i, 1.0);
+  return p;
+}
+
+namespace {
+// ∫_0^x f with 8-point Gauss–Legendre.
+template <typename F>
+double Integrate(double x, F f) {
+  using G = GaussLegendre8;
+  double sum = 0;
+  for (int k = 0; k < G::kPoints; ++k) sum += G::kWeights[k] * f(0.5 * x * (1.0 + G::kNodes[k]));
+  return 0.5 * x * sum;
+}
+constexpr double kTiny = 1e-300;
+}  // namespace
+
+double Profile::Speed(int i, double th) const {
+  const SegmentState<double> v = State(i);
+  const double ds = grid->Length(i);
+  switch (grid->Kind(i)) {
+    case SegmentKind::kRegular:
+      return std::sqrt(std::max(v.B(ds, th), 0.0));
+    case SegmentKind::kRestLeft: {
+      const double u = std::sqrt(std::max(th, 0.0));
+      return u * std::sqrt(std::max(v.RestC2(SegmentKind::kRestLeft, ds, u), 0.0));
+    }
+    case SegmentKind::kRestRight: {
+      const double u = std::sqrt(std::max(1.0 - th, 0.0));
+      return u * std::sqrt(std::max(v.RestC2(SegmentKind::kRestRight, ds, u), 0.0));
+    }
+  }
+  return 0.0;
+}
+
+double Profile::TimeTo(int i, double th) const {
+  const SegmentState<double> v = State(i);
+  const double ds = grid->Length(i);
+  const SegmentKind kind = grid->Kind(i);
+  auto rest = [&](double u) {  // ds ∫_0^u 2 / c
+    return ds * Integrate(u, [&](double w) {
+             return 2.0 / std::sqrt(std::max(v.RestC2(kind, ds, w), kTiny));
+           });
+  };
+  switch (kind) {
+    case SegmentKind::kRegular:
+      return ds * Integrate(th, [&](double x) {
+               return 1.0 / std::sqrt(std::max(v.B(ds, x), kTiny));
+             });
+    case SegmentKind::kRestLeft:
+      return rest(std::sqrt(std::max(th, 0.0)));
+    case SegmentKind::kRestRight:
+      return rest(1.0) - rest(std::sqrt(std::max(1.0 - th, 0.0)));
+  }
+  return 0.0;
+}
+
+void Profile::At(int i, double tau, double* theta, double* sd, double* sdd) const {
+  // Solve TimeTo(i, theta(x)) = tau for x in [0, 1]: x = theta on a regular segment, u on one
+  // with an end at rest (theta = u^2 or 1 - u^2), where the time is smooth in x. Newton's
+  // method safeguarded by bisection.
+  const SegmentKind kind = grid->Kind(i);
+  const double ds = grid->Length(i), T = t[i + 1] - t[i];
+  const SegmentState<double> v = State(i);
+  auto th_of = [&](double x) {
+    return kind == SegmentKind::kRegular ? x : kind == SegmentKind::kRestLeft ? x * x : 1 - x * x;
+  };
+  auto f = [&](double x) { return TimeTo(i, th_of(x)) - tau; };
+  auto df = [&](double x) {
+    if (kind == SegmentKind::kRegular) return ds / std::sqrt(std::max(v.B(ds, x), kTiny));
+    const double d = 2 * ds / std::sqrt(std::max(v.RestC2(kind, ds, x), kTiny));
+    return kind == SegmentKind::kRestLeft ? d : -d;
+  };
+  const bool increasing = kind != SegmentKind::kRestRight;
+  double lo = 0, hi = 1, x = T > 0 ? std::clamp(tau / T, 0.0, 1.0) : 0.0;
+  if (!increasing) x = std::sqrt(std::max(0.0, 1.0 - x));
+  for (int it = 0; it < 60; ++it) {
+    const double fx = f(x);
+    if (std::abs(fx) <= 1e-15 * std::max(T, 1e-12)) break;
+    if ((fx < 0) == increasing) lo = x; else hi = x;
+    double next = x - fx / df(x);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - x) < 1e-16) break;
+    x = next;
+  }
+  *theta = std::clamp(th_of(x), 0.0, 1.0);
+  *sd = Speed(i, *theta);
+  *sdd = v.A(*theta);
+}
+
+PlannedTrajectory Sampler::Sample(const Profile& p, double period) const {
+  std::vector<double> t, s;
+  std::vector<Eigen::VectorXd> q, qd, tau;
+  const int n = model_.dof();
+  models::RobotData<double> data(model_);
+  Eigen::VectorXd qv(n), dq(n), ddq(n), qdv(n), qddv(n), tv(n);
+  const int phases = static_cast<int>(grid_.key_node.size()) - 1;
+  for (int j = 0; j < phases; ++j) {
+    const int first = grid_.key_node[j], last = grid_.key_node[j + 1];
+    std::vector<double> times;
+    if (period <= 0) {
+      for (int i = j == 0 ? first : first + 1; i <= last; ++i) times.push_back(p.t[i]);
+    } else {
+      times = GridSampleTimes(p.t[first], p.t[last], period, j == 0);
+    }
+    for (double tt : times) {
+      const auto it = std::upper_bound(p.t.begin() + first, p.t.begin() + last, tt);
+      const int i = std::clamp(static_cast<int>(it - p.t.begin()) - 1, first, last - 1);
+      double th, sd, sdd;
+      p.At(i, std::clamp(tt - p.t[i], 0.0, p.t[i + 1] - p.t[i]), &th, &sd, &sdd);
+      const double si = grid_.s[i] + th * grid_.Length(i);
+      EvalCubic(cubics_[j], si, qv.data(), dq.data(), ddq.data());
+      qdv = dq * sd;
+      qddv = ddq * (sd * sd) + dq * sdd;
+      models::rnea(model_, data, qv, qdv, qddv, tv);
+      t.push_back(tt);
+      s.push_back(si);
+      q.push_back(qv);
+      qd.push_back(qdv);
+      tau.push_back(tv);
+    }
+  }
+  PlannedTrajectory out;
+  FillTrajectory(t, s, q, qd, tau, &out);
+  return out;
+}
+
+LimitCertificate Certify(const PlannedTrajectory& d, const Eigen::VectorXd& limits,
+                         const std::vector<double>& key_s) {
+  const int n = static_cast<int>(d.q.cols());
+  LimitCertificate c;
+  int worst_row = 0;
+  auto record = [&](int row, double value, double s) {
+    if (!std::isfinite(limits[row])) return;
+    const double r = std::abs(value) / limits[row];
+    if (r > c.ratio) {
+      c.ratio = r;
+      c.s = s;
+      worst_row = row;
+    }
+  };
+  for (int k = 0; k < d.samples(); ++k) {
+    for (int i = 0; i < n; ++i) {
+      record(i, d.tau(k, i), d.s[k]);
+      record(n + i, d.qd(k, i), d.s[k]);
+    }
+    const double dt = k > 0 ? d.t[k] - d.t[k - 1] : 0.0;
+    if (!(dt > 1e-12)) continue;
+    for (int i = 0; i < n; ++i) {
+      record(2 * n + i, (d.qd(k, i) - d.qd(k - 1, i)) / dt, 0.5 * (d.s[k] + d.s[k - 1]));
+    }
+  }
+  const auto it = std::upper_bound(key_s.begin(), key_s.end(), c.s);
+  const int phase = std::clamp(static_cast<int>(it - key_s.begin()) - 1, 0,
+                               static_cast<int>(key_s.size()) - 2);
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "%s in phase %d at s = %.4f mm",
+                LimitRowName(worst_row, n).c_str(), phase, c.s);
+  c.label = buf;
+  c.row = worst_row;
+  return c;
+}
+
+}  // namespace sotp::recipes::internal

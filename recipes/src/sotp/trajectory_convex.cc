@@ -1,0 +1,591 @@
+// The convex trajectory-planning formulation: the NLP in (b, a) on a grid in s, the limit rows
+// that can bind, and the exchange loop that certifies the limits between them; see tp_convex.h.
+#include "tp_convex.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <ostream>
+
+#include "convex_profile.h"
+#include "limit_polygon.h"
+#include "sotp/core/autodiff.h"
+#include "sotp/core/errors.h"
+#include "sotp/core/nlp.h"
+#include "sotp/core/sparse/derivative_check.h"
+#include "sotp/solvers/registry.h"
+
+namespace sotp::recipes::internal {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <typename F>
+std::shared_ptr<NlpFunction> Differentiate(F f, int inputs, int outputs) {
+  switch (inputs) {
+    case 1: return std::make_shared<AutoDiffFunction<F, 1>>(std::move(f), 1, outputs);
+    case 2: return std::make_shared<AutoDiffFunction<F, 2>>(std::move(f), 2, outputs);
+    case 3: return std::make_shared<AutoDiffFunction<F, 3>>(std::move(f), 3, outputs);
+    default: return std::make_shared<AutoDiffFunction<F, 4>>(std::move(f), 4, outputs);
+  }
+}
+
+// A point of a segment where the limit rows are imposed, and the factor on each row's limit
+// (1 unless the check between the points has tightened it).
+struct LimitPoint {
+  double theta = 0;
+  PathPoint point;
+  std::vector<double> scale;
+};
+
+// Everything that stays fixed over the exchange rounds.
+struct ConvexSetup {
+  const TpContext* c = nullptr;
+  int n = 0;
+  Grid grid;
+  Eigen::VectorXd limits;  // [tau, qd, qdd]
+  double b_ref = 1, a_ref = 1;
+  const models::RobotModel* friction_model = nullptr;
+  std::vector<std::vector<QuadraturePoint>> quad;  // per segment
+  std::vector<std::vector<PathPoint>> quad_points;
+  // Row r of [tau, qd^2, qdd] as bounds with the limit times `f` (qd^2 <= (f qd_max)^2).
+  double Lower(int r, double f) const { return r >= n && r < 2 * n ? -kInf : -f * limits[r]; }
+  double Upper(int r, double f) const {
+    return r >= n && r < 2 * n ? f * f * limits[r] * limits[r] : f * limits[r];
+  }
+  bool Limited(int r) const { return std::isfinite(limits[r]); }
+};
+
+// Row r at a limit point as alpha a + beta b + gamma (the friction-free part).
+LimitRow RowAt(const ConvexSetup& cs, const LimitPoint& lp, int r) {
+  const int n = cs.n;
+  const PathPoint& p = lp.point;
+  const double lo = cs.Lower(r, lp.scale[r]), hi = cs.Upper(r, lp.scale[r]);
+  if (r < n) return {p.A[r], p.B[r], p.g[r], lo, hi};
+  if (r < 2 * n) return {0.0, p.dq[r - n] * p.dq[r - n], 0.0, lo, hi};
+  return {p.dq[r - 2 * n], p.ddq[r - 2 * n], 0.0, lo, hi};
+}
+
+// The interval lower <= coef x + gamma <= upper of one variable x: lb <= x <= ub.
+void IntervalOf(double coef, double gamma, double lower, double upper, double* lb, double* ub) {
+  *lb = -kInf;
+  *ub = kInf;
+  if (coef > 0) {
+    *ub = (upper - gamma) / coef;
+    *lb = (lower - gamma) / coef;
+  } else if (coef < 0) {
+    *ub = (lower - gamma) / coef;
+    *lb = (upper - gamma) / coef;
+  }
+}
+
+// Keeps, of rows that bound one variable x (= coef(row) x + gamma), the sides that give the
+// tightest bounds within a relative 1e-7: the others are implied by them.
+template <typename Coef>
+void KeepTightest1D(const std::vector<LimitRow>& rows, Coef coef, double lb_floor,
+                    std::vector<char>* lo, std::vector<char>* hi, double tight_lb,
+                    double tight_ub) {
+  for (size_t r = 0; r < rows.size(); ++r) {
+    if (!std::isfinite(rows[r].upper) && !std::isfinite(rows[r].lower)) continue;
+    const double k = coef(rows[r]);
+    double lb, ub;
+    IntervalOf(k, rows[r].gamma, rows[r].lower, rows[r].upper, &lb, &ub);
+    lb = std::max(lb, lb_floor);
+    auto near = [](double v, double ref) {
+      return std::isfinite(v) && std::abs(v - ref) <= 1e-7 * std::max(std::abs(ref), 1e-300);
+    };
+    const bool t_ub = near(ub, tight_ub), t_lb = lb > lb_floor && near(lb, tight_lb);
+    // Which side of the row bounds x from above depends on the sign of its coefficient.
+    if (k > 0) {
+      (*hi)[r] = t_ub;
+      (*lo)[r] = t_lb;
+    } else if (k < 0) {
+      (*lo)[r] = t_ub;
+      (*hi)[r] = t_lb;
+    }
+  }
+}
+
+// Which sides of which rows enter the NLP at each limit point.
+struct RowSelection {
+  std::vector<std::vector<std::vector<char>>> lower, upper;  // [segment][point][row]
+  int kept = 0, candidates = 0;
+};
+
+RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>& pts) {
+  const Grid& g = cs.grid;
+  const int M = g.segments(), R = 3 * cs.n, n = cs.n;
+  RowSelection sel;
+  sel.lower.resize(M);
+  sel.upper.resize(M);
+  // Cruise: one variable b and a = 0, so every row is an interval for b; only the tightest
+  // ends over the whole cruise can bind. With friction the torque rows are not linear in b
+  // and are all kept.
+  double cruise_ub = kInf, cruise_lb = 0;
+  for (int i = 0; i < M; ++i) {
+    if (!g.Cruise(i)) continue;
+    for (const LimitPoint& lp : pts[i]) {
+      for (int r = 0; r < R; ++r) {
+        if (!cs.Limited(r) || (cs.friction_model && r < n)) continue;
+        const LimitRow row = RowAt(cs, lp, r);
+        double lb, ub;
+        IntervalOf(row.beta, row.gamma, row.lower, row.upper, &lb, &ub);
+        cruise_ub = std::min(cruise_ub, ub);
+        cruise_lb = std::max(cruise_lb, lb);
+      }
+    }
+  }
+  if (cruise_lb > cruise_ub * (1 + 1e-9)) {
+    throw InputError(
+        "tp.limits: no constant cruise speed respects the limits along the path (a lower bound "
+        "on the squared speed exceeds an upper one); use tp.speed_profile: free or relax them");
+  }
+  for (int i = 0; i < M; ++i) {
+    const double ds = g.Length(i);
+    sel.lower[i].resize(pts[i].size());
+    sel.upper[i].resize(pts[i].size());
+    for (size_t k = 0; k < pts[i].size(); ++k) {
+      const LimitPoint& lp = pts[i][k];
+      std::vector<char>& lo = sel.lower[i][k];
+      std::vector<char>& hi = sel.upper[i][k];
+      lo.assign(R, 0);
+      hi.assign(R, 0);
+      // The velocity rows at a node belong to the segment that ends there; b = 0 at rest.
+      const bool node_start = lp.theta == 0.0;
+      const bool rest = (node_start && g.bvar[i] < 0) || (lp.theta == 1.0 && g.bvar[i + 1] < 0);
+      std::vector<LimitRow> rows(R);
+      for (int r = 0; r < R; ++r) {
+        rows[r] = RowAt(cs, lp, r);
+        if (!cs.Limited(r)) rows[r].lower = -kInf, rows[r].upper = kInf;
+      }
+      auto beta = [](const LimitRow& row) { return row.beta; };
+      auto alpha = [](const LimitRow& row) { return row.alpha; };
+      if (g.Cruise(i)) {
+        KeepTightest1D(rows, beta, 0.0, &lo, &hi, cruise_lb, cruise_ub);
+      } else if (rest) {
+        // b = 0: every row bounds a alone; keep the tightest sides.
+        double a_lb = -kInf, a_ub = kInf;
+        for (const LimitRow& row : rows) {
+          double lb, ub;
+          IntervalOf(row.alpha, row.gamma, row.lower, row.upper, &lb, &ub);
+          a_lb = std::max(a_lb, lb);
+          a_ub = std::min(a_ub, ub);
+        }
+        if (a_lb > a_ub) {
+          char msg[200];
+          std::snprintf(msg, sizeof(msg),
+                        "tp.limits: no acceleration from rest respects the limits at s = %.4f mm",
+                        lp.point.s);
+          throw InputError(msg);
+        }
+        KeepTightest1D(rows, alpha, -kInf, &lo, &hi, a_lb, a_ub);
+      } else {
+        const double a_box = 1e4 * std::max(cs.b_ref / ds, cs.a_ref);
+        const double b_box = 1e4 * cs.b_ref;
+        const SupportingRows sr = FindSupportingRows(rows, a_box, b_box);
+        if (!sr.feasible) {
+          char msg[200];
+          std::snprintf(msg, sizeof(msg),
+                        "tp.limits: no motion along the path respects the torque, velocity and "
+                        "acceleration limits at s = %.4f mm",
+                        lp.point.s);
+          throw InputError(msg);
+        }
+        for (int r = 0; r < R; ++r) {
+          lo[r] = sr.lower[r];
+          hi[r] = sr.upper[r];
+        }
+      }
+      // With friction the torque is not linear in b (off rest): keep every torque row.
+      for (int r = 0; r < n && cs.friction_model && !rest; ++r) {
+        if (cs.Limited(r)) lo[r] = hi[r] = 1;
+      }
+      for (int r = n; r < 2 * n; ++r) {
+        lo[r] = 0;  // qd^2 >= -inf
+        if ((node_start && i > 0) || rest) hi[r] = 0;
+      }
+      for (int r = 0; r < R; ++r) {
+        if (!cs.Limited(r) || (r >= n && r < 2 * n && ((node_start && i > 0) || rest))) continue;
+        sel.candidates += (r >= n && r < 2 * n) ? 1 : 2;
+        sel.kept += lo[r] + hi[r];
+      }
+    }
+  }
+  return sel;
+}
+
+// The NLP of one round: variables b / b_ref (nodes off rest) and a / a_ref (non-cruise phase
+// nodes), the continuity rows, the segment costs and the selected limit rows.
+void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>& pts,
+              const RowSelection& sel, const Eigen::VectorXd& x0, Nlp* nlp) {
+  const Grid& g = cs.grid;
+  const TpContext& c = *cs.c;
+  const int M = g.segments(), R = 3 * cs.n;
+  const int nv = g.num_b + g.num_a;
+  Eigen::VectorXd lower = Eigen::VectorXd::Constant(nv, -kInf);
+  Eigen::VectorXd upper = Eigen::VectorXd::Constant(nv, kInf);
+  std::vector<std::string> names(nv);
+  for (int i = 0; i <= M; ++i) {
+    if (g.bvar[i] < 0 || !names[g.bvar[i]].empty()) continue;
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "b(s=%.6g mm)", g.s[i]);
+    names[g.bvar[i]] = buf;
+    lower[g.bvar[i]] = 0.0;
+  }
+  for (int i = 0; i < M; ++i) {
+    char buf[64];
+    if (g.al[i] >= 0) {
+      std::snprintf(buf, sizeof(buf), "a(s=%.6g mm+)", g.s[i]);
+      names[g.num_b + g.al[i]] = buf;
+    }
+    if (g.ar[i] >= 0) {
+      std::snprintf(buf, sizeof(buf), "a(s=%.6g mm-)", g.s[i + 1]);
+      names[g.num_b + g.ar[i]] = buf;
+    }
+  }
+  // From rest the arm can only accelerate, into rest only decelerate.
+  lower[g.num_b + g.al[0]] = 0.0;
+  upper[g.num_b + g.ar[M - 1]] = 0.0;
+  nlp->AddVariables("convex", nv, lower, upper, x0, names);
+  const double w_time = c.minimize_time ? 1.0 : 0.0, w_energy = c.energy_weight;
+  for (int i = 0; i < M; ++i) {
+    const SegmentInputs in = g.Inputs(i, cs.b_ref, cs.a_ref);
+    const int ni = static_cast<int>(in.vars.size());
+    const std::string seg = "phase " + std::to_string(g.phase[i]) + " / segment " +
+                            std::to_string(i);
+    if (!g.Cruise(i)) {  // b_r - b_l - ds (a_l + a_r) = 0, in units of b_ref
+      const int row = nlp->AddConstraint(0.0, 0.0, seg + " / continuity");
+      if (g.bvar[i + 1] >= 0) nlp->AddLinearTerm(row, g.bvar[i + 1], 1.0);
+      if (g.bvar[i] >= 0) nlp->AddLinearTerm(row, g.bvar[i], -1.0);
+      const double k = g.Length(i) * cs.a_ref / cs.b_ref;
+      nlp->AddLinearTerm(row, g.num_b + g.al[i], -k);
+      nlp->AddLinearTerm(row, g.num_b + g.ar[i], -k);
+    }
+    SegmentCost cost;
+    cost.in = in;
+    cost.kind = g.Kind(i);
+    cost.ds = g.Length(i);
+    cost.quad = cs.quad[i];
+    cost.points = cs.quad_points[i];
+    cost.friction_model = cs.friction_model;
+    const int fid = nlp->AddFunction(Differentiate(cost, ni, 2), in.vars, seg + " / cost");
+    if (w_time > 0) nlp->AddObjectiveTerm(fid, 0, w_time);
+    if (w_energy > 0) nlp->AddObjectiveTerm(fid, 1, w_energy);
+    for (size_t k = 0; k < pts[i].size(); ++k) {
+      const std::vector<char>& lo = sel.lower[i][k];
+      const std::vector<char>& hi = sel.upper[i][k];
+      if (std::none_of(lo.begin(), lo.end(), [](char v) { return v; }) &&
+          std::none_of(hi.begin(), hi.end(), [](char v) { return v; })) {
+        continue;
+      }
+      SegmentLimits f;
+      f.in = in;
+      f.ds = g.Length(i);
+      f.theta = pts[i][k].theta;
+      f.at_rest = (f.theta == 0.0 && g.bvar[i] < 0) || (f.theta == 1.0 && g.bvar[i + 1] < 0);
+      f.point = pts[i][k].point;
+      f.friction_model = cs.friction_model;
+      char where[96];
+      std::snprintf(where, sizeof(where), "phase %d / s = %.6g mm / ", g.phase[i], f.point.s);
+      const int lid = nlp->AddFunction(Differentiate(f, ni, R), in.vars, where);
+      for (int r = 0; r < R; ++r) {
+        if (!lo[r] && !hi[r]) continue;
+        const double f = pts[i][k].scale[r];
+        const int row = nlp->AddConstraint(lo[r] ? cs.Lower(r, f) : -kInf,
+                                           hi[r] ? cs.Upper(r, f) : kInf,
+                                           where + LimitRowName(r, cs.n));
+        nlp->AddTerm(row, lid, r, 1.0);
+      }
+    }
+  }
+  nlp->Finalize();
+}
+
+// The initial point from the trapezoidal speed guess.
+Eigen::VectorXd InitialPoint(const ConvexSetup& cs) {
+  const Grid& g = cs.grid;
+  const TimeLawGuess& law = cs.c->law;
+  const int M = g.segments();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(g.num_b + g.num_a);
+  for (int i = 1; i < M; ++i) {
+    const double v = law.Speed(g.s[i]);
+    x[g.bvar[i]] = std::max(v * v / cs.b_ref, 1e-6);
+  }
+  for (int i = 0; i < M; ++i) {
+    const double eps = 1e-9 * g.Length(i);
+    if (g.al[i] >= 0) x[g.num_b + g.al[i]] = law.Accel(g.s[i] + eps) / cs.a_ref;
+    if (g.ar[i] >= 0) x[g.num_b + g.ar[i]] = law.Accel(g.s[i + 1] - eps) / cs.a_ref;
+  }
+  return x;
+}
+
+// Row r broke its limit by `ratio` between the limit points of segment i, peaking at theta:
+// divide its limit at the segment's points by the ratio (x (1 + 1e-5), so one re-solve
+// usually suffices) and impose it at the peak too (the constraint-tightening, or back-off,
+// of the reduced and full forms' check, local to the segment).
+void BackOff(const ConvexSetup& cs, int i, int r, double ratio, double theta,
+             PathPointEvaluator& ev, std::vector<std::vector<LimitPoint>>* pts) {
+  const Grid& g = cs.grid;
+  std::vector<LimitPoint>& seg = (*pts)[i];
+  double f = 1.0;
+  bool present = false;
+  for (LimitPoint& lp : seg) {
+    lp.scale[r] /= ratio * (1 + 1e-5);
+    f = std::min(f, lp.scale[r]);
+    present = present || std::abs(lp.theta - theta) < 1e-12;
+  }
+  if (!present) {
+    LimitPoint lp{theta, ev.At(g.phase[i], g.s[i] + theta * g.Length(i)),
+                  std::vector<double>(3 * cs.n, 1.0)};
+    for (int k = 0; k < 3 * cs.n; ++k) {
+      for (const LimitPoint& o : seg) lp.scale[k] = std::min(lp.scale[k], o.scale[k]);
+    }
+    lp.scale[r] = f;
+    seg.push_back(std::move(lp));
+  }
+}
+
+// Where the pointwise check found a limit broken between the limit points of a segment.
+struct PointwiseCheck {
+  double max_ratio = 0, worst_s = 0;
+  int worst_row = 0, added = 0;
+};
+
+// Samples every segment at 16 fractions, refines each broken row's peak by golden section and
+// (if allowed) adds a limit point there.
+PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPointEvaluator& ev,
+                              bool add, std::vector<std::vector<LimitPoint>>* pts) {
+  const Grid& g = cs.grid;
+  const int M = g.segments(), R = 3 * cs.n;
+  constexpr int kChecks = 16;
+  PointwiseCheck out;
+  std::vector<double> ratio(R), best(R), best_th(R);
+  for (int i = 0; i < M; ++i) {
+    const SegmentState<double> v = prof.State(i);
+    PathPoint pt;
+    auto ratios_at = [&](double th) {
+      pt = ev.At(g.phase[i], g.s[i] + th * g.Length(i));
+      const double sd = prof.Speed(i, th), a = v.A(th), b = sd * sd;
+      double out3[3 * 16];
+      JointTerms(cs.friction_model, pt, a, b, &sd, out3);
+      for (int r = 0; r < R; ++r) {
+        const double val = r >= cs.n && r < 2 * cs.n ? std::sqrt(std::max(out3[r], 0.0))
+                                                      : std::abs(out3[r]);
+        ratio[r] = cs.Limited(r) ? val / cs.limits[r] : 0.0;
+      }
+    };
+    std::fill(best.begin(), best.end(), 0.0);
+    for (int q = 0; q <= kChecks; ++q) {
+      const double th = static_cast<double>(q) / kChecks;
+      ratios_at(th);
+      for (int r = 0; r < R; ++r) {
+        if (ratio[r] > best[r]) best[r] = ratio[r], best_th[r] = th;
+      }
+    }
+    for (int r = 0; r < R; ++r) {
+      double th = best_th[r], val = best[r];
+      if (val > 1 + kLimitRatioSlack) {
+        double lo = std::max(0.0, th - 1.0 / kChecks), hi = std::min(1.0, th + 1.0 / kChecks);
+        constexpr double kG = 0.6180339887498949;
+        for (int it = 0; it < 30; ++it) {
+          const double m1 = hi - kG * (hi - lo), m2 = lo + kG * (hi - lo);
+          ratios_at(m1);
+          const double f1 = ratio[r];
+          ratios_at(m2);
+          if (f1 > ratio[r]) hi = m2; else lo = m1;
+        }
+        ratios_at(0.5 * (lo + hi));
+        if (ratio[r] > val) val = ratio[r], th = 0.5 * (lo + hi);
+        if (add) {
+          BackOff(cs, i, r, val, th, ev, pts);
+          ++out.added;
+        }
+      }
+      if (val > out.max_ratio) {
+        out.max_ratio = val;
+        out.worst_s = g.s[i] + th * g.Length(i);
+        out.worst_row = r;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TrajectoryPlanningResult PlanConvex(const TpContext& c) {
+  const auto start = std::chrono::steady_clock::now();
+  const models::RobotModel& model = *c.model;
+  ConvexSetup cs;
+  cs.c = &c;
+  cs.n = model.dof();
+  if (cs.n > 16) throw InputError("tp.formulation: convex supports up to 16 joints");
+  cs.grid = MakeGrid(c, c.options.grid_per_phase);
+  cs.limits = c.Limits();
+  const Grid& g = cs.grid;
+  const int M = g.segments(), phases = static_cast<int>(c.key_s.size()) - 1;
+  PathPointEvaluator ev(model, c.cubics);
+  cs.friction_model = ev.friction() ? &model : nullptr;
+  cs.b_ref = c.law.v * c.law.v;
+  cs.a_ref = cs.b_ref / (2 * std::max(c.law.ramp_a, 1e-3 * c.law.length));
+
+  // Quadrature points and the first limit points: the midpoint and end of every segment, and
+  // the start of every phase (where q~'' and a may jump; elsewhere a segment's start is the
+  // previous one's end).
+  std::vector<std::vector<LimitPoint>> pts(M);
+  cs.quad.resize(M);
+  cs.quad_points.resize(M);
+  for (int i = 0; i < M; ++i) {
+    cs.quad[i] = SegmentQuadrature(g.Kind(i));
+    for (const QuadraturePoint& q : cs.quad[i]) {
+      cs.quad_points[i].push_back(ev.At(g.phase[i], g.s[i] + q.theta * g.Length(i)));
+    }
+    const bool phase_start = i == g.key_node[g.phase[i]];
+    for (double th : {0.0, 0.5, 1.0}) {
+      if (th == 0.0 && !phase_start) continue;
+      pts[i].push_back({th, ev.At(g.phase[i], g.s[i] + th * g.Length(i)),
+                        std::vector<double>(3 * cs.n, 1.0)});
+    }
+  }
+
+  TrajectoryPlanningResult r;
+  r.formulation = TpFormulation::kConvex;
+  r.phases = phases;
+  r.ramp_phases_start = c.constant_speed ? c.ramps.start : 0;
+  r.ramp_phases_end = c.constant_speed ? c.ramps.end : 0;
+  r.check_period_s = c.options.check_period_s;
+  const auto solver = MakeSolver(c.options.solver);
+  SolverOptions solver_options = c.options.solver_options;
+  const Sampler sampler(model, g, c.cubics);
+  Eigen::VectorXd x = InitialPoint(cs);
+  Profile prof;
+  bool solved = false;
+
+  for (int round = 0;; ++round) {
+    const RowSelection sel = SelectRows(cs, pts);
+    Nlp nlp;
+    BuildNlp(cs, pts, sel, x, &nlp);
+    r.variables = nlp.num_variables();
+    r.constraints = nlp.num_constraints();
+    if (c.progress && round == 0) {
+      *c.progress << "TP (convex): " << phases << " phases, " << M << " grid segments, "
+                  << r.variables << " variables, " << r.constraints << " constraints ("
+                  << sel.kept << " of " << sel.candidates
+                  << " limit rows can bind), solver " << c.options.solver << "\n"
+                  << std::flush;
+    }
+    if (c.options.check_derivatives && round == 0) {
+      const sparse::DerivativeCheckReport check =
+          sparse::CheckDerivatives(nlp, nlp.initial_point());
+      r.derivative_error = std::max(check.max_rel_error_jacobian, check.max_rel_error_hessian);
+      if (c.progress) *c.progress << "TP derivative check at the guess:\n" << check.ToString();
+    }
+    const SolveResult sr = solver->Solve(nlp, solver_options);
+    r.iterations += sr.iterations;
+    r.solve_time_s += sr.wall_time_s;
+    r.eval_time_s += sr.eval_time_s;
+    r.max_violation = sr.max_violation;
+    r.max_violation_label = sr.max_violation_label;
+    if (!sr.success()) {
+      const std::string why = sr.message + " (worst constraint: " + sr.max_violation_label + ")";
+      if (!solved) {  // the first solve failed: report it
+        r.status = ToString(sr.status);
+        r.message = why;
+        r.solves = round + 1;
+        if (sr.x.size() == nlp.num_variables()) x = sr.x;
+        prof = MakeProfile(g, x, cs.b_ref, cs.a_ref);
+        break;
+      }
+      // A re-solve with more limit points failed: the previous plan solves the problem as
+      // posed, only closer to the limits between the points; keep it and say so.
+      r.message += " (limit check: re-solve " + std::to_string(round) + " ended " +
+                   ToString(sr.status) + ", previous plan kept)";
+      if (c.progress) *c.progress << "TP (convex): " << r.message << "\n";
+      break;
+    }
+    x = sr.x;
+    solved = true;
+    r.status = ToString(sr.status);
+    r.message = sr.message;
+    r.objective = sr.objective;
+    r.solves = round + 1;
+    prof = MakeProfile(g, x, cs.b_ref, cs.a_ref);
+
+    // The limits between the points: pointwise on every segment, then the certificate (the
+    // plan sampled every check_period_s, as the other forms' check and the controller see it).
+    const bool may_add = round < c.options.limit_rounds;
+    PointwiseCheck pw = CheckPointwise(cs, prof, ev, may_add, &pts);
+    const LimitCertificate cert =
+        Certify(sampler.Sample(prof, c.options.check_period_s), cs.limits, c.key_s);
+    if (cert.ratio > 1 + kLimitRatioSlack && may_add && pw.added == 0) {
+      const int i = g.SegmentOf(cert.s);
+      const double th = std::clamp((cert.s - g.s[i]) / g.Length(i), 0.0, 1.0);
+      BackOff(cs, i, cert.row, cert.ratio, th, ev, &pts);
+      ++pw.added;
+    }
+    r.max_limit_ratio = cert.ratio;
+    r.max_limit_label = cert.label;
+    if (c.progress) {
+      char line[512];
+      std::snprintf(line, sizeof(line),
+                    "TP (convex) solve %d: %s in %d iterations, %.4f s; duration %.6f s; limits: "
+                    "pointwise %.7f (%s at s = %.4f mm), every %.4g s %.7f (%s)%s\n",
+                    round + 1, r.status.c_str(), sr.iterations, sr.wall_time_s, prof.t.back(),
+                    pw.max_ratio, LimitRowName(pw.worst_row, cs.n).c_str(), pw.worst_s,
+                    c.options.check_period_s, cert.ratio, cert.label.c_str(),
+                    pw.added ? (", adding " + std::to_string(pw.added) + " limit points").c_str()
+                             : "");
+      *c.progress << line << std::flush;
+    }
+    if (pw.added == 0) break;
+    // Re-solve from this solution, starting near the optimum instead of re-centring.
+    solver_options = c.options.solver_options;
+    if (c.options.solver == "ipopt") {
+      auto& bo = solver_options.backend_options;
+      bo.insert(bo.begin(), {{"mu_init", "1e-6"}, {"bound_push", "1e-8"}, {"bound_frac", "1e-8"}});
+    }
+  }
+  r.solved = solved;
+
+  // Report: key-node times and speeds, cruise speed, energy, samples.
+  for (int j = 0; j <= phases; ++j) {
+    const int i = g.key_node[j];
+    r.key_times.push_back(prof.t[i]);
+    r.key_speeds.push_back(std::sqrt(prof.b[i]));
+  }
+  if (c.constant_speed && c.ramps.start < phases - c.ramps.end) {
+    r.cruise_speed_mm_s = r.key_speeds[c.ramps.start];
+  }
+  r.duration_s = prof.t.back();
+  for (int i = 0; i < M; ++i) {
+    SegmentCost cost;
+    cost.in = g.Inputs(i, cs.b_ref, cs.a_ref);
+    cost.kind = g.Kind(i);
+    cost.ds = g.Length(i);
+    cost.quad = cs.quad[i];
+    cost.points = cs.quad_points[i];
+    cost.friction_model = cs.friction_model;
+    std::vector<double> z;
+    for (int v : cost.in.vars) z.push_back(x[v]);
+    double out[2] = {0, 0};
+    if (cost(z.data(), out)) r.energy += out[1];
+  }
+  if (!solved) r.objective = (c.minimize_time ? r.duration_s : 0.0) + c.energy_weight * r.energy;
+  r.trajectory = sampler.Sample(prof, c.options.sample_period_s);
+  r.total_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (c.progress) {
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "TP (convex): %s, %d solve%s, %d iterations, %.4f s (%.4f s evaluating); "
+                  "duration %.4f s, energy %.4g (N m)^2 s\n",
+                  r.status.c_str(), r.solves, r.solves == 1 ? "" : "s", r.iterations,
+                  r.solve_time_s, r.eval_time_s, r.duration_s, r.energy);
+    *c.progress << line << std::flush;
+  }
+  return r;
+}
+
+}  // namespace sotp::recipes::internal
