@@ -14,3 +14,9 @@ sotp_target_defaults(sotp_dynamics_residual_bench)
 add_executable(sotp_baseline_bench baseline_bench.cc)
 target_link_libraries(sotp_baseline_bench PRIVATE sotp_recipes sotp::models)
 sotp_target_defaults(sotp_baseline_bench)
+
+# The whole plan on every example config, forced key-node counts and the full TP, one process.
+add_executable(sotp_plan_bench plan_bench.cc)
+target_link_libraries(sotp_plan_bench PRIVATE sotp_cli_config sotp_recipes sotp::models)
+target_compile_definitions(sotp_plan_bench PRIVATE SOTP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sotp_target_defaults(sotp_plan_bench)

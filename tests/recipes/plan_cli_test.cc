@@ -203,7 +203,7 @@ compare_formulations: on
   const auto j = Summary();
   ASSERT_TRUE(j.contains("tp_comparison")) << j.dump(2);
   const auto& c = j["tp_comparison"];
-  EXPECT_EQ(c["plan"]["formulation"], "reduced");
+  EXPECT_EQ(c["plan"]["formulation"], "convex");
   EXPECT_EQ(c["other"]["formulation"], "full");
   for (const char* k : {"plan", "other"}) {
     const std::string status = c[k]["status"];

@@ -22,13 +22,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Exact derivatives of a segment function by Jets of as many directions as it has inputs (one
+// pass); `linear`: its Hessian is identically zero, so that pass is skipped.
+template <int kN, typename F>
+std::shared_ptr<NlpFunction> MakeAd(F f, int outputs, bool linear) {
+  auto ad = std::make_shared<AutoDiffFunction<F, kN>>(std::move(f), kN, outputs);
+  if (linear) ad->SetZeroHessianBlock(0, 0);
+  return ad;
+}
 template <typename F>
-std::shared_ptr<NlpFunction> Differentiate(F f, int inputs, int outputs) {
+std::shared_ptr<NlpFunction> Differentiate(F f, int inputs, int outputs, bool linear = false) {
   switch (inputs) {
-    case 1: return std::make_shared<AutoDiffFunction<F, 1>>(std::move(f), 1, outputs);
-    case 2: return std::make_shared<AutoDiffFunction<F, 2>>(std::move(f), 2, outputs);
-    case 3: return std::make_shared<AutoDiffFunction<F, 3>>(std::move(f), 3, outputs);
-    default: return std::make_shared<AutoDiffFunction<F, 4>>(std::move(f), 4, outputs);
+    case 1: return MakeAd<1>(std::move(f), outputs, linear);
+    case 2: return MakeAd<2>(std::move(f), outputs, linear);
+    case 3: return MakeAd<3>(std::move(f), outputs, linear);
+    default: return MakeAd<4>(std::move(f), outputs, linear);
   }
 }
 
@@ -50,6 +58,9 @@ struct ConvexSetup {
   const models::RobotModel* friction_model = nullptr;
   std::vector<std::vector<QuadraturePoint>> quad;  // per segment
   std::vector<std::vector<PathPoint>> quad_points;
+  // The pointwise check's samples: kChecks + 1 equally spaced fractions of every segment.
+  static constexpr int kChecks = 16;
+  std::vector<std::vector<PathPoint>> check_points;
   // Row r of [tau, qd^2, qdd] as bounds with the limit times `f` (qd^2 <= (f qd_max)^2).
   double Lower(int r, double f) const { return r >= n && r < 2 * n ? -kInf : -f * limits[r]; }
   double Upper(int r, double f) const {
@@ -289,7 +300,9 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
       f.friction_model = cs.friction_model;
       char where[96];
       std::snprintf(where, sizeof(where), "phase %d / s = %.6g mm / ", g.phase[i], f.point.s);
-      const int lid = nlp->AddFunction(Differentiate(f, ni, R), in.vars, where);
+      // Without friction the rows are linear in the variables.
+      const int lid = nlp->AddFunction(Differentiate(f, ni, R, !cs.friction_model), in.vars,
+                                       where);
       for (int r = 0; r < R; ++r) {
         if (!lo[r] && !hi[r]) continue;
         const double f = pts[i][k].scale[r];
@@ -322,9 +335,10 @@ Eigen::VectorXd InitialPoint(const ConvexSetup& cs) {
 }
 
 // Row r broke its limit by `ratio` between the limit points of segment i, peaking at theta:
-// divide its limit at the segment's points by the ratio (x (1 + 1e-5), so one re-solve
-// usually suffices) and impose it at the peak too (the constraint-tightening, or back-off,
+// divide its limit at the segment's points by the ratio (x (1 + 1e-4), so one re-solve
+// usually suffices; the margin costs ~1e-5 of the duration) and impose it at the peak too (the constraint-tightening, or back-off,
 // of the reduced and full forms' check, local to the segment).
+constexpr double kBackOffMargin = 1e-4;
 void BackOff(const ConvexSetup& cs, int i, int r, double ratio, double theta,
              PathPointEvaluator& ev, std::vector<std::vector<LimitPoint>>* pts) {
   const Grid& g = cs.grid;
@@ -332,7 +346,7 @@ void BackOff(const ConvexSetup& cs, int i, int r, double ratio, double theta,
   double f = 1.0;
   bool present = false;
   for (LimitPoint& lp : seg) {
-    lp.scale[r] /= ratio * (1 + 1e-5);
+    lp.scale[r] /= ratio * (1 + kBackOffMargin);
     f = std::min(f, lp.scale[r]);
     present = present || std::abs(lp.theta - theta) < 1e-12;
   }
@@ -359,14 +373,15 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
                               bool add, std::vector<std::vector<LimitPoint>>* pts) {
   const Grid& g = cs.grid;
   const int M = g.segments(), R = 3 * cs.n;
-  constexpr int kChecks = 16;
+  constexpr int kChecks = ConvexSetup::kChecks;
   PointwiseCheck out;
   std::vector<double> ratio(R), best(R), best_th(R);
   for (int i = 0; i < M; ++i) {
     const SegmentState<double> v = prof.State(i);
-    PathPoint pt;
-    auto ratios_at = [&](double th) {
-      pt = ev.At(g.phase[i], g.s[i] + th * g.Length(i));
+    PathPoint fresh;
+    auto ratios_at = [&](double th, const PathPoint* cached = nullptr) {
+      if (!cached) fresh = ev.At(g.phase[i], g.s[i] + th * g.Length(i));
+      const PathPoint& pt = cached ? *cached : fresh;
       const double sd = prof.Speed(i, th), a = v.A(th), b = sd * sd;
       double out3[3 * 16];
       JointTerms(cs.friction_model, pt, a, b, &sd, out3);
@@ -379,7 +394,7 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
     std::fill(best.begin(), best.end(), 0.0);
     for (int q = 0; q <= kChecks; ++q) {
       const double th = static_cast<double>(q) / kChecks;
-      ratios_at(th);
+      ratios_at(th, &cs.check_points[i][q]);
       for (int r = 0; r < R; ++r) {
         if (ratio[r] > best[r]) best[r] = ratio[r], best_th[r] = th;
       }
@@ -437,10 +452,15 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   std::vector<std::vector<LimitPoint>> pts(M);
   cs.quad.resize(M);
   cs.quad_points.resize(M);
+  cs.check_points.resize(M);
   for (int i = 0; i < M; ++i) {
     cs.quad[i] = SegmentQuadrature(g.Kind(i));
     for (const QuadraturePoint& q : cs.quad[i]) {
       cs.quad_points[i].push_back(ev.At(g.phase[i], g.s[i] + q.theta * g.Length(i)));
+    }
+    for (int q = 0; q <= ConvexSetup::kChecks; ++q) {
+      const double th = static_cast<double>(q) / ConvexSetup::kChecks;
+      cs.check_points[i].push_back(ev.At(g.phase[i], g.s[i] + th * g.Length(i)));
     }
     const bool phase_start = i == g.key_node[g.phase[i]];
     for (double th : {0.0, 0.5, 1.0}) {
@@ -458,6 +478,11 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   r.check_period_s = c.options.check_period_s;
   const auto solver = MakeSolver(c.options.solver);
   SolverOptions solver_options = c.options.solver_options;
+  // MUMPS with AMD ordering: on these banded systems 12 % fewer instructions per TP than
+  // Ipopt's automatic choice (callgrind, circle); options the user set win.
+  TrajectoryPlanningOptions defaults = c.options;
+  AddIpoptDefaults(&defaults, {{"mumps_pivot_order", "0"}});
+  solver_options = defaults.solver_options;
   const Sampler sampler(model, g, c.cubics);
   Eigen::VectorXd x = InitialPoint(cs);
   Profile prof;
@@ -540,11 +565,12 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
       *c.progress << line << std::flush;
     }
     if (pw.added == 0) break;
-    // Re-solve from this solution, starting near the optimum instead of re-centring.
-    solver_options = c.options.solver_options;
-    if (c.options.solver == "ipopt") {
-      auto& bo = solver_options.backend_options;
-      bo.insert(bo.begin(), {{"mu_init", "1e-6"}, {"bound_push", "1e-8"}, {"bound_frac", "1e-8"}});
+    // Re-solve from this solution, starting near the optimum instead of re-centring (circle:
+    // 18 iterations against 22 from Ipopt's defaults, 27 from mu_init 1e-6).
+    if (round == 0) {
+      AddIpoptDefaults(&defaults,
+                       {{"mu_init", "1e-5"}, {"bound_push", "1e-4"}, {"bound_frac", "1e-4"}});
+      solver_options = defaults.solver_options;
     }
   }
   r.solved = solved;
