@@ -74,3 +74,12 @@ if(TARGET sotp_recipes AND TARGET sotp::models)
   sotp_target_defaults(dynamics_residual_test)
   gtest_discover_tests(dynamics_residual_test PROPERTIES LABELS recipes TIMEOUT 60)
 endif()
+
+# The convex TP's row selection (internal header limit_polygon.h) on hand-made polygons.
+if(TARGET sotp_recipes)
+  add_executable(limit_polygon_test limit_polygon_test.cc)
+  target_link_libraries(limit_polygon_test PRIVATE sotp_recipes GTest::gtest_main)
+  target_include_directories(limit_polygon_test PRIVATE ${PROJECT_SOURCE_DIR}/recipes/src/sotp)
+  sotp_target_defaults(limit_polygon_test)
+  gtest_discover_tests(limit_polygon_test PROPERTIES LABELS recipes)
+endif()

@@ -600,7 +600,7 @@ TEST(SotpRecipe, FullAndReducedAgreeOnDuration) {
 // Jets, the path constraint, the time scaling) against central differences at the guess.
 TEST(SotpRecipe, TrajectoryDerivativesMatchFiniteDifferences) {
   ASSERT_TRUE(Line().pp.converged) << Line().pp.message;
-  for (TpFormulation f : {TpFormulation::kReduced, TpFormulation::kFull}) {
+  for (TpFormulation f : {TpFormulation::kReduced, TpFormulation::kFull, TpFormulation::kConvex}) {
     TrajectoryPlanningOptions o = LineTpOptions(f);
     o.check_derivatives = true;
     o.warm_start_full = false;
@@ -737,6 +737,101 @@ TEST(SotpRecipe, BaselineRefinesTheCircleWithGrowingMeshes) {
   EXPECT_EQ(b.uniform.nodes, 19);
   // The uniform mesh misses δ2 on the circle (docs/sotp.md: 0.017 mm), which is the paper's point.
   EXPECT_GT(b.uniform.max_cartesian_error_mm, bo.tol_cartesian_mm);
+}
+
+// --- 6. The convex (b, a) formulation (issue 9). ---------------------------------------------
+
+TEST(SotpRecipe, ConvexMinimumTimeMatchesClosedFormWhenCruising) {
+  // T* = L/v + v/a = 2.2 s. The grid's acceleration is linear per segment, so the switch from
+  // +a to 0 at s = 10 mm inside a segment costs a little time: measured 1.6e-4 above T*. Never
+  // below T*: the plan respects the limits everywhere (certified every 1 ms).
+  const OneJointRun run = RunOneJoint(200.0, TpFormulation::kConvex, kOneJointIntervalsPerPhase);
+  ExpectClosedForm(run, "convex_200mm");
+  EXPECT_GE(run.tp.duration_s, run.T_star * (1 - 1e-9));
+  EXPECT_LE(run.tp.duration_s, run.T_star * (1 + 1e-3));
+  EXPECT_LE(run.tp.max_limit_ratio, 1 + kRatioSlack);
+}
+
+TEST(SotpRecipe, ConvexMinimumTimeMatchesClosedFormWithoutCruise) {
+  // T* = 2 sqrt(L/a) = 0.28284 s (bang-bang); measured 3.1e-5 above T*.
+  const OneJointRun run = RunOneJoint(10.0, TpFormulation::kConvex, kOneJointIntervalsPerPhase);
+  ExpectClosedForm(run, "convex_10mm");
+  EXPECT_GE(run.tp.duration_s, run.T_star * (1 - 1e-9));
+  EXPECT_LE(run.tp.duration_s, run.T_star * (1 + 1e-3));
+  EXPECT_LE(run.tp.max_limit_ratio, 1 + kRatioSlack);
+}
+
+TrajectoryPlanningOptions CircleConvexOptions(int grid_per_phase) {
+  TrajectoryPlanningOptions o;  // the example's settings: time-energy, w = 1, constant speed
+  o.formulation = TpFormulation::kConvex;
+  o.grid_per_phase = grid_per_phase;
+  o.limits = ModelLimits(*Rocr6(), models::Rocr6Qmax());
+  return o;
+}
+
+// Only the limit rows that can bind enter the NLP, at a few points per segment. A limit that is
+// not in the first NLP between those points (the circle's joint-3 acceleration, 1.0008 x its
+// limit between the points of the first solve) is caught by the dense check and enforced by a
+// re-solve; the final plan, sampled every 1 ms here independently of the planner's own check,
+// keeps every torque, velocity and mean acceleration within 1 + 1e-6 of its limit.
+TEST(SotpRecipe, ConvexEnforcesLimitsTheRowSelectionSkipped) {
+  const CircleCase& c = Circle();
+  ASSERT_TRUE(c.pp.solved) << c.pp.message;
+  TrajectoryPlanningOptions o = CircleConvexOptions(4);
+  o.sample_period_s = 0.001;
+  const TrajectoryPlanningResult r = PlanTrajectory(Rocr6(), c.path, c.orientation, c.pp, o);
+  ASSERT_TRUE(r.solved) << r.status << ": " << r.message;
+  const int n = Rocr6()->dof();
+  // Far fewer rows than 3n limits at 2-3 points of every segment.
+  EXPECT_LT(r.constraints, n * 3 * 2 * 4 * r.phases / 10) << r.constraints;
+  EXPECT_GE(r.solves, 2) << "the first solve broke a limit between its points";
+  EXPECT_LE(r.max_limit_ratio, 1 + kRatioSlack) << r.max_limit_label;
+  const PlannedTrajectory& t = r.trajectory;
+  double worst = 0;
+  for (int k = 0; k < t.samples(); ++k) {
+    for (int i = 0; i < n; ++i) {
+      worst = std::max(worst, std::abs(t.tau(k, i)) / o.limits.torque[i]);
+      worst = std::max(worst, std::abs(t.qd(k, i)) / o.limits.velocity[i]);
+      const double dt = k ? t.t[k] - t.t[k - 1] : 0.0;
+      if (dt > 1e-12) {
+        worst = std::max(worst, std::abs(t.qd(k, i) - t.qd(k - 1, i)) / dt /
+                                    o.limits.acceleration[i]);
+      }
+    }
+  }
+  EXPECT_LE(worst, 1 + kRatioSlack);
+  EXPECT_GT(worst, 0.999) << "the acceleration limit is active on the circle";
+  // Without the re-solves the same limit is broken: the check is what enforces it.
+  o.limit_rounds = 0;
+  const TrajectoryPlanningResult once = PlanTrajectory(Rocr6(), c.path, c.orientation, c.pp, o);
+  ASSERT_TRUE(once.solved) << once.message;
+  EXPECT_EQ(once.solves, 1);
+  EXPECT_GT(once.max_limit_ratio, 1 + 1e-5) << once.max_limit_label;
+}
+
+// The grid is a discretization of the continuous time law along q~(s): refining it moves the
+// duration monotonically down toward the continuous optimum, at second order (the differences
+// shrink ~4x per halving; measured 1.870024, 1.869581, 1.869424 s at 2, 4, 8 segments), and the
+// default grid (4) is within 1e-4 of the refined solve and agrees with the reduced time-domain
+// form (1.8696 s) within 0.1 %.
+TEST(SotpRecipe, ConvexGridRefinementConvergesToTheContinuousOptimum) {
+  const CircleCase& c = Circle();
+  ASSERT_TRUE(c.pp.solved) << c.pp.message;
+  std::vector<double> T;
+  for (int m : {2, 4, 8, 16}) {
+    const TrajectoryPlanningResult r =
+        PlanTrajectory(Rocr6(), c.path, c.orientation, c.pp, CircleConvexOptions(m));
+    ASSERT_TRUE(r.solved) << m << ": " << r.message;
+    EXPECT_LE(r.max_limit_ratio, 1 + kRatioSlack) << m;
+    T.push_back(r.duration_s);
+    RecordProperty("convex_duration_grid_" + std::to_string(m), Num(r.duration_s));
+  }
+  for (size_t k = 1; k < T.size(); ++k) EXPECT_LT(T[k], T[k - 1]) << k;
+  EXPECT_LT((T[2] - T[3]) * 2.5, T[1] - T[2]);
+  EXPECT_LT((T[1] - T[2]) * 2.5, T[0] - T[1]);
+  EXPECT_LT((T[1] - T[3]) / T[3], 1e-4);
+  ASSERT_TRUE(CircleReducedTp().tp.solved);
+  EXPECT_LT(std::abs(T[1] - CircleReducedTp().tp.duration_s) / T[1], 1e-3);
 }
 
 }  // namespace
