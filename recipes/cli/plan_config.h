@@ -21,8 +21,8 @@
 
 namespace sotp::cli {
 
-/// Default of `tp.formulation`. The full multiphase formulation does not converge on the ROCR6
-/// circle yet; switch this to kFull once it does.
+/// Default of `tp.formulation`: the convex (b, a) form, tens of milliseconds on the examples
+/// (docs/sotp.md); `full` is the paper's own multiphase form.
 constexpr recipes::TpFormulation kDefaultTpFormulation = recipes::TpFormulation::kConvex;
 
 /// PP solver tolerances used unless `solver.options` sets them: the key nodes are the TP's

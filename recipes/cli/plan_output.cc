@@ -191,6 +191,7 @@ json TpJson(const PlanSetup& s, const std::optional<recipes::TrajectoryPlanningR
             {"energy_weight", s.tp.energy_weight},
             {"speed_profile", recipes::ToString(s.tp.speed_profile)},
             {"intervals_per_phase", s.tp.intervals_per_phase},
+            {"grid_per_phase", s.tp.grid_per_phase},
             {"limits",
              {{"torque", LimitList(s.tp.limits.torque)},
               {"velocity", LimitList(s.tp.limits.velocity)},
