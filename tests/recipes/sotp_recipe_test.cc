@@ -834,5 +834,39 @@ TEST(SotpRecipe, ConvexGridRefinementConvergesToTheContinuousOptimum) {
   EXPECT_LT(std::abs(T[1] - CircleReducedTp().tp.duration_s) / T[1], 1e-3);
 }
 
+// With viscous and Coulomb friction (the puma560 of Corke's toolbox) the torque rows are not
+// linear in b: they are all kept and differentiated exactly. On a 95 mm line (10 key nodes) the
+// convex plan holds its limits, agrees with the reduced time-domain plan within 0.5 % (measured
+// 0.380774 s vs 0.381645 s; refined, 0.380576 s at grid 16 vs 0.380436 s at 12 intervals per
+// phase), and its default grid is within 0.1 % of its refined solve.
+TEST(SotpRecipe, ConvexHandlesFriction) {
+  const ModelPtr puma = models::MakeModel("puma560");
+  const Eigen::VectorXd q0 = (Eigen::VectorXd(6) << 0, 0.5, -0.5, 0, 0.5, 0).finished();
+  const Eigen::Vector3d p0 = models::tool_position_mm(*puma, q0);
+  const PathPtr path = MakeLinePath(p0, p0 + Eigen::Vector3d(-69.24, 50.05, -38.816));
+  const OrientationProfile orientation = OrientationAt(*puma, q0);
+  PathPlanningOptions po = PaperPpOptions(9);
+  po.qmax = Eigen::VectorXd::Constant(6, 3.0);
+  const PathPlanningResult pp = PlanPath(puma, path, orientation, q0, std::nullopt, po);
+  ASSERT_TRUE(pp.solved) << pp.message;
+  auto plan = [&](TpFormulation f, int grid) {
+    TrajectoryPlanningOptions o;
+    o.limits = ModelLimits(*puma, po.qmax);
+    o.formulation = f;
+    o.grid_per_phase = grid;
+    const TrajectoryPlanningResult r = PlanTrajectory(puma, path, orientation, pp, o);
+    EXPECT_TRUE(r.solved) << ToString(f) << ": " << r.message;
+    EXPECT_LE(r.max_limit_ratio, 1 + kRatioSlack) << ToString(f) << " " << r.max_limit_label;
+    return r.duration_s;
+  };
+  const double convex = plan(TpFormulation::kConvex, 4), refined = plan(TpFormulation::kConvex, 16);
+  const double reduced = plan(TpFormulation::kReduced, 4);
+  std::cout << "convex " << convex << " s (grid 16: " << refined << " s), reduced " << reduced
+            << " s\n";
+  EXPECT_LT(std::abs(convex - reduced) / reduced, 5e-3);
+  EXPECT_LT(refined, convex);
+  EXPECT_LT((convex - refined) / refined, 1e-3);
+}
+
 }  // namespace
 }  // namespace sotp::recipes
