@@ -74,3 +74,13 @@ if(TARGET sotp_recipes AND TARGET sotp::models)
   sotp_target_defaults(dynamics_residual_test)
   gtest_discover_tests(dynamics_residual_test PROPERTIES LABELS recipes TIMEOUT 60)
 endif()
+
+# Path planning: closed-form pose derivatives against AD, the PP error estimate and refinement,
+# and the baseline's error at the PP's points (internal headers of recipes/src/sotp).
+if(TARGET sotp_recipes AND TARGET sotp::models)
+  add_executable(path_planning_test path_planning_test.cc)
+  target_link_libraries(path_planning_test PRIVATE sotp_recipes sotp::models GTest::gtest_main)
+  target_include_directories(path_planning_test PRIVATE ${PROJECT_SOURCE_DIR}/recipes/src/sotp)
+  sotp_target_defaults(path_planning_test)
+  gtest_discover_tests(path_planning_test PROPERTIES LABELS recipes TIMEOUT 120)
+endif()

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "pose_features.h"
+#include "pose_geometry.h"
 
 namespace sotp::recipes::internal {
 namespace {
@@ -15,7 +15,7 @@ PoseConstraint::PoseConstraint(std::shared_ptr<const models::RobotModel> model,
                                std::shared_ptr<const ArcLengthMap> arc_length)
     : model_(std::move(model)), path_(std::move(path)), orientation_(std::move(orientation)),
       s_map_(std::move(arc_length)), n_(model_->dof()), ni_(num_inputs) {
-  features_ = MakePoseFeatures(model_);
+  features_ = MakeAnalyticPoseFeatures(model_);
   phi_.resize(12);
   phi_jac_.resize(12 * n_);
   phi_hess_.resize(n_ * n_);
