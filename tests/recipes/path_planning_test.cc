@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -11,9 +12,15 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "arc_length_map.h"
+#include "pose_constraint.h"
 #include "pose_features.h"
 #include "pose_geometry.h"
+#include "sotp/models/builtin_models.h"
+#include "sotp/models/kinematics.h"
 #include "sotp/models/registry.h"
+#include "sotp/recipes/orientation.h"
+#include "sotp/recipes/path.h"
 #include "sotp/models/robot_model.h"
 
 namespace sotp::recipes {
@@ -83,6 +90,73 @@ TEST(PathPlanning, AnalyticPoseDerivativesMatchAdOnTheRocr6) {
 TEST(PathPlanning, AnalyticPoseDerivativesMatchAdOnAMixedChain) {
   ExpectSameDerivatives(MixedChain());
 }
+
+// The path-rate row r(q, u) = dc/dq u + dc/ds of the PP: its value against a central difference
+// of c along the path direction, its Jacobian against central differences of r, and its Hessian
+// against central differences of the exact Jacobian. On the circle with a slerp-free constant
+// orientation and with orientation: none (3 rows).
+void ExpectPathRateDerivatives(const std::optional<OrientationProfile>& orientation) {
+  const auto model = models::MakeModel("rocr6");
+  const std::shared_ptr<const Path> path = MakePaperCirclePath();
+  const int n = 6;
+  const auto c = std::make_shared<internal::PoseConstraint>(
+      model, path, orientation, n + 1, std::make_shared<internal::AffineArcLength>(n, 0.0, 1.0));
+  const double s = 123.4;
+  const internal::PathRateConstraint r(c, s);
+  const int m = r.num_outputs(), ni = 2 * n;
+  ASSERT_EQ(r.num_inputs(), ni);
+  std::vector<double> z(ni);
+  const Eigen::VectorXd q0 = models::Rocr6Q0();
+  for (int i = 0; i < n; ++i) {
+    z[i] = q0[i] + 0.05 * (i - 2);
+    z[n + i] = 0.004 * (i % 3 - 1) + 0.001;
+  }
+  // Value: d/dt c([q + t u, s + t]) at t = 0.
+  std::vector<double> out(m), jac(m * ni);
+  ASSERT_TRUE(r.EvaluateJacobian(z.data(), out.data(), jac.data()));
+  {
+    const double h = 1e-5;
+    std::vector<double> zp(n + 1), zm(n + 1), cp(m), cm(m);
+    for (int i = 0; i < n; ++i) {
+      zp[i] = z[i] + h * z[n + i];
+      zm[i] = z[i] - h * z[n + i];
+    }
+    zp[n] = s + h;
+    zm[n] = s - h;
+    ASSERT_TRUE(c->Evaluate(zp.data(), cp.data()));
+    ASSERT_TRUE(c->Evaluate(zm.data(), cm.data()));
+    for (int i = 0; i < m; ++i) EXPECT_NEAR(out[i], (cp[i] - cm[i]) / (2 * h), 1e-7) << i;
+  }
+  std::vector<double> w(m);
+  for (int i = 0; i < m; ++i) w[i] = 0.7 - 0.3 * i;
+  std::vector<double> hess(ni * ni);
+  ASSERT_TRUE(r.EvaluateHessian(z.data(), w.data(), hess.data()));
+  const double h = 1e-6;
+  for (int b = 0; b < ni; ++b) {
+    std::vector<double> zp = z, zm = z, op(m), om(m), jp(m * ni), jm(m * ni);
+    zp[b] += h;
+    zm[b] -= h;
+    ASSERT_TRUE(r.EvaluateJacobian(zp.data(), op.data(), jp.data()));
+    ASSERT_TRUE(r.EvaluateJacobian(zm.data(), om.data(), jm.data()));
+    for (int i = 0; i < m; ++i) {
+      EXPECT_NEAR(jac[i * ni + b], (op[i] - om[i]) / (2 * h), 1e-6) << "jacobian " << i << "," << b;
+    }
+    for (int a = 0; a < ni; ++a) {
+      double fd = 0.0;
+      for (int i = 0; i < m; ++i) fd += w[i] * (jp[i * ni + a] - jm[i * ni + a]) / (2 * h);
+      EXPECT_NEAR(hess[a * ni + b], fd, 1e-5) << "hessian " << a << "," << b;
+      EXPECT_DOUBLE_EQ(hess[a * ni + b], hess[b * ni + a]);
+    }
+  }
+}
+
+TEST(PathPlanning, PathRateDerivativesWithOrientation) {
+  const auto model = models::MakeModel("rocr6");
+  ExpectPathRateDerivatives(
+      OrientationProfile::Constant(models::tool_pose<double>(*model, models::Rocr6Q0()).R));
+}
+
+TEST(PathPlanning, PathRateDerivativesPositionOnly) { ExpectPathRateDerivatives(std::nullopt); }
 
 }  // namespace
 }  // namespace sotp::recipes

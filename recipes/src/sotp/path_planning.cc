@@ -78,6 +78,47 @@ void CheckLimits(const Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eige
   }
 }
 
+// The path constraint of the PP NLP. Eq. 16 asks for c(q, s) = 0 at every collocation point;
+// with a full pose on a six-joint arm that pins q at the nodes *and* the midpoints, and the
+// Hermite–Simpson rows (eqs. 14-15) then fix only the differences u_k - u_k+1 of the node slopes
+// (eq. 15 with q_k, q_m, q_k+1 given): the slopes are a running sum of per-interval errors, the
+// interpolant's error is O(h^3) and global (it drifts along the path; refining one interval
+// cannot remove what the others accumulated). We impose instead c = 0 at the nodes and its
+// rate along the path, dc/dq u + dc/ds = 0, at the nodes: q_k and u_k are then those of the
+// ideal joint path, the midpoint follows from eq. 15, and q~ is the cubic Hermite interpolant
+// of the ideal joint path (error h^4/384 max|q''''|, local). With fewer rows than joints
+// (orientation: none) both leave the null-space motion to the cost, as eq. 16 did.
+void AddPathRows(CollocationProblem& cp, Nlp& nlp, const std::shared_ptr<const NlpFunction>& pose,
+                 const std::vector<std::string>& names, double L, bool fixed_end) {
+  const int n = cp.problem().phases[0].nx, m = pose->num_outputs();
+  const Mesh& mesh = cp.meshes()[0];
+  const int K = mesh.intervals() + 1;
+  for (int k = 0; k < K; ++k) {
+    const double s = mesh.tau[k] * L;
+    const int point = cp.node_point(k);
+    const int xi = cp.state_index(0, point), ui = cp.control_index(0, point);
+    std::vector<int> q(n), qu(2 * n);
+    for (int i = 0; i < n; ++i) {
+      q[i] = qu[i] = xi + i;
+      qu[n + i] = ui + i;
+    }
+    const std::string at = "[node " + std::to_string(k) + "]";
+    // At s = 0 (and s = L with qf) q is fixed by bounds: c there would be a redundant row.
+    if (k > 0 && !(k == K - 1 && fixed_end)) {
+      const int f = nlp.AddFunction(std::make_shared<internal::FixedArcLengthFunction>(pose, s), q,
+                                    "path" + at);
+      for (int i = 0; i < m; ++i) {
+        nlp.AddTerm(nlp.AddConstraint(0.0, 0.0, "path" + at + "." + names[i]), f, i, 1.0);
+      }
+    }
+    const int f = nlp.AddFunction(std::make_shared<internal::PathRateConstraint>(pose, s), qu,
+                                  "path_rate" + at);
+    for (int i = 0; i < m; ++i) {
+      nlp.AddTerm(nlp.AddConstraint(0.0, 0.0, "path_rate" + at + "." + names[i]), f, i, 1.0);
+    }
+  }
+}
+
 }  // namespace
 
 std::string PathPlanningOptions::Validate() const {
@@ -189,25 +230,17 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
   if (options.regularization > 0) {
     ph.lagrange = internal::MakeControlEnergy(n, n, 0, n, options.regularization);
   }
-  BoundedFunction pose;
-  pose.name = "path";
-  // z = [q, u, s]: the arc length is the point's own time argument.
-  pose.function = std::make_shared<internal::PoseConstraint>(
-      model, path, orientation, 2 * n + 1,
-      std::make_shared<internal::AffineArcLength>(2 * n, 0.0, 1.0));
+  // The path constraint c(q, s) = 0 (eq. 16) on inputs [q, s].
+  std::shared_ptr<const NlpFunction> pose = std::make_shared<internal::PoseConstraint>(
+      model, path, orientation, n + 1, std::make_shared<internal::AffineArcLength>(n, 0.0, 1.0));
   {
     // Fewer joints than constraint rows (e.g. one joint on a line): keep the rows along which
     // the tool can move. The IK continuation above has already checked the path is reachable.
-    Eigen::VectorXd z0 = Eigen::VectorXd::Zero(2 * n + 1);
+    Eigen::VectorXd z0 = Eigen::VectorXd::Zero(n + 1);
     z0.head(n) = q0;
-    pose.function = internal::ProjectOntoMotionSpace(pose.function, z0, n);
+    pose = internal::ProjectOntoMotionSpace(pose, z0, n);
   }
-  const int m = pose.function->num_outputs();
-  pose.lower = pose.upper = Eigen::VectorXd::Zero(m);
-  pose.component_names = internal::PoseComponentNames(*pose.function);
-  pose.skip_first_point = true;
-  pose.skip_last_point = qf.has_value();
-  ph.path.push_back(pose);
+  const std::vector<std::string> pose_names = internal::PoseComponentNames(*pose);
   if (options.guess == PathPlanningOptions::Guess::kIk) {
     ph.guess.t.resize(dense + 1);
     ph.guess.x.resize(n, dense + 1);
@@ -234,7 +267,11 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
   bool have_previous = false;
   models::IkOptions ik;
   for (int it = 1; it <= options.max_iterations; ++it) {
-    auto cp = transcription->Build(problem, {mesh}, have_previous ? &previous : nullptr);
+    // Eq. 16 at the nodes, and its rate dc/dq u + dc/ds = 0 there (see AddPathRows).
+    auto cp = transcription->Build(problem, {mesh}, have_previous ? &previous : nullptr,
+                                   [&](CollocationProblem& c, Nlp& nlp) {
+                                     AddPathRows(c, nlp, pose, pose_names, L, qf.has_value());
+                                   });
     const SolveResult r = solver->Solve(cp->nlp(), options.solver_options);
     result.solve_time_s += r.wall_time_s;
     result.total_solver_iterations += r.iterations;

@@ -171,3 +171,121 @@ std::vector<bool> PoseConstraint::JacobianStructure() const {
 }
 
 }  // namespace sotp::recipes::internal
+
+namespace sotp::recipes::internal {
+
+FixedArcLengthFunction::FixedArcLengthFunction(std::shared_ptr<const NlpFunction> c, double s)
+    : c_(std::move(c)), n_(c_->num_inputs() - 1), s_(s) {
+  z_.resize(n_ + 1);
+  jac_.resize(static_cast<size_t>(c_->num_outputs()) * (n_ + 1));
+  hess_.resize(static_cast<size_t>(n_ + 1) * (n_ + 1));
+}
+
+bool FixedArcLengthFunction::Evaluate(const double* q, double* out) const {
+  std::copy(q, q + n_, z_.begin());
+  z_[n_] = s_;
+  return c_->Evaluate(z_.data(), out);
+}
+
+bool FixedArcLengthFunction::EvaluateJacobian(const double* q, double* out, double* jac) const {
+  std::copy(q, q + n_, z_.begin());
+  z_[n_] = s_;
+  if (!c_->EvaluateJacobian(z_.data(), out, jac_.data())) return false;
+  for (int i = 0; i < c_->num_outputs(); ++i) {
+    std::copy(&jac_[i * (n_ + 1)], &jac_[i * (n_ + 1)] + n_, jac + i * n_);
+  }
+  return true;
+}
+
+bool FixedArcLengthFunction::EvaluateHessian(const double* q, const double* w,
+                                             double* hess) const {
+  std::copy(q, q + n_, z_.begin());
+  z_[n_] = s_;
+  if (!c_->EvaluateHessian(z_.data(), w, hess_.data())) return false;
+  for (int a = 0; a < n_; ++a) {
+    std::copy(&hess_[a * (n_ + 1)], &hess_[a * (n_ + 1)] + n_, hess + a * n_);
+  }
+  return true;
+}
+
+namespace {
+constexpr double kRateHessianStep = 1e-4;  // mm of path
+}
+
+PathRateConstraint::PathRateConstraint(std::shared_ptr<const NlpFunction> c, double s)
+    : c_(std::move(c)), n_(c_->num_inputs() - 1), m_(c_->num_outputs()), s_(s) {
+  const size_t ni = static_cast<size_t>(n_ + 1);
+  zc_.resize(ni);
+  dir_.resize(ni);
+  cout_.resize(m_);
+  jac_.resize(m_ * ni);
+  hess_.resize(ni * ni);
+  hess2_.resize(ni * ni);
+  w_.resize(m_);
+}
+
+bool PathRateConstraint::Rate(const double* z, double* out) const {
+  std::copy(z, z + n_, zc_.begin());
+  zc_[n_] = s_;
+  std::copy(z + n_, z + 2 * n_, dir_.begin());
+  dir_[n_] = 1.0;
+  if (!c_->EvaluateJacobian(zc_.data(), cout_.data(), jac_.data())) return false;
+  for (int i = 0; i < m_; ++i) {
+    double r = 0.0;
+    for (int b = 0; b <= n_; ++b) r += jac_[i * (n_ + 1) + b] * dir_[b];
+    out[i] = r;
+  }
+  return true;
+}
+
+bool PathRateConstraint::Evaluate(const double* z, double* out) const { return Rate(z, out); }
+
+bool PathRateConstraint::EvaluateJacobian(const double* z, double* out, double* jac) const {
+  if (!Rate(z, out)) return false;
+  const int ni = 2 * n_;
+  for (int i = 0; i < m_; ++i) {
+    // dr_i/du = dc_i/dq; dr_i/dq = (d2c_i/dz2) [u, 1] restricted to the q rows.
+    std::fill(w_.begin(), w_.end(), 0.0);
+    w_[i] = 1.0;
+    if (!c_->EvaluateHessian(zc_.data(), w_.data(), hess_.data())) return false;
+    for (int a = 0; a < n_; ++a) {
+      double v = 0.0;
+      for (int b = 0; b <= n_; ++b) v += hess_[a * (n_ + 1) + b] * dir_[b];
+      jac[i * ni + a] = v;
+      jac[i * ni + n_ + a] = jac_[i * (n_ + 1) + a];
+    }
+  }
+  return true;
+}
+
+bool PathRateConstraint::EvaluateHessian(const double* z, const double* w, double* hess) const {
+  const int ni = 2 * n_, nz = n_ + 1;
+  std::fill(hess, hess + ni * ni, 0.0);
+  std::copy(z, z + n_, zc_.begin());
+  zc_[n_] = s_;
+  std::copy(z + n_, z + 2 * n_, dir_.begin());
+  dir_[n_] = 1.0;
+  // (q, u): d/du_b of d(w^T r)/dq_a = d2(w^T c)/dq_a dq_b.
+  if (!c_->EvaluateHessian(zc_.data(), w, hess_.data())) return false;
+  for (int a = 0; a < n_; ++a) {
+    for (int b = 0; b < n_; ++b) {
+      hess[a * ni + n_ + b] = hess[(n_ + b) * ni + a] = hess_[a * nz + b];
+    }
+  }
+  // (q, q): the derivative of the Hessian of w^T c along d = [u, 1].
+  std::vector<double>& zp = zc_;
+  for (int b = 0; b < nz; ++b) zp[b] += kRateHessianStep * dir_[b];
+  if (!c_->EvaluateHessian(zp.data(), w, hess_.data())) return false;
+  for (int b = 0; b < nz; ++b) zp[b] -= 2 * kRateHessianStep * dir_[b];
+  if (!c_->EvaluateHessian(zp.data(), w, hess2_.data())) return false;
+  for (int a = 0; a < n_; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      const double d = (hess_[a * nz + b] - hess2_[a * nz + b] + hess_[b * nz + a] -
+                        hess2_[b * nz + a]) / (4 * kRateHessianStep);
+      hess[a * ni + b] = hess[b * ni + a] = d;
+    }
+  }
+  return true;
+}
+
+}  // namespace sotp::recipes::internal

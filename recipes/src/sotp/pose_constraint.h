@@ -52,3 +52,53 @@ class PoseConstraint final : public NlpFunction {
 };
 
 }  // namespace sotp::recipes::internal
+
+namespace sotp::recipes::internal {
+
+/// g(q) = c([q, s]) for a function c of [q (n), s] at a fixed arc length s (n inputs).
+class FixedArcLengthFunction final : public NlpFunction {
+ public:
+  FixedArcLengthFunction(std::shared_ptr<const NlpFunction> c, double s);
+  int num_inputs() const override { return n_; }
+  int num_outputs() const override { return c_->num_outputs(); }
+  bool HasHessian() const override { return c_->HasHessian(); }
+  bool Evaluate(const double* q, double* out) const override;
+  bool EvaluateJacobian(const double* q, double* out, double* jac) const override;
+  bool EvaluateHessian(const double* q, const double* w, double* hess) const override;
+
+ private:
+  std::shared_ptr<const NlpFunction> c_;
+  int n_;
+  double s_;
+  mutable std::vector<double> z_, jac_, hess_;
+};
+
+/// The path constraint differentiated along the path: for c([q, s]) = 0 held for all s by the
+/// joint path q(s) with u = dq/ds, its rate
+///   r(q, u) = dc/dq (q, s) u + dc/ds (q, s)          (inputs [q (n), u (n)], s fixed)
+/// must vanish too. Imposed with c at the mesh nodes it gives the PP the exact slope of the ideal
+/// joint path there (see path_planning.cc). Value and Jacobian are exact (c's Jacobian and
+/// per-output Hessians); in the Hessian of w^T r the (q, u) block is exact (the Hessian of w^T c)
+/// and the (q, q) block, a third derivative of c along d = [u, 1], is the central difference of
+/// c's exact Hessian over a step of 1e-4 mm of path (relative error ~1e-10; it shapes Ipopt's
+/// steps, not the solution, whose conditions are r and its exact Jacobian).
+class PathRateConstraint final : public NlpFunction {
+ public:
+  PathRateConstraint(std::shared_ptr<const NlpFunction> c, double s);
+  int num_inputs() const override { return 2 * n_; }
+  int num_outputs() const override { return m_; }
+  bool HasHessian() const override { return c_->HasHessian(); }
+  bool Evaluate(const double* z, double* out) const override;
+  bool EvaluateJacobian(const double* z, double* out, double* jac) const override;
+  bool EvaluateHessian(const double* z, const double* w, double* hess) const override;
+
+ private:
+  // c's Jacobian at [q, s] into jac_ and r into out.
+  bool Rate(const double* z, double* out) const;
+  std::shared_ptr<const NlpFunction> c_;
+  int n_, m_;
+  double s_;
+  mutable std::vector<double> zc_, dir_, cout_, jac_, hess_, hess2_, w_;
+};
+
+}  // namespace sotp::recipes::internal
