@@ -3,6 +3,7 @@
 // prismatic joints.
 
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <random>
@@ -13,14 +14,19 @@
 #include <gtest/gtest.h>
 
 #include "arc_length_map.h"
+#include "path_error.h"
 #include "pose_constraint.h"
 #include "pose_features.h"
 #include "pose_geometry.h"
 #include "sotp/models/builtin_models.h"
 #include "sotp/models/kinematics.h"
 #include "sotp/models/registry.h"
+#include "sotp/models/ik.h"
+#include "sotp/recipes/baseline.h"
 #include "sotp/recipes/orientation.h"
 #include "sotp/recipes/path.h"
+#include "sotp/recipes/path_planning.h"
+#include "sotp/recipes/trajectory_planning.h"
 #include "sotp/models/robot_model.h"
 
 namespace sotp::recipes {
@@ -157,6 +163,130 @@ TEST(PathPlanning, PathRateDerivativesWithOrientation) {
 }
 
 TEST(PathPlanning, PathRateDerivativesPositionOnly) { ExpectPathRateDerivatives(std::nullopt); }
+
+// --- The PP on the paper's circle. ------------------------------------------------------------
+
+struct Circle {
+  ModelPtr model = models::MakeModel("rocr6");
+  std::shared_ptr<const Path> path = MakePaperCirclePath();
+  Eigen::VectorXd q0 = models::Rocr6Q0();
+  std::optional<OrientationProfile> orientation =
+      OrientationProfile::Constant(models::tool_pose<double>(*model, q0).R);
+};
+
+PathPlanningOptions CircleOptions(int intervals, int iterations, double tol_joint,
+                                  double tol_cart) {
+  PathPlanningOptions o;
+  o.initial_intervals = intervals;
+  o.max_iterations = iterations;
+  o.tol_joint_rad = tol_joint;
+  o.tol_cartesian_mm = tol_cart;
+  o.qmax = models::Rocr6Qmax();
+  o.solver_options.tolerance = 1e-9;
+  o.solver_options.constraint_tolerance = 1e-9;
+  return o;
+}
+
+// The PP interpolant converges at the order of the cubic Hermite of the ideal joint path,
+// O(h^4): halving h divides the Cartesian error by ~16. (With the pose pinned at the midpoints
+// the slopes drifted and the ratio was 2^3 = 8: 1.58e-2 mm at 19 intervals, 5.9e-4 at 57.)
+TEST(PathPlanning, InterpolantErrorIsFourthOrderOnTheCircle) {
+  const Circle c;
+  double err[2];
+  for (int r = 0; r < 2; ++r) {
+    const PathPlanningResult pp = PlanPath(c.model, c.path, c.orientation, c.q0, c.q0,
+                                           CircleOptions(20 << r, 1, 1.0, 1.0));
+    ASSERT_TRUE(pp.solved) << pp.message;
+    err[r] = pp.iterations.back().max_cartesian_error_mm;
+  }
+  RecordProperty("error_ratio", std::to_string(err[0] / err[1]));
+  std::cout << "PP Cartesian error: " << err[0] << " mm (20 intervals), " << err[1]
+            << " mm (40), ratio " << err[0] / err[1] << "\n";
+  EXPECT_GT(err[0] / err[1], 13.0) << err[0] << " mm at 20 intervals, " << err[1] << " at 40";
+  EXPECT_LT(err[0] / err[1], 19.0) << err[0] << " mm at 20 intervals, " << err[1] << " at 40";
+}
+
+// The key nodes' slopes u_k = dq/ds are those of the ideal joint path: J(q_k) u_k equals the
+// path's tangent (position rows, per mm) and zero rotation rate (constant orientation).
+TEST(PathPlanning, KeyNodeSlopesAreTheIdealPathTangent) {
+  const Circle c;
+  const PathPlanningResult pp =
+      PlanPath(c.model, c.path, c.orientation, c.q0, c.q0, CircleOptions(19, 1, 1.0, 1.0));
+  ASSERT_TRUE(pp.solved) << pp.message;
+  for (int k = 0; k < pp.solution.t.size(); ++k) {
+    const Eigen::VectorXd q = pp.solution.x.col(k), u = pp.solution.u.col(k);
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> J = models::tool_jacobian(*c.model, q);
+    const Eigen::Vector3d v = 1000.0 * J.topRows(3) * u;  // mm per mm
+    const Eigen::Vector3d w = J.bottomRows(3) * u;       // rad per mm
+    const Eigen::Vector3d t = c.path->Evaluate(pp.solution.t[k]).d_position;
+    EXPECT_LE((v - t).norm(), 1e-8) << "node " << k;
+    EXPECT_LE(w.norm(), 1e-8) << "node " << k;
+  }
+}
+
+// The error definition shared by PP and the baseline, against what it must give for a joint
+// path offset from the ideal one by a constant delta in joint 1: mean joint deviation delta, and
+// the tool displaced by about delta |dp/dq1|.
+TEST(PathPlanning, PathErrorOfAnOffsetJointPath) {
+  const Circle c;
+  const Eigen::Matrix3d R0 = models::tool_pose<double>(*c.model, c.q0).R;
+  const double delta = 1e-4;
+  const std::vector<double> nodes = {0.0, 100.0, 250.0};
+  const models::IkOptions ik;
+  auto ideal = [&](double s) {
+    return models::SolveIk(*c.model, internal::PathTarget(*c.path, c.orientation, R0, s), c.q0, ik,
+                           false)
+        .q;
+  };
+  const auto e = internal::MeasurePathErrors(
+      *c.model, *c.path, c.orientation, R0, nodes,
+      [&](double s) {
+        Eigen::VectorXd q = ideal(s);
+        q[0] += delta;
+        return q;
+      },
+      16);
+  ASSERT_EQ(e.joint.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(e.joint[k], delta, 1e-9) << k;
+    const Eigen::VectorXd q = ideal(nodes[k]);
+    const double lever = 1000.0 * models::tool_jacobian(*c.model, q).topRows(3).col(0).norm();
+    EXPECT_NEAR(e.cartesian[k], delta * lever, 0.2 * delta * lever) << k;
+  }
+  // The ideal path itself has no error.
+  const auto zero = internal::MeasurePathErrors(*c.model, *c.path, c.orientation, R0, nodes,
+                                                ideal, 16);
+  EXPECT_LE(zero.max_joint, 1e-9);
+  EXPECT_LE(zero.max_cartesian, 1e-6);
+}
+
+// Issue 9 item 5: at tight tolerances on the circle, SOTP's PP needs no more key nodes than the
+// time-domain baseline with the same error definition at the same points (it needed 112 against
+// 52 while the PP pinned the midpoints).
+TEST(PathPlanning, NoMoreNodesThanTheBaselineAtTightTolerances) {
+  const Circle c;
+  const double tol_joint = 1e-4, tol_cart = 2e-4;
+  const PathPlanningResult pp = PlanPath(c.model, c.path, c.orientation, c.q0, c.q0,
+                                         CircleOptions(19, 12, tol_joint, tol_cart));
+  ASSERT_TRUE(pp.converged) << pp.message;
+  BaselineOptions bo;
+  bo.tol_joint_rad = tol_joint;
+  bo.tol_cartesian_mm = tol_cart;
+  bo.qmax = models::Rocr6Qmax();
+  bo.tp.formulation = TpFormulation::kReduced;
+  bo.tp.limit_rounds = 0;  // the path error does not depend on the limit check
+  bo.tp.limits.position_lower = c.model->position_lower().cwiseMax(-bo.qmax);
+  bo.tp.limits.position_upper = c.model->position_upper().cwiseMin(bo.qmax);
+  bo.tp.limits.velocity = c.model->velocity_limit();
+  bo.tp.limits.acceleration = c.model->acceleration_limit();
+  bo.tp.limits.torque = c.model->torque_limit();
+  const BaselineResult b = RunBaseline(c.model, c.path, c.orientation, c.q0, bo);
+  ASSERT_TRUE(b.converged) << b.message;
+  RecordProperty("pp_nodes", static_cast<int>(pp.key_s.size()));
+  RecordProperty("baseline_nodes", b.nodes);
+  EXPECT_LE(static_cast<int>(pp.key_s.size()), b.nodes);
+  EXPECT_LE(b.iterations.back().max_cartesian_error_mm, tol_cart);
+}
 
 }  // namespace
 }  // namespace sotp::recipes

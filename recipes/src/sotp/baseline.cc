@@ -1,13 +1,15 @@
 // Baselines of the SOTP paper: time-domain mesh refinement and the uniform mesh.
 #include "sotp/recipes/baseline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
 
-#include "sotp/models/ik.h"
+#include "path_error.h"
 #include "sotp/models/kinematics.h"
+#include "sotp/transcription/mesh.h"
 
 namespace sotp::recipes {
 namespace {
@@ -67,36 +69,6 @@ PathPlanningResult IkNodes(const models::RobotModel& model, const Path& path,
   return pp;
 }
 
-// Path error of a time trajectory on each key-node interval: mean joint deviation from IK and
-// max Cartesian deviation from the path, at the trajectory's samples.
-void TrajectoryErrors(const models::RobotModel& model, const Path& path,
-                      const std::optional<OrientationProfile>& orientation,
-                      const Eigen::Matrix3d& R0, const std::vector<double>& key_s,
-                      const PlannedTrajectory& tr, std::vector<double>* joint,
-                      std::vector<double>* cart) {
-  const int intervals = static_cast<int>(key_s.size()) - 1;
-  joint->assign(intervals, 0.0);
-  cart->assign(intervals, 0.0);
-  std::vector<int> count(intervals, 0);
-  models::IkOptions ik;
-  int k = 0;
-  for (int i = 0; i < tr.samples(); ++i) {
-    const double s = tr.s[i];
-    while (k + 1 < intervals && s > key_s[k + 1]) ++k;
-    const Eigen::VectorXd q = tr.q.row(i).transpose();
-    (*cart)[k] = std::max((*cart)[k], (models::tool_position_mm(model, q) - path.position(s)).norm());
-    models::Pose<double> target;
-    target.p = path.position(s) / 1000.0;
-    target.R = orientation ? orientation->rotation(s) : R0;
-    const auto r = models::SolveIk(model, target, q, ik, !orientation);
-    (*joint)[k] += r.ok ? (q - r.q).cwiseAbs().maxCoeff() : INFINITY;
-    ++count[k];
-  }
-  for (int j = 0; j < intervals; ++j) {
-    if (count[j]) (*joint)[j] /= count[j];
-  }
-}
-
 }  // namespace
 
 BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
@@ -113,20 +85,23 @@ BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
     return s;
   };
   auto solve = [&](const std::vector<double>& nodes, BaselineIteration* rec,
-                   std::vector<double>* joint, std::vector<double>* cart) {
+                   internal::IntervalPathErrors* errors) {
     const auto t0 = Clock::now();
     const PathPlanningResult pp = IkNodes(*model, *path, orientation, q0, nodes, options.qmax);
     const TrajectoryPlanningResult tp =
         PlanTrajectory(model, path, orientation, pp, options.tp, nullptr);
-    TrajectoryErrors(*model, *path, orientation, R0, nodes, tp.trajectory, joint, cart);
+    // The path error of the joint path the TP follows, by the PP's definition at the PP's points
+    // (path_error.h): with the reduced TP that is the executed path itself.
+    const internal::IntervalPathErrors e = internal::MeasurePathErrors(
+        *model, *path, orientation, R0, nodes,
+        [&](double s) { return Eigen::VectorXd(pp.solution.State(s)); }, options.error_samples);
+    *errors = e;
     rec->nodes = static_cast<int>(nodes.size());
     rec->tp_status = tp.status;
     rec->duration_s = tp.duration_s;
     rec->tp_time_s = Since(t0);
-    for (size_t k = 0; k < joint->size(); ++k) {
-      rec->max_joint_error_rad = std::max(rec->max_joint_error_rad, (*joint)[k]);
-      rec->max_cartesian_error_mm = std::max(rec->max_cartesian_error_mm, (*cart)[k]);
-    }
+    rec->max_joint_error_rad = e.max_joint;
+    rec->max_cartesian_error_mm = e.max_cartesian;
     if (progress) {
       char line[256];
       std::snprintf(line, sizeof(line),
@@ -139,11 +114,11 @@ BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
     return tp.solved;
   };
 
-  std::vector<double> joint, cart;
+  internal::IntervalPathErrors errors;
   // (b) one solve on a uniform mesh of fewer than 20 nodes.
   {
     const auto t0 = Clock::now();
-    solve(uniform(options.uniform_nodes), &result.uniform, &joint, &cart);
+    solve(uniform(options.uniform_nodes), &result.uniform, &errors);
     result.uniform_time_s = Since(t0);
   }
   // (a) time-domain refinement: solve the whole TP, measure, refine, solve again.
@@ -151,7 +126,7 @@ BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
   std::vector<double> nodes = uniform(options.initial_nodes);
   for (int it = 1; it <= options.max_iterations; ++it) {
     BaselineIteration rec;
-    const bool solved = solve(nodes, &rec, &joint, &cart);
+    const bool solved = solve(nodes, &rec, &errors);
     result.iterations.push_back(rec);
     result.nodes = rec.nodes;
     result.duration_s = rec.duration_s;
@@ -170,32 +145,18 @@ BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
       result.message = "not converged after " + std::to_string(it) + " TP solves";
       break;
     }
-    bool over = false;
-    for (size_t k = 0; k < joint.size(); ++k) {
-      over = over || joint[k] > options.tol_joint_rad || cart[k] > options.tol_cartesian_mm;
-    }
+    const std::vector<int> pieces =
+        internal::RefinementPieces(errors, options.tol_joint_rad, options.tol_cartesian_mm);
+    const bool over = std::any_of(pieces.begin(), pieces.end(), [](int p) { return p > 1; });
     if (!over) {  // the TP failed on a mesh that is fine enough: refining cannot help
       result.message = "stopped: TP " + rec.tp_status + " after " + std::to_string(it) +
                        " TP solves, on a mesh of " + std::to_string(rec.nodes) +
                        " nodes that meets the path tolerances";
       break;
     }
-    std::vector<double> next;
-    for (size_t k = 0; k + 1 < nodes.size(); ++k) {
-      const double ratio = std::max(joint[k] / options.tol_joint_rad,
-                                    cart[k] / options.tol_cartesian_mm);
-      int add = 0;
-      if (ratio > 1.0) {
-        add = 1;
-        while (add < 10 && ratio * std::pow(1.0 + add, -4.0) > 1.0) ++add;
-        if (!std::isfinite(ratio)) add = 3;
-      }
-      for (int p = 0; p <= add; ++p) {
-        next.push_back(nodes[k] + (nodes[k + 1] - nodes[k]) * p / (add + 1));
-      }
-    }
-    next.push_back(nodes.back());
-    nodes = next;
+    const Mesh next = Mesh::FromPoints(nodes).Split(pieces);
+    nodes.resize(next.tau.size());
+    for (size_t k = 0; k < nodes.size(); ++k) nodes[k] = next.tau[k] * L;
   }
   result.total_time_s = Since(start);
   return result;

@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <ostream>
 
+#include "path_error.h"
 #include "pose_constraint.h"
 #include "projected_function.h"
 #include "tp_functions.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/point_function.h"
-#include "sotp/core/quadrature.h"
 #include "sotp/models/ik.h"
 #include "sotp/models/kinematics.h"
 #include "sotp/solvers/registry.h"
@@ -35,14 +35,6 @@ struct JointRate {  // dq/ds = u
   }
 };
 
-models::Pose<double> Target(const Path& path, const std::optional<OrientationProfile>& orientation,
-                            const Eigen::Matrix3d& fallback_R, double s) {
-  models::Pose<double> pose;
-  pose.p = path.position(s) / 1000.0;
-  pose.R = orientation ? orientation->rotation(s) : fallback_R;
-  return pose;
-}
-
 // Projects q onto the path at s (same branch); throws if it is far off.
 Eigen::VectorXd SnapToPath(const models::RobotModel& model, const Path& path,
                            const std::optional<OrientationProfile>& orientation,
@@ -59,7 +51,7 @@ Eigen::VectorXd SnapToPath(const models::RobotModel& model, const Path& path,
   }
   const models::Pose<double> pose = models::tool_pose<double>(model, q);
   models::IkOptions ik;
-  const auto r = models::SolveIk(model, Target(path, orientation, pose.R, s), q, ik, !orientation);
+  const auto r = models::SolveIk(model, internal::PathTarget(path, orientation, pose.R, s), q, ik, !orientation);
   if (!r.ok) throw InputError(std::string(name) + ": cannot be moved onto the path: " + r.message);
   return r.q;
 }
@@ -141,7 +133,7 @@ std::vector<Eigen::VectorXd> IdealJointPath(const models::RobotModel& model, con
   models::IkOptions ik;
   ik.max_joint_step = 0.5;
   const auto q = models::FollowPath(
-      model, [&](double si) { return Target(path, orientation, R0, si); }, s, q0, ik,
+      model, [&](double si) { return internal::PathTarget(path, orientation, R0, si); }, s, q0, ik,
       !orientation);
   if (qmax.size() == model.dof()) {
     for (size_t k = 0; k < s.size(); ++k) CheckLimits(q[k], -qmax, qmax, s[k]);
@@ -265,7 +257,6 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
   Mesh mesh = Mesh::Uniform(options.initial_intervals);
   Solution previous;
   bool have_previous = false;
-  models::IkOptions ik;
   for (int it = 1; it <= options.max_iterations; ++it) {
     // Eq. 16 at the nodes, and its rate dc/dq u + dc/ds = 0 there (see AddPathRows).
     auto cp = transcription->Build(problem, {mesh}, have_previous ? &previous : nullptr,
@@ -287,34 +278,13 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
     rec.solver_iterations = r.iterations;
     rec.solve_time_s = r.wall_time_s;
     for (double tau : mesh.tau) rec.s_nodes.push_back(tau * L);
-    for (int k = 0; k < mesh.intervals(); ++k) {
-      const double a = ps.t[k], b = ps.t[k + 1], h = b - a;
-      double joint = 0.0;
-      Eigen::VectorXd dev = Eigen::VectorXd::Zero(n);
-      double cart = 0.0;
-      for (int g = 0; g < GaussLegendre8::kPoints; ++g) {
-        const double s = 0.5 * (a + b) + 0.5 * h * GaussLegendre8::kNodes[g];
-        const Eigen::VectorXd qt = ps.State(s);
-        const auto ideal = models::SolveIk(*model, Target(*path, orientation, R0, s), qt, ik,
-                                           !orientation);
-        if (!ideal.ok) {
-          dev.setConstant(INFINITY);
-          break;
-        }
-        dev += (0.5 * GaussLegendre8::kWeights[g]) * (qt - ideal.q).cwiseAbs();
-        cart = std::max(cart, (models::tool_position_mm(*model, qt) - path->position(s)).norm());
-      }
-      joint = dev.maxCoeff();
-      for (int j = 0; j < options.error_samples; ++j) {
-        const double s = a + h * (j + 0.5) / options.error_samples;
-        cart = std::max(cart,
-                        (models::tool_position_mm(*model, ps.State(s)) - path->position(s)).norm());
-      }
-      rec.joint_error.push_back(joint);
-      rec.cartesian_error.push_back(cart);
-      rec.max_joint_error_rad = std::max(rec.max_joint_error_rad, joint);
-      rec.max_cartesian_error_mm = std::max(rec.max_cartesian_error_mm, cart);
-    }
+    const internal::IntervalPathErrors err = internal::MeasurePathErrors(
+        *model, *path, orientation, R0, rec.s_nodes,
+        [&](double s) { return Eigen::VectorXd(ps.State(s)); }, options.error_samples);
+    rec.joint_error = err.joint;
+    rec.cartesian_error = err.cartesian;
+    rec.max_joint_error_rad = err.max_joint;
+    rec.max_cartesian_error_mm = err.max_cartesian;
     if (progress) {
       char line[256];
       std::snprintf(line, sizeof(line),
@@ -344,19 +314,10 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
       break;
     }
     // Algorithm 1 / eq. 27: I_k new nodes so that ratio_k (1 + I_k)^-4 <= 1.
-    std::vector<int> pieces(mesh.intervals(), 1);
+    const std::vector<int> pieces =
+        internal::RefinementPieces(err, options.tol_joint_rad, options.tol_cartesian_mm);
     int total = 1;
-    for (int k = 0; k < mesh.intervals(); ++k) {
-      const double ratio = std::max(rec.joint_error[k] / options.tol_joint_rad,
-                                    rec.cartesian_error[k] / options.tol_cartesian_mm);
-      if (ratio > 1.0) {
-        int add = 1;
-        while (add < 10 && ratio * std::pow(1.0 + add, -4.0) > 1.0) ++add;
-        if (!std::isfinite(ratio)) add = 3;
-        pieces[k] = 1 + add;
-      }
-      total += pieces[k];
-    }
+    for (int p : pieces) total += p;
     if (total > options.max_nodes) {
       result.message = "stopped: refinement would need " + std::to_string(total) +
                        " nodes (pp.max_nodes = " + std::to_string(options.max_nodes) + ")";

@@ -3,10 +3,12 @@
 /// The baselines the SOTP paper argues against (§1, §5), with the same model, limits and solver:
 ///  (a) traditional multiphase direct collocation with mesh refinement in the time domain: the
 ///      phases run between mesh nodes whose joint positions come straight from inverse
-///      kinematics (no path-planning stage), the whole full TP problem is solved on the mesh,
-///      the path discretization error of the resulting time trajectory is measured against the
-///      ideal path (same definitions and tolerances as PP), the mesh is refined by eq. 27, and
-///      the whole TP is solved again, until the tolerances hold;
+///      kinematics (no path-planning stage), the whole TP problem is solved on the mesh, the
+///      path discretization error of the joint path the TP follows (the cubic through the IK
+///      nodes; with the reduced TP the executed path itself) is measured against the ideal path
+///      with PP's definitions, at PP's points (8 Gauss + error_samples uniform per interval) and
+///      with PP's tolerances, the mesh is refined by PP's eq. 27 rule, and the whole TP is solved
+///      again, until the tolerances hold;
 ///  (b) the uniform-mesh variant: one TP solve on a uniform mesh of fewer than 20 nodes, with
 ///      its path error reported (the paper's "t_2s" group).
 
@@ -28,6 +30,7 @@ struct BaselineOptions {
   double max_time_s = 600;         ///< wall-time budget of (a); stops (unconverged) above it
   double tol_joint_rad = 1e-3;     ///< δ1, as PP
   double tol_cartesian_mm = 2e-3;  ///< δ2, as PP
+  int error_samples = 16;          ///< uniform samples per interval of the Cartesian error, as PP
   TrajectoryPlanningOptions tp;    ///< the TP problem solved at every iteration
   Eigen::VectorXd qmax;            ///< |q| <= qmax for the IK nodes (empty: none)
 };
