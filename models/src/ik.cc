@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include <Eigen/Dense>
@@ -41,6 +42,50 @@ Residual Evaluate(const Pose<double>& target, const Pose<double>& pose, double w
   return r;
 }
 
+// The kinematic workspace of SolveIk, kept per thread and rebuilt only when the model's
+// kinematics differ from the ones it was built for (every constant forward kinematics and the
+// Jacobian read is compared, so a different model at a reused address cannot be mistaken for
+// the cached one). Building RobotData allocates ~20 vectors; the PP's error estimate calls
+// SolveIk about a thousand times per refinement iteration.
+bool SameKinematics(const RobotData<double>& d, const RobotModel& model) {
+  if (d.dof != model.dof()) return false;
+  const auto& joints = model.joints();
+  for (int i = 0; i < d.dof; ++i) {
+    const Joint& j = joints[i];
+    if (d.revolute[i] != (j.type == JointType::kRevolute)) return false;
+    for (int r = 0; r < 3; ++r) {
+      if (d.origin_p[i][r] != j.origin.p[r] || d.axis[i][r] != j.axis[r]) return false;
+      for (int c = 0; c < 3; ++c) {
+        if (d.origin_R[i](r, c) != j.origin.R(r, c)) return false;
+      }
+    }
+  }
+  for (int r = 0; r < 3; ++r) {
+    if (d.tool_p[r] != model.tool().p[r]) return false;
+    for (int c = 0; c < 3; ++c) {
+      if (d.tool_R(r, c) != model.tool().R(r, c)) return false;
+    }
+  }
+  return true;
+}
+
+RobotData<double>& IkWorkspace(const RobotModel& model) {
+  thread_local std::unique_ptr<RobotData<double>> d;
+  if (!d || !SameKinematics(*d, model)) d = std::make_unique<RobotData<double>>(model);
+  return *d;
+}
+
+// Smallest singular value of Jw (m x n, m <= 6) from the eigenvalues of its min(m, n)-square
+// Gram matrix: absolute accuracy ~1e-8 sigma_max, ample against singular_value_threshold (1e-4),
+// and several times cheaper than a JacobiSVD of the dynamic matrix.
+double MinSingularValue(const Eigen::MatrixXd& Jw) {
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  if (Jw.rows() == 0 || Jw.cols() == 0) return 0.0;
+  const Small G = Jw.rows() <= Jw.cols() ? Small(Jw * Jw.transpose()) : Small(Jw.transpose() * Jw);
+  const Eigen::SelfAdjointEigenSolver<Small> eig(G, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(eig.eigenvalues()[0], 0.0));
+}
+
 }  // namespace
 
 std::string IkOptions::Validate() const {
@@ -58,11 +103,10 @@ IkResult SolveIk(const RobotModel& model, const Pose<double>& target, const Eige
                  const IkOptions& options, bool position_only) {
   CheckSize(model, seed.size(), "IK seed");
   if (const std::string err = options.Validate(); !err.empty()) throw InputError("IkOptions: " + err);
-  const int n = model.dof();
   const int m = position_only ? 3 : 6;
   const double w = options.rotation_weight;
   const Eigen::VectorXd lo = model.position_lower(), hi = model.position_upper();
-  RobotData<double> d(model);
+  RobotData<double>& d = IkWorkspace(model);
   Eigen::Matrix<double, 6, Eigen::Dynamic> J;
   IkResult res;
   res.q = seed;
@@ -103,8 +147,7 @@ IkResult SolveIk(const RobotModel& model, const Pose<double>& target, const Eige
   tool_jacobian(model, d, res.q, J);
   Eigen::MatrixXd Jw = J.topRows(m);
   if (!position_only) Jw.bottomRows(3) *= w;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jw);
-  res.min_singular_value = svd.singularValues().size() ? svd.singularValues()(std::min(m, n) - 1) : 0.0;
+  res.min_singular_value = MinSingularValue(Jw);
   std::ostringstream os;
   os.precision(4);
   const std::string what = "IK target " + Mm(target.p) + (position_only ? " (position only)" : "");

@@ -5,6 +5,7 @@
 
 #include "sotp/core/quadrature.h"
 #include "sotp/models/ik.h"
+#include "sotp/models/robot_data.h"
 #include "sotp/transcription/mesh_refinement.h"
 
 namespace sotp::recipes::internal {
@@ -25,6 +26,12 @@ IntervalPathErrors MeasurePathErrors(const models::RobotModel& model, const Path
   IntervalPathErrors e;
   const models::IkOptions ik;
   const int n = model.dof();
+  models::RobotData<double> d(model);
+  auto deviation = [&](const Eigen::VectorXd& q, double s) {  // mm
+    models::update_kinematics(model, d, q);
+    const Eigen::Vector3d p(d.tool_world_p[0], d.tool_world_p[1], d.tool_world_p[2]);
+    return (1000.0 * p - path.position(s)).norm();
+  };
   for (size_t k = 0; k + 1 < s_nodes.size(); ++k) {
     const double a = s_nodes[k], b = s_nodes[k + 1], h = b - a;
     Eigen::VectorXd dev = Eigen::VectorXd::Zero(n);
@@ -39,11 +46,11 @@ IntervalPathErrors MeasurePathErrors(const models::RobotModel& model, const Path
         break;
       }
       dev += (0.5 * GaussLegendre8::kWeights[g]) * (q - ideal.q).cwiseAbs();
-      cart = std::max(cart, (models::tool_position_mm(model, q) - path.position(s)).norm());
+      cart = std::max(cart, deviation(q, s));
     }
     for (int j = 0; j < samples; ++j) {
       const double s = a + h * (j + 0.5) / samples;
-      cart = std::max(cart, (models::tool_position_mm(model, q_of_s(s)) - path.position(s)).norm());
+      cart = std::max(cart, deviation(q_of_s(s), s));
     }
     e.joint.push_back(dev.maxCoeff());
     e.cartesian.push_back(cart);
