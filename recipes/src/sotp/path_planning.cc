@@ -251,6 +251,17 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
   const auto transcription = MakeTranscription(TranscriptionKind::kHermiteSimpson);
   const auto solver = MakeSolver(options.solver);
   solver->ValidateOptions(options.solver_options);
+  // MUMPS scaling off unless set: the PP's KKT systems are well scaled (unit rows of the defects,
+  // mm and rad path rows), and its scaling passes were 10-11 % of the PP's instructions on the
+  // circle and the polyline, with the same iterates (docs/sotp.md, "Speed: path planning").
+  SolverOptions solver_options = options.solver_options;
+  if (options.solver == "ipopt") {
+    for (const char* key : {"mumps_permuting_scaling", "mumps_scaling"}) {
+      bool set = false;
+      for (const auto& kv : solver_options.backend_options) set = set || kv.first == key;
+      if (!set) solver_options.backend_options.emplace_back(key, "0");
+    }
+  }
   const Eigen::Matrix3d R0 = models::tool_pose<double>(*model, q0).R;
 
   PathPlanningResult result;
@@ -263,7 +274,7 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
                                    [&](CollocationProblem& c, Nlp& nlp) {
                                      AddPathRows(c, nlp, pose, pose_names, L, qf.has_value());
                                    });
-    const SolveResult r = solver->Solve(cp->nlp(), options.solver_options);
+    const SolveResult r = solver->Solve(cp->nlp(), solver_options);
     result.solve_time_s += r.wall_time_s;
     result.total_solver_iterations += r.iterations;
     result.solved = r.success();
