@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <ostream>
 
+#include "path_error.h"
 #include "pose_constraint.h"
 #include "projected_function.h"
 #include "tp_functions.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/point_function.h"
-#include "sotp/core/quadrature.h"
 #include "sotp/models/ik.h"
 #include "sotp/models/kinematics.h"
 #include "sotp/solvers/registry.h"
@@ -35,14 +35,6 @@ struct JointRate {  // dq/ds = u
   }
 };
 
-models::Pose<double> Target(const Path& path, const std::optional<OrientationProfile>& orientation,
-                            const Eigen::Matrix3d& fallback_R, double s) {
-  models::Pose<double> pose;
-  pose.p = path.position(s) / 1000.0;
-  pose.R = orientation ? orientation->rotation(s) : fallback_R;
-  return pose;
-}
-
 // Projects q onto the path at s (same branch); throws if it is far off.
 Eigen::VectorXd SnapToPath(const models::RobotModel& model, const Path& path,
                            const std::optional<OrientationProfile>& orientation,
@@ -59,7 +51,7 @@ Eigen::VectorXd SnapToPath(const models::RobotModel& model, const Path& path,
   }
   const models::Pose<double> pose = models::tool_pose<double>(model, q);
   models::IkOptions ik;
-  const auto r = models::SolveIk(model, Target(path, orientation, pose.R, s), q, ik, !orientation);
+  const auto r = models::SolveIk(model, internal::PathTarget(path, orientation, pose.R, s), q, ik, !orientation);
   if (!r.ok) throw InputError(std::string(name) + ": cannot be moved onto the path: " + r.message);
   return r.q;
 }
@@ -74,6 +66,47 @@ void CheckLimits(const Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eige
                     "[%.4f, %.4f]",
                     s, i + 1, q[i], lo[i], hi[i]);
       throw InputError(msg);
+    }
+  }
+}
+
+// The path constraint of the PP NLP. Eq. 16 asks for c(q, s) = 0 at every collocation point;
+// with a full pose on a six-joint arm that pins q at the nodes *and* the midpoints, and the
+// Hermite–Simpson rows (eqs. 14-15) then fix only the differences u_k - u_k+1 of the node slopes
+// (eq. 15 with q_k, q_m, q_k+1 given): the slopes are a running sum of per-interval errors, the
+// interpolant's error is O(h^3) and global (it drifts along the path; refining one interval
+// cannot remove what the others accumulated). We impose instead c = 0 at the nodes and its
+// rate along the path, dc/dq u + dc/ds = 0, at the nodes: q_k and u_k are then those of the
+// ideal joint path, the midpoint follows from eq. 15, and q~ is the cubic Hermite interpolant
+// of the ideal joint path (error h^4/384 max|q''''|, local). With fewer rows than joints
+// (orientation: none) both leave the null-space motion to the cost, as eq. 16 did.
+void AddPathRows(CollocationProblem& cp, Nlp& nlp, const std::shared_ptr<const NlpFunction>& pose,
+                 const std::vector<std::string>& names, double L, bool fixed_end) {
+  const int n = cp.problem().phases[0].nx, m = pose->num_outputs();
+  const Mesh& mesh = cp.meshes()[0];
+  const int K = mesh.intervals() + 1;
+  for (int k = 0; k < K; ++k) {
+    const double s = mesh.tau[k] * L;
+    const int point = cp.node_point(k);
+    const int xi = cp.state_index(0, point), ui = cp.control_index(0, point);
+    std::vector<int> q(n), qu(2 * n);
+    for (int i = 0; i < n; ++i) {
+      q[i] = qu[i] = xi + i;
+      qu[n + i] = ui + i;
+    }
+    const std::string at = "[node " + std::to_string(k) + "]";
+    // At s = 0 (and s = L with qf) q is fixed by bounds: c there would be a redundant row.
+    if (k > 0 && !(k == K - 1 && fixed_end)) {
+      const int f = nlp.AddFunction(std::make_shared<internal::FixedArcLengthFunction>(pose, s), q,
+                                    "path" + at);
+      for (int i = 0; i < m; ++i) {
+        nlp.AddTerm(nlp.AddConstraint(0.0, 0.0, "path" + at + "." + names[i]), f, i, 1.0);
+      }
+    }
+    const int f = nlp.AddFunction(std::make_shared<internal::PathRateConstraint>(pose, s), qu,
+                                  "path_rate" + at);
+    for (int i = 0; i < m; ++i) {
+      nlp.AddTerm(nlp.AddConstraint(0.0, 0.0, "path_rate" + at + "." + names[i]), f, i, 1.0);
     }
   }
 }
@@ -100,7 +133,7 @@ std::vector<Eigen::VectorXd> IdealJointPath(const models::RobotModel& model, con
   models::IkOptions ik;
   ik.max_joint_step = 0.5;
   const auto q = models::FollowPath(
-      model, [&](double si) { return Target(path, orientation, R0, si); }, s, q0, ik,
+      model, [&](double si) { return internal::PathTarget(path, orientation, R0, si); }, s, q0, ik,
       !orientation);
   if (qmax.size() == model.dof()) {
     for (size_t k = 0; k < s.size(); ++k) CheckLimits(q[k], -qmax, qmax, s[k]);
@@ -189,25 +222,17 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
   if (options.regularization > 0) {
     ph.lagrange = internal::MakeControlEnergy(n, n, 0, n, options.regularization);
   }
-  BoundedFunction pose;
-  pose.name = "path";
-  // z = [q, u, s]: the arc length is the point's own time argument.
-  pose.function = std::make_shared<internal::PoseConstraint>(
-      model, path, orientation, 2 * n + 1,
-      std::make_shared<internal::AffineArcLength>(2 * n, 0.0, 1.0));
+  // The path constraint c(q, s) = 0 (eq. 16) on inputs [q, s].
+  std::shared_ptr<const NlpFunction> pose = std::make_shared<internal::PoseConstraint>(
+      model, path, orientation, n + 1, std::make_shared<internal::AffineArcLength>(n, 0.0, 1.0));
   {
     // Fewer joints than constraint rows (e.g. one joint on a line): keep the rows along which
     // the tool can move. The IK continuation above has already checked the path is reachable.
-    Eigen::VectorXd z0 = Eigen::VectorXd::Zero(2 * n + 1);
+    Eigen::VectorXd z0 = Eigen::VectorXd::Zero(n + 1);
     z0.head(n) = q0;
-    pose.function = internal::ProjectOntoMotionSpace(pose.function, z0, n);
+    pose = internal::ProjectOntoMotionSpace(pose, z0, n);
   }
-  const int m = pose.function->num_outputs();
-  pose.lower = pose.upper = Eigen::VectorXd::Zero(m);
-  pose.component_names = internal::PoseComponentNames(*pose.function);
-  pose.skip_first_point = true;
-  pose.skip_last_point = qf.has_value();
-  ph.path.push_back(pose);
+  const std::vector<std::string> pose_names = internal::PoseComponentNames(*pose);
   if (options.guess == PathPlanningOptions::Guess::kIk) {
     ph.guess.t.resize(dense + 1);
     ph.guess.x.resize(n, dense + 1);
@@ -226,16 +251,30 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
   const auto transcription = MakeTranscription(TranscriptionKind::kHermiteSimpson);
   const auto solver = MakeSolver(options.solver);
   solver->ValidateOptions(options.solver_options);
+  // MUMPS scaling off unless set: the PP's KKT systems are well scaled (unit rows of the defects,
+  // mm and rad path rows), and its scaling passes were 10-11 % of the PP's instructions on the
+  // circle and the polyline, with the same iterates (docs/sotp.md, "Speed: path planning").
+  SolverOptions solver_options = options.solver_options;
+  if (options.solver == "ipopt") {
+    for (const char* key : {"mumps_permuting_scaling", "mumps_scaling"}) {
+      bool set = false;
+      for (const auto& kv : solver_options.backend_options) set = set || kv.first == key;
+      if (!set) solver_options.backend_options.emplace_back(key, "0");
+    }
+  }
   const Eigen::Matrix3d R0 = models::tool_pose<double>(*model, q0).R;
 
   PathPlanningResult result;
   Mesh mesh = Mesh::Uniform(options.initial_intervals);
   Solution previous;
   bool have_previous = false;
-  models::IkOptions ik;
   for (int it = 1; it <= options.max_iterations; ++it) {
-    auto cp = transcription->Build(problem, {mesh}, have_previous ? &previous : nullptr);
-    const SolveResult r = solver->Solve(cp->nlp(), options.solver_options);
+    // Eq. 16 at the nodes, and its rate dc/dq u + dc/ds = 0 there (see AddPathRows).
+    auto cp = transcription->Build(problem, {mesh}, have_previous ? &previous : nullptr,
+                                   [&](CollocationProblem& c, Nlp& nlp) {
+                                     AddPathRows(c, nlp, pose, pose_names, L, qf.has_value());
+                                   });
+    const SolveResult r = solver->Solve(cp->nlp(), solver_options);
     result.solve_time_s += r.wall_time_s;
     result.total_solver_iterations += r.iterations;
     result.solved = r.success();
@@ -250,34 +289,13 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
     rec.solver_iterations = r.iterations;
     rec.solve_time_s = r.wall_time_s;
     for (double tau : mesh.tau) rec.s_nodes.push_back(tau * L);
-    for (int k = 0; k < mesh.intervals(); ++k) {
-      const double a = ps.t[k], b = ps.t[k + 1], h = b - a;
-      double joint = 0.0;
-      Eigen::VectorXd dev = Eigen::VectorXd::Zero(n);
-      double cart = 0.0;
-      for (int g = 0; g < GaussLegendre8::kPoints; ++g) {
-        const double s = 0.5 * (a + b) + 0.5 * h * GaussLegendre8::kNodes[g];
-        const Eigen::VectorXd qt = ps.State(s);
-        const auto ideal = models::SolveIk(*model, Target(*path, orientation, R0, s), qt, ik,
-                                           !orientation);
-        if (!ideal.ok) {
-          dev.setConstant(INFINITY);
-          break;
-        }
-        dev += (0.5 * GaussLegendre8::kWeights[g]) * (qt - ideal.q).cwiseAbs();
-        cart = std::max(cart, (models::tool_position_mm(*model, qt) - path->position(s)).norm());
-      }
-      joint = dev.maxCoeff();
-      for (int j = 0; j < options.error_samples; ++j) {
-        const double s = a + h * (j + 0.5) / options.error_samples;
-        cart = std::max(cart,
-                        (models::tool_position_mm(*model, ps.State(s)) - path->position(s)).norm());
-      }
-      rec.joint_error.push_back(joint);
-      rec.cartesian_error.push_back(cart);
-      rec.max_joint_error_rad = std::max(rec.max_joint_error_rad, joint);
-      rec.max_cartesian_error_mm = std::max(rec.max_cartesian_error_mm, cart);
-    }
+    const internal::IntervalPathErrors err = internal::MeasurePathErrors(
+        *model, *path, orientation, R0, rec.s_nodes,
+        [&](double s) { return Eigen::VectorXd(ps.State(s)); }, options.error_samples);
+    rec.joint_error = err.joint;
+    rec.cartesian_error = err.cartesian;
+    rec.max_joint_error_rad = err.max_joint;
+    rec.max_cartesian_error_mm = err.max_cartesian;
     if (progress) {
       char line[256];
       std::snprintf(line, sizeof(line),
@@ -307,19 +325,10 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
       break;
     }
     // Algorithm 1 / eq. 27: I_k new nodes so that ratio_k (1 + I_k)^-4 <= 1.
-    std::vector<int> pieces(mesh.intervals(), 1);
+    const std::vector<int> pieces =
+        internal::RefinementPieces(err, options.tol_joint_rad, options.tol_cartesian_mm);
     int total = 1;
-    for (int k = 0; k < mesh.intervals(); ++k) {
-      const double ratio = std::max(rec.joint_error[k] / options.tol_joint_rad,
-                                    rec.cartesian_error[k] / options.tol_cartesian_mm);
-      if (ratio > 1.0) {
-        int add = 1;
-        while (add < 10 && ratio * std::pow(1.0 + add, -4.0) > 1.0) ++add;
-        if (!std::isfinite(ratio)) add = 3;
-        pieces[k] = 1 + add;
-      }
-      total += pieces[k];
-    }
+    for (int p : pieces) total += p;
     if (total > options.max_nodes) {
       result.message = "stopped: refinement would need " + std::to_string(total) +
                        " nodes (pp.max_nodes = " + std::to_string(options.max_nodes) + ")";
