@@ -175,6 +175,23 @@ void Nlp::set_initial_point(const Eigen::VectorXd& x0) {
   x_initial_ = x0;
 }
 
+void Nlp::set_initial_multipliers(const NlpMultipliers& m) {
+  auto check = [](const Eigen::VectorXd& v, int size, const char* name) {
+    if (v.size() != size) {
+      throw InputError(std::string("Nlp::set_initial_multipliers: ") + name + " has size " +
+                       std::to_string(v.size()) + ", expected " + std::to_string(size));
+    }
+    if (!v.allFinite()) {
+      throw InputError(std::string("Nlp::set_initial_multipliers: ") + name +
+                       " has a non-finite entry");
+    }
+  };
+  check(m.lambda, num_constraints(), "lambda");
+  check(m.z_lower, num_variables(), "z_lower");
+  check(m.z_upper, num_variables(), "z_upper");
+  initial_multipliers_ = {m.lambda, m.z_lower.cwiseMax(0.0), m.z_upper.cwiseMax(0.0)};
+}
+
 void Nlp::Finalize() {
   CheckBuilding("Finalize");
   const int n = num_variables();

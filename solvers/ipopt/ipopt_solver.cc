@@ -147,6 +147,9 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
                       options.hessian == SolverOptions::Hessian::kExact && nlp.has_hessian()
                           ? "exact"
                           : "limited-memory");
+  // A multiplier guess on the Nlp means a warm start from (initial point, multipliers); the
+  // backend options below can still turn it off.
+  if (nlp.has_initial_multipliers()) list.SetStringValue("warm_start_init_point", "yes");
   for (const auto& [key, value] : options.backend_options) {
     if (!ApplyIpoptOption(*app, key, value)) {
       throw InputError("Ipopt option '" + key + "' = '" + value + "': rejected by Ipopt");

@@ -61,13 +61,20 @@ bool NlpTnlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, 
   if (init_x) {
     for (Ipopt::Index j = 0; j < n; ++j) x[j] = nlp_.initial_point()[j];
   }
-  // The Nlp carries no multiplier guess; a warm start (warm_start_init_point yes) starts from
-  // zero multipliers, which Ipopt then pushes away from zero (warm_start_mult_bound_push).
+  // Ipopt asks for multipliers only with warm_start_init_point yes: the Nlp's guess if it has
+  // one (DoSolve then turns the warm start on), else zero, which Ipopt pushes away from zero
+  // (warm_start_mult_bound_push).
+  const NlpMultipliers& guess = nlp_.initial_multipliers();
   if (init_z) {
-    for (Ipopt::Index j = 0; j < n; ++j) z_L[j] = z_U[j] = 0.0;
+    const bool have = guess.z_lower.size() == n;
+    for (Ipopt::Index j = 0; j < n; ++j) {
+      z_L[j] = have ? guess.z_lower[j] : 0.0;
+      z_U[j] = have ? guess.z_upper[j] : 0.0;
+    }
   }
   if (init_lambda) {
-    for (Ipopt::Index r = 0; r < m; ++r) lambda[r] = 0.0;
+    const bool have = guess.lambda.size() == m;
+    for (Ipopt::Index r = 0; r < m; ++r) lambda[r] = have ? guess.lambda[r] : 0.0;
   }
   return true;
 }

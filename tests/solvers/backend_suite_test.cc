@@ -154,6 +154,33 @@ TEST_P(BackendFailures, UnfinalizedNlpIsAnInputError) {
   EXPECT_THROW(MakeSolver(GetParam())->Solve(nlp, SolverOptions{}), InputError);
 }
 
+TEST(NlpMultiplierGuess, WrongSizesAndNonFiniteEntriesAreInputErrorsNamingTheVector) {
+  std::unique_ptr<Nlp> nlp = MakeHs071();  // 4 variables, 2 rows
+  const Eigen::Vector4d z = Eigen::Vector4d::Zero();
+  auto message = [&](const NlpMultipliers& m) {
+    try {
+      nlp->set_initial_multipliers(m);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({Eigen::Vector3d::Zero(), z, z}).find("lambda has size 3, expected 2"),
+            std::string::npos);
+  EXPECT_NE(message({Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), z}).find("z_lower"),
+            std::string::npos);
+  EXPECT_NE(message({Eigen::Vector2d(0, NAN), z, z}).find("lambda has a non-finite entry"),
+            std::string::npos);
+  EXPECT_FALSE(nlp->has_initial_multipliers());
+  // Bound multipliers are clamped at zero from below (they are >= 0 by convention).
+  nlp->set_initial_multipliers({Eigen::Vector2d(-1, 2), Eigen::Vector4d(-1, 0, 3, 0), z});
+  ASSERT_TRUE(nlp->has_initial_multipliers());
+  EXPECT_EQ(nlp->initial_multipliers().z_lower, Eigen::Vector4d(0, 0, 3, 0));
+  EXPECT_EQ(nlp->initial_multipliers().lambda, Eigen::Vector2d(-1, 2));
+  nlp->clear_initial_multipliers();
+  EXPECT_FALSE(nlp->has_initial_multipliers());
+}
+
 INSTANTIATE_TEST_SUITE_P(AllAvailable, BackendFailures,
                          ::testing::ValuesIn(AvailableSolverNames()),
                          [](const ::testing::TestParamInfo<std::string>& info) {

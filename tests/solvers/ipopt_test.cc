@@ -131,6 +131,53 @@ TEST(Ipopt, RecoversFromFailedEvaluationsByBacktracking) {
   EXPECT_NEAR(r.x[0], 1.0, 1e-6);
 }
 
+// A re-solve from the previous primal-dual point (Nlp::set_initial_multipliers): HS071 with the
+// constraint sum x^2 = 40 moved to 40.5 is solved cold and from the optimum of the original
+// problem with its multipliers; both reach the same point (against a cold solve, since HS071 has
+// no published optimum for 40.5), the warm one in fewer iterations. Without the multipliers, a
+// warm_start_init_point start from the same x has only zero multipliers to start from.
+TEST(Ipopt, WarmStartFromThePreviousPrimalDualPointTakesFewerIterations) {
+  std::unique_ptr<Nlp> first = MakeHs071();
+  const SolveResult r0 = MakeSolver("ipopt")->Solve(*first, SolverOptions{});
+  ASSERT_EQ(r0.status, SolveStatus::kSolved) << r0.FullReport();
+  auto moved = [] {
+    std::unique_ptr<Nlp> nlp = MakeHs071();
+    nlp->SetConstraintBounds(1, 40.5, 40.5);
+    return nlp;
+  };
+  std::unique_ptr<Nlp> cold = moved(), warm = moved();
+  SolverOptions o;
+  const SolveResult rc = MakeSolver("ipopt")->Solve(*cold, o);
+  ASSERT_EQ(rc.status, SolveStatus::kSolved) << rc.FullReport();
+  warm->set_initial_point(r0.x);
+  EXPECT_FALSE(warm->has_initial_multipliers());
+  warm->set_initial_multipliers({r0.lambda, r0.z_lower, r0.z_upper});
+  ASSERT_TRUE(warm->has_initial_multipliers());
+  o.backend_options = {{"mu_init", "1e-6"}, {"warm_start_bound_push", "1e-6"},
+                       {"warm_start_mult_bound_push", "1e-6"}};
+  const SolveResult rw = MakeSolver("ipopt")->Solve(*warm, o);
+  ASSERT_EQ(rw.status, SolveStatus::kSolved) << rw.FullReport();
+  EXPECT_LT((rw.x - rc.x).lpNorm<Eigen::Infinity>(), 1e-6) << rw.x.transpose();
+  EXPECT_NEAR(rw.lambda[1], rc.lambda[1], 1e-5);
+  EXPECT_LT(rw.iterations, rc.iterations) << "warm " << rw.iterations << ", cold " << rc.iterations;
+  EXPECT_LE(rw.iterations, 4) << rw.FullReport();
+  // The multipliers are what made the difference: the same start and options without them.
+  std::unique_ptr<Nlp> primal = moved();
+  primal->set_initial_point(r0.x);
+  o.backend_options.push_back({"warm_start_init_point", "yes"});
+  const SolveResult rp = MakeSolver("ipopt")->Solve(*primal, o);
+  EXPECT_GT(rp.iterations, rw.iterations) << rp.FullReport();
+  // A backend option can still turn the warm start off: then Ipopt starts cold from x.
+  SolverOptions off;
+  off.backend_options = {{"warm_start_init_point", "no"}};
+  std::unique_ptr<Nlp> again = moved();
+  again->set_initial_point(r0.x);
+  again->set_initial_multipliers({r0.lambda, r0.z_lower, r0.z_upper});
+  const SolveResult ro = MakeSolver("ipopt")->Solve(*again, off);
+  ASSERT_TRUE(ro.success()) << ro.FullReport();
+  EXPECT_GT(ro.iterations, rw.iterations);
+}
+
 TEST(Ipopt, BackendOptionsOverrideTheMappedFields) {
   std::unique_ptr<Nlp> nlp = MakeHs071();
   SolverOptions o;

@@ -30,6 +30,19 @@ TEST(Slsqp, HasNoMultipliersAndSaysWhatIterationsCount) {
   EXPECT_NE(r.message.find("objective evaluations"), std::string::npos) << r.message;
 }
 
+// NLopt's SLSQP takes no multiplier guess: one set on the Nlp is ignored (the same iterates).
+TEST(Slsqp, IgnoresAMultiplierGuess) {
+  std::unique_ptr<Nlp> plain = MakeHs071(), guessed = MakeHs071();
+  guessed->set_initial_multipliers({Eigen::Vector2d(-0.5, 0.2), Eigen::Vector4d::Constant(1.0),
+                                    Eigen::Vector4d::Zero()});
+  const SolveResult a = MakeSolver("nlopt-slsqp")->Solve(*plain, SolverOptions{});
+  const SolveResult b = MakeSolver("nlopt-slsqp")->Solve(*guessed, SolverOptions{});
+  ASSERT_TRUE(a.success()) << a.FullReport();
+  ASSERT_TRUE(b.success()) << b.FullReport();
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ((a.x - b.x).lpNorm<Eigen::Infinity>(), 0.0);
+}
+
 TEST(Slsqp, EliminatesFixedVariablesAndConstantRows) {
   std::unique_ptr<Nlp> nlp = MakeEqualityQp(true);
   const SolveResult r = SolveSlsqp(*nlp);

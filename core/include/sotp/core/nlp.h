@@ -35,6 +35,14 @@ struct NlpEvalStats {
   void Reset() { *this = NlpEvalStats{}; }
 };
 
+/// Multipliers of an NLP point, in the sign convention of sotp/solvers/solver.h:
+/// grad f + J^T lambda - z_lower + z_upper = 0 at a KKT point, z_lower, z_upper >= 0.
+struct NlpMultipliers {
+  Eigen::VectorXd lambda;   ///< constraint multipliers, size num_constraints
+  Eigen::VectorXd z_lower;  ///< lower-bound multipliers, size num_variables
+  Eigen::VectorXd z_upper;  ///< upper-bound multipliers, size num_variables
+};
+
 class Nlp {
  public:
   Nlp() = default;
@@ -88,6 +96,18 @@ class Nlp {
   const Eigen::VectorXd& constraint_upper() const { return g_upper_; }
   const Eigen::VectorXd& initial_point() const { return x_initial_; }
   void set_initial_point(const Eigen::VectorXd& x0);
+  /// A multiplier guess to start from together with initial_point(), e.g. the multipliers a
+  /// solver returned for a neighbouring problem with the same variables and rows (a re-solve
+  /// after a bound change). Backends that can use one do (Ipopt: it then starts with
+  /// warm_start_init_point, see docs/framework.md); the others ignore it. Bound multipliers are
+  /// clamped at 0 from below.
+  /// @throws sotp::InputError for wrong sizes or non-finite entries.
+  void set_initial_multipliers(const NlpMultipliers& m);
+  void clear_initial_multipliers() { initial_multipliers_ = NlpMultipliers{}; }
+  bool has_initial_multipliers() const { return initial_multipliers_.lambda.size() > 0 ||
+                                                initial_multipliers_.z_lower.size() > 0; }
+  /// The guess (empty vectors when none was set).
+  const NlpMultipliers& initial_multipliers() const { return initial_multipliers_; }
   const std::string& variable_label(int j) const { return x_labels_[j]; }
   const std::string& constraint_label(int r) const { return g_labels_[r]; }
   const std::string& function_label(int f) const { return functions_[f].label; }
@@ -155,6 +175,7 @@ class Nlp {
   bool finalized_ = false;
   bool has_hessian_ = true;
   Eigen::VectorXd x_lower_, x_upper_, x_initial_;
+  NlpMultipliers initial_multipliers_;
   Eigen::VectorXd g_lower_, g_upper_;
   std::vector<std::string> x_labels_, g_labels_;
   std::vector<FunctionEntry> functions_;
