@@ -367,7 +367,8 @@ PathPlanningResult OneJointExactPp(double L_mm, int intervals) {
 }
 
 // Minimum time along the one-joint line of length L_mm: only velocity and acceleration limits.
-OneJointRun RunOneJoint(double L_mm, TpFormulation formulation, int intervals_per_phase) {
+OneJointRun RunOneJoint(double L_mm, TpFormulation formulation, int intervals_per_phase,
+                        bool warm_start_full = true) {
   const double v = 0.1, a = 0.5;
   const ModelPtr model = OneJointModel(v, a);
   const PathPtr path = OneJointLine(*model, L_mm);
@@ -380,6 +381,7 @@ OneJointRun RunOneJoint(double L_mm, TpFormulation formulation, int intervals_pe
   o.objective = TpObjective::kTime;
   o.speed_profile = SpeedProfile::kFree;
   o.intervals_per_phase = intervals_per_phase;
+  o.warm_start_full = warm_start_full;
   o.limits.position_lower = Eigen::VectorXd::Constant(1, -10.0);
   o.limits.position_upper = Eigen::VectorXd::Constant(1, 10.0);
   o.limits.velocity = Eigen::VectorXd::Constant(1, v);
@@ -435,6 +437,32 @@ TEST(SotpRecipe, OneJointFullFormulationMatchesClosedForm) {
   ExpectClosedForm(cruise, "full_200mm");
   const OneJointRun bang = RunOneJoint(10.0, TpFormulation::kFull, kOneJointFullIntervalsPerPhase);
   ExpectClosedForm(bang, "full_10mm");
+}
+
+// The full form's control limits on the whole interval (trajectory_planning.cc,
+// SolveWithLimitCheck): its q̈ interpolant is the quadratic through an interval's three points,
+// and two linear rows per interval bound all of it. The 1 ms check (an independent sampling of
+// the interpolants) is the reference: it must pass to 1 + 1e-6, and a plan that holds the limits
+// everywhere cannot be faster than the closed form T* (slack 1e-6 for the solver's tolerances).
+// Without the reduced warm start nothing predicts where the rows are needed: the first solve
+// breaks the acceleration limit between points, the check catches it and the re-solve imposes
+// the limit on those intervals. With it (the default) the rows are in the first solve.
+void ExpectLimitsHoldEverywhere(const OneJointRun& run, const char* tag) {
+  ExpectClosedForm(run, tag);
+  EXPECT_LE(run.tp.max_limit_ratio, 1 + 1e-6) << tag << ": " << run.tp.max_limit_label;
+  EXPECT_GE(run.tp.duration_s, run.T_star * (1 - 1e-6)) << tag;
+}
+
+TEST(SotpRecipe, FullFormulationPredictsTheWholeIntervalLimitsFromTheReducedPlan) {
+  for (double L : {200.0, 10.0}) {
+    const OneJointRun run = RunOneJoint(L, TpFormulation::kFull, kOneJointFullIntervalsPerPhase, true);
+    ASSERT_TRUE(run.tp.solved) << run.tp.message;
+    const std::string tag = "full_warm_" + std::to_string(static_cast<int>(L)) + "mm";
+    // 10 mm: one solve. 200 mm: the cruise at the velocity limit (a state, not covered by the
+    // whole-interval rows) bulges 3e-6 above it between points; one re-solve scales it.
+    EXPECT_LE(run.tp.solves, L < 100 ? 1 : 2) << tag;
+    ExpectLimitsHoldEverywhere(run, tag.c_str());
+  }
 }
 
 // The full form at N = 8. Measured: 3.2e-4 (200 mm) and 2.1e-4 (10 mm) relative error. It was
@@ -594,6 +622,29 @@ TEST(SotpRecipe, FullAndReducedAgreeOnDuration) {
   ASSERT_TRUE(r.full.solved) << r.full.status << ": " << r.full.message;
   EXPECT_LE(r.rel_diff, 0.005) << "full " << r.full.duration_s << " s, reduced "
                                << r.reduced.duration_s << " s";
+}
+
+// A limit the prediction skipped is caught and enforced: without the reduced warm start (so
+// no whole-interval rows in the first solve) the full form's first solve on the 60 mm line
+// breaks an acceleration limit between the collocation points; the check finds it, the
+// re-solve imposes it on the whole interval, and the 1 ms check then passes to 1 + 1e-6.
+TEST(SotpRecipe, FullFormulationCatchesAnUnpredictedExcessAndEnforcesIt) {
+  ASSERT_TRUE(Line().pp.converged) << Line().pp.message;
+  const LineCase& c = Line();
+  TrajectoryPlanningOptions o = LineTpOptions(TpFormulation::kFull);
+  o.warm_start_full = false;
+  std::ostringstream log;
+  const TrajectoryPlanningResult r = PlanTrajectory(Rocr6(), c.path, c.orientation, c.pp, o, &log);
+  ASSERT_TRUE(r.solved) << r.status << ": " << r.message << "\n" << log.str();
+  EXPECT_GE(r.solves, 2) << log.str();
+  EXPECT_NE(log.str().find("x its limit"), std::string::npos) << log.str();
+  EXPECT_LE(r.max_limit_ratio, 1 + 1e-6) << r.max_limit_label << "\n" << log.str();
+  EXPECT_LE(std::abs(r.duration_s - LineFullVsReduced().reduced.duration_s) /
+                LineFullVsReduced().reduced.duration_s,
+            0.005);
+  // With the warm start (the default) the rows are there from the first solve.
+  EXPECT_EQ(LineFullVsReduced().full.solves, 1);
+  EXPECT_LE(LineFullVsReduced().full.max_limit_ratio, 1 + 1e-6);
 }
 
 // Every derivative of both TP NLPs (Jacobian and Lagrangian Hessian: inverse dynamics in nested

@@ -27,6 +27,12 @@ struct LimitCheck {
   double max_ratio = 0.0;
   int max_phase = 0, max_interval = 0, max_row = 0;
 };
+/// The multipliers of a TP solve, with the labels of its constraint rows (a re-solve may have
+/// more rows: the limit check's whole-interval limits).
+struct TpMultipliers {
+  NlpMultipliers nlp;
+  std::vector<std::string> row_labels;
+};
 struct TpContext {
   std::shared_ptr<const models::RobotModel> model;
   std::shared_ptr<const Path> path;
@@ -47,10 +53,28 @@ struct TpContext {
   /// Factors on the limits at each collocation point, per phase (points x 3n, columns [tau, qd,
   /// qdd]): 1 unless the a-posteriori limit check has tightened them. Empty: all 1.
   std::vector<Eigen::MatrixXd> limit_scale;
+  /// Limits imposed on the whole of a mesh interval rather than at its collocation points, per
+  /// phase (intervals x 3n, columns [tau, qd, qdd]; nonzero: on the whole interval). Only the
+  /// full form's controls (tau, qdd) can: their interpolant is the quadratic through the
+  /// interval's three points, and it stays within +-bound on the interval when, besides the
+  /// three values, the inner Bernstein coefficients of its two halves do (two linear rows per
+  /// interval and limit). Empty: none.
+  std::vector<Eigen::MatrixXi> whole_interval;
   /// Solution to start from (the same phases and meshes), or null for the built-in guess.
   const Solution* warm = nullptr;
+  /// A reduced-form solution of the same phases and meshes (states [s, sd], control [sdd]), or
+  /// null: the full form then takes its whole guess from it, (q, qd, qdd, tau) = the PP cubic's
+  /// values along its (s, sd, sdd) at every collocation point, instead of a cubic time law
+  /// through guess_key_t / guess_key_v.
+  const Solution* reduced_guess = nullptr;
+  /// Multiplier guess for the NLP (the same variables, e.g. a re-solve after the limit check
+  /// tightened some bounds; rows matched by label where the row count differs), or null to
+  /// start without one.
+  const TpMultipliers* warm_multipliers = nullptr;
   /// If set, receives the solution of the NLP.
   Solution* solution_out = nullptr;
+  /// If set, receives the multipliers the solver returned (emptied when it returned none).
+  TpMultipliers* multipliers_out = nullptr;
   /// If set, receives the dense limit check of the solution (see LimitCheck).
   LimitCheck* check_out = nullptr;
   /// The limits [tau, qd, qdd] (3n), unscaled.
@@ -76,6 +100,9 @@ void ForEachTightenedLimit(const TpContext& c, const CollocationProblem& cp, F f
     }
   }
 }
+
+/// "tau3", "qd1", "qdd6": the name of limit row `row` of [tau, qd, qdd] for n joints.
+std::string LimitRowName(int row, int n);
 
 LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
                             const std::vector<double>& key_times);
@@ -112,6 +139,13 @@ void AddIpoptDefaults(TrajectoryPlanningOptions* options,
 /// re-solve keeps the previous plan.
 TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                                              TrajectoryPlanningResult (*plan)(const TpContext&));
+
+/// The whole-interval limits (TpContext::whole_interval) that a full solve near the reduced
+/// solution `reduced` (same phases and meshes) is likely to reach: every interval and control
+/// limit (tau, qdd) where the reduced plan's values at the three points, or the inner Bernstein
+/// coefficients of their quadratic, reach `fraction` of the limit.
+std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c,
+                                                       const Solution& reduced, double fraction);
 
 TrajectoryPlanningResult PlanFull(const TpContext& c);
 TrajectoryPlanningResult PlanReduced(const TpContext& c);

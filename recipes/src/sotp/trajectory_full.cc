@@ -19,6 +19,51 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
+std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c,
+                                                       const Solution& reduced, double fraction) {
+  const int n = c.model->dof(), phases = static_cast<int>(c.key_s.size()) - 1;
+  const int N = c.options.intervals_per_phase;
+  std::vector<Eigen::MatrixXi> flags(phases, Eigen::MatrixXi::Zero(N, 3 * n));
+  if (static_cast<int>(reduced.phases.size()) != phases) return flags;
+  const Eigen::VectorXd limits = c.Limits();
+  std::vector<double> q(n), dq(n), ddq(n);
+  for (int j = 0; j < phases; ++j) {
+    const PhaseSolution& ps = reduced.phases[j];
+    if (ps.intervals() != N || ps.nx() != 2 || ps.nu() != 1 || ps.xm.cols() != N) continue;
+    // [tau, qdd] at the interval's node, midpoint, node along the PP cubic.
+    auto controls = [&](double s, double sd, double sdd) {
+      EvalCubic(c.cubics[j], std::clamp(s, c.key_s[j], c.key_s[j + 1]), q.data(), dq.data(),
+                ddq.data());
+      Eigen::VectorXd qv(n), qdv(n), qddv(n);
+      for (int i = 0; i < n; ++i) {
+        qv[i] = q[i];
+        qdv[i] = dq[i] * sd;
+        qddv[i] = ddq[i] * sd * sd + dq[i] * sdd;
+      }
+      Eigen::VectorXd u(2 * n);
+      u << models::inverse_dynamics<double>(*c.model, qv, qdv, qddv), qddv;
+      return u;
+    };
+    for (int k = 0; k < N; ++k) {
+      const Eigen::VectorXd u0 = controls(ps.x(0, k), ps.x(1, k), ps.u(0, k));
+      const Eigen::VectorXd um = controls(ps.xm(0, k), ps.xm(1, k), ps.um(0, k));
+      const Eigen::VectorXd u1 = controls(ps.x(0, k + 1), ps.x(1, k + 1), ps.u(0, k + 1));
+      for (int b = 0; b < 2; ++b) {
+        for (int i = 0; i < n; ++i) {
+          const int e = b * n + i, r = (b == 0 ? 0 : 2 * n) + i;
+          if (!std::isfinite(limits[r])) continue;
+          const double reach =
+              std::max({std::abs(u0[e]), std::abs(um[e]), std::abs(u1[e]),
+                        std::abs(0.25 * u0[e] + um[e] - 0.25 * u1[e]),
+                        std::abs(-0.25 * u0[e] + um[e] + 0.25 * u1[e])});
+          if (reach >= fraction * limits[r]) flags[j](k, r) = 1;
+        }
+      }
+    }
+  }
+  return flags;
+}
+
 TrajectoryPlanningResult PlanFull(const TpContext& c) {
   const int n = c.model->dof();
   const int phases = static_cast<int>(c.key_s.size()) - 1;
@@ -88,23 +133,43 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
     if (c.energy_weight > 0) ph.lagrange = MakeControlEnergy(nx, nu, 0, n, c.energy_weight);
     if (c.minimize_time && j == phases - 1) ph.mayer = MakeFinalTime(nx, 0);
 
-    // Guess: a cubic Hermite time law through the guessed key-node times and speeds, mapped
-    // through the PP cubic of this interval.
-    const double ta = c.guess_key_t[j], tb = c.guess_key_t[j + 1], D = tb - ta;
+    // Guess: a time law (s, sd, sdd) at samples, mapped through the PP cubic of this interval.
+    // From the reduced solution at its collocation points when there is one, otherwise a cubic
+    // Hermite time law through the guessed key-node times and speeds.
+    const PhaseSolution* red = nullptr;
+    if (c.reduced_guess && static_cast<int>(c.reduced_guess->phases.size()) == phases) {
+      red = &c.reduced_guess->phases[j];
+      if (red->nx() != 2 || red->nu() != 1 || red->xm.cols() != red->intervals()) red = nullptr;
+    }
+    const double ta = red ? red->t0 : c.guess_key_t[j], tb = red ? red->tf : c.guess_key_t[j + 1];
+    const double D = tb - ta;
     const double ma = c.guess_key_v[j] * D, mb = c.guess_key_v[j + 1] * D;
     ph.t0_guess = ta;
     ph.tf_guess = tb;
-    const int samples = 4 * c.options.intervals_per_phase + 1;
+    const int samples = red ? 2 * red->intervals() + 1 : 4 * c.options.intervals_per_phase + 1;
     ph.guess.t.resize(samples);
     ph.guess.x.resize(nx, samples);
     ph.guess.u.resize(nu, samples);
     for (int k = 0; k < samples; ++k) {
-      const double tau = static_cast<double>(k) / (samples - 1);
-      double h[4], dh[4], ddh[4];
-      HermiteBasis(tau, h, dh, ddh);
-      const double s = h[0] * s0 + h[1] * ma + h[2] * s1 + h[3] * mb;
-      const double sd = (dh[0] * s0 + dh[1] * ma + dh[2] * s1 + dh[3] * mb) / D;
-      const double sdd = cruise ? 0.0 : (ddh[0] * s0 + ddh[1] * ma + ddh[2] * s1 + ddh[3] * mb) / (D * D);
+      double t = 0, s = 0, sd = 0, sdd = 0;
+      if (red) {  // node k/2 or the midpoint of interval k/2
+        const int i = k / 2;
+        const bool mid = k % 2 == 1;
+        t = mid ? 0.5 * (red->t[i] + red->t[i + 1]) : red->t[i];
+        s = mid ? red->xm(0, i) : red->x(0, i);
+        sd = mid ? red->xm(1, i) : red->x(1, i);
+        sdd = mid ? red->um(0, i) : red->u(0, i);
+      } else {
+        const double tau = static_cast<double>(k) / (samples - 1);
+        double h[4], dh[4], ddh[4];
+        HermiteBasis(tau, h, dh, ddh);
+        t = ta + tau * D;
+        s = h[0] * s0 + h[1] * ma + h[2] * s1 + h[3] * mb;
+        sd = (dh[0] * s0 + dh[1] * ma + dh[2] * s1 + dh[3] * mb) / D;
+        sdd = (ddh[0] * s0 + ddh[1] * ma + ddh[2] * s1 + ddh[3] * mb) / (D * D);
+      }
+      if (cruise) sdd = 0.0;
+      if (red) s = std::clamp(s, s0, s1);
       EvalCubic(c.cubics[j], s, q.data(), dq.data(), ddq.data());
       Eigen::VectorXd qv(n), qdv(n), qddv(n);
       for (int i = 0; i < n; ++i) {
@@ -112,7 +177,7 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
         qdv[i] = dq[i] * sd;
         qddv[i] = ddq[i] * sd * sd + dq[i] * sdd;
       }
-      ph.guess.t[k] = ta + tau * D;
+      ph.guess.t[k] = t;
       ph.guess.x.col(k) << qv, qdv, s, sd;
       ph.guess.u.col(k) << models::inverse_dynamics<double>(*c.model, qv, qdv, qddv), qddv, sdd;
     }
@@ -130,6 +195,35 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
       nlp.SetVariableBounds(v, std::max(nlp.variable_lower()[v], -b),
                             std::min(nlp.variable_upper()[v], b));
     });
+    // Limits on the whole interval: the control interpolant p(σ) on interval k is the
+    // quadratic through u0 = p(0), um = p(1/2), u1 = p(1); split at σ = 1/2, its halves have the
+    // Bernstein coefficients (u0, u0/4 + um - u1/4, um) and (um, -u0/4 + um + u1/4, u1), and
+    // each half lies in the convex hull of its coefficients. With the three values bounded
+    // (the variable bounds above), two linear rows per interval and limit bound all of p.
+    const Eigen::VectorXd limits = c.Limits();
+    for (int j = 0; j < static_cast<int>(c.whole_interval.size()) && j < phases; ++j) {
+      const Eigen::MatrixXi& w = c.whole_interval[j];
+      for (int k = 0; k < w.rows(); ++k) {
+        for (int r = 0; r < w.cols(); ++r) {
+          const int block = r / n, i = r % n;
+          if (!w(k, r) || block == 1 || !std::isfinite(limits[r])) continue;  // qd: a state
+          const int offset = (block == 0 ? lay.tau : lay.qdd) + i;
+          const int v0 = cp.state_index(j, 2 * k) + offset, vm = cp.state_index(j, 2 * k + 1) + offset,
+                    v1 = cp.state_index(j, 2 * k + 2) + offset;
+          // The tightest bound of the interval's three points (the check may also have scaled them).
+          double b = limits[r];
+          for (int pt = 2 * k; pt <= 2 * k + 2; ++pt) b = std::min(b, limits[r] * c.LimitScale(j, pt, r));
+          const std::string where = "phase " + std::to_string(j) + " / interval " +
+                                    std::to_string(k) + " / whole-interval " + LimitRowName(r, n);
+          for (int half = 0; half < 2; ++half) {
+            const int row = nlp.AddConstraint(-b, b, where + (half ? " (second half)" : " (first half)"));
+            nlp.AddLinearTerm(row, v0, half ? -0.25 : 0.25);
+            nlp.AddLinearTerm(row, vm, 1.0);
+            nlp.AddLinearTerm(row, v1, half ? 0.25 : -0.25);
+          }
+        }
+      }
+    }
   };
 
   return SolveTp(c, problem, [&](const Solution& sol, double period, PlannedTrajectory* traj,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
+#include <unordered_map>
 
 #include "sotp/core/errors.h"
 #include "sotp/core/sparse/derivative_check.h"
@@ -201,8 +202,36 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
                   << sparse::DiagnoseEqualityRank(nlp, nlp.initial_point()).ToString() << "\n";
     }
   }
+  if (const TpMultipliers* guess = c.warm_multipliers) {
+    const int m = nlp.num_constraints(), nv = nlp.num_variables();
+    NlpMultipliers start = guess->nlp;
+    if (start.lambda.size() != m && static_cast<int>(guess->row_labels.size()) == start.lambda.size()) {
+      std::unordered_map<std::string, double> by_label;
+      for (size_t i = 0; i < guess->row_labels.size(); ++i) by_label[guess->row_labels[i]] = start.lambda[i];
+      start.lambda = Eigen::VectorXd::Zero(m);
+      for (int i = 0; i < m; ++i) {
+        const auto it = by_label.find(nlp.constraint_label(i));
+        if (it != by_label.end()) start.lambda[i] = it->second;
+      }
+    }
+    if (start.lambda.size() == m && start.z_lower.size() == nv && start.z_upper.size() == nv) {
+      nlp.set_initial_multipliers(start);
+    }
+  }
   const auto solver = MakeSolver(c.options.solver);
   const SolveResult sr = solver->Solve(nlp, c.options.solver_options);
+  if (c.multipliers_out) {
+    const bool have = sr.lambda.size() == nlp.num_constraints() &&
+                      sr.z_lower.size() == nlp.num_variables() &&
+                      sr.z_upper.size() == nlp.num_variables();
+    c.multipliers_out->nlp = have ? NlpMultipliers{sr.lambda, sr.z_lower, sr.z_upper} : NlpMultipliers{};
+    c.multipliers_out->row_labels.clear();
+    if (have) {
+      for (int i = 0; i < nlp.num_constraints(); ++i) {
+        c.multipliers_out->row_labels.push_back(nlp.constraint_label(i));
+      }
+    }
+  }
   r.solved = sr.success();
   r.status = ToString(sr.status);
   r.message = sr.message;
@@ -272,13 +301,37 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
   constexpr double kMargin = 1e-5;   // extra tightening, so one round usually suffices
   const int N = c.options.intervals_per_phase;
   c.limit_scale.assign(phases, Eigen::MatrixXd::Ones(2 * N + 1, 3 * n));
+  // The full form's controls (tau, qdd) can carry a limit on the whole interval
+  // (TpContext::whole_interval): start with it wherever the reduced plan it was warm-started
+  // from comes within kPredictFraction of a limit, and add it where the check finds an excess
+  // (with limit_rounds 0, the check only reports: the plain formulation is solved).
+  const bool whole = c.options.formulation == TpFormulation::kFull;
+  constexpr double kPredictFraction = 0.97;
+  c.whole_interval.assign(phases, Eigen::MatrixXi::Zero(N, 3 * n));
+  if (whole && c.reduced_guess && c.options.limit_rounds > 0) {
+    c.whole_interval = PredictWholeIntervalLimits(c, *c.reduced_guess, kPredictFraction);
+  }
+  const auto whole_count = [&] {
+    int count = 0;
+    for (const Eigen::MatrixXi& w : c.whole_interval) count += w.sum();
+    return count;
+  };
+  if (whole && c.progress && c.options.limit_rounds > 0) {
+    *c.progress << "TP limit check (full): " << whole_count()
+                << " interval limits imposed on the whole interval from the start (where the "
+                   "reduced plan reaches "
+                << kPredictFraction << " of a limit)\n";
+  }
   Solution last, warm;
+  TpMultipliers last_multipliers, warm_multipliers;
   LimitCheck check;
   c.solution_out = &last;
+  c.multipliers_out = &last_multipliers;
   c.check_out = &check;
   TrajectoryPlanningResult r, kept;
   LimitCheck kept_check;
   std::vector<Eigen::MatrixXd> kept_scale;
+  std::vector<Eigen::MatrixXi> kept_whole;
   double solve_s = 0, eval_s = 0;
   int iterations = 0, round = 0;
   for (;; ++round) {
@@ -298,20 +351,55 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                    "previous plan kept)";
       check = kept_check;
       c.limit_scale = kept_scale;
+      c.whole_interval = kept_whole;
       break;
     }
     if (!r.solved || check.max_ratio <= 1 + kSlack || round >= c.options.limit_rounds) break;
     kept = r;
     kept_check = check;
     kept_scale = c.limit_scale;
+    kept_whole = c.whole_interval;
     int tightened = 0;
+    // The largest excess per row among the intervals whose point bounds get scaled.
+    Eigen::VectorXd scaled_excess = Eigen::VectorXd::Zero(3 * n);
+    std::vector<Eigen::MatrixXi> done(phases, Eigen::MatrixXi::Zero(N, 3 * n));
     for (int j = 0; j < phases; ++j) {
       for (int k = 0; k < N; ++k) {
         for (int row = 0; row < 3 * n; ++row) {
           const double ratio = check.ratio[j](k, row);
           if (!(ratio > 1 + kSlack)) continue;
+          done[j](k, row) = 1;
+          // A control limit not yet on the whole interval gets it (exact, no margin to guess);
+          // otherwise (a state limit, or an excess within the solver's tolerances) the bounds
+          // at the interval's points are scaled down.
+          if (whole && row / n != 1 && !c.whole_interval[j](k, row)) {
+            c.whole_interval[j](k, row) = 1;
+            ++tightened;
+            continue;
+          }
           for (int pt = 2 * k; pt <= 2 * k + 2; ++pt) {
             c.limit_scale[j](pt, row) /= ratio * (1 + kMargin);
+          }
+          scaled_excess[row] = std::max(scaled_excess[row], ratio);
+          ++tightened;
+        }
+      }
+    }
+    // A limit held along an arc (the one-joint cruise at the velocity limit) breaks between
+    // the points of every interval of the arc by the same tiny bulge of the interpolant; scaling
+    // only the offending one moves the excess to its neighbour at every round. Scale, by the
+    // row's largest excess, every interval that comes within kNear of that limit too (the full
+    // form; the reduced form's rounds are left as they were measured).
+    constexpr double kNear = 1e-3;
+    for (int j = 0; j < phases; ++j) {
+      for (int k = 0; k < N; ++k) {
+        for (int row = 0; row < 3 * n; ++row) {
+          if (!whole || scaled_excess[row] == 0 || done[j](k, row) ||
+              check.ratio[j](k, row) < 1 - kNear) {
+            continue;
+          }
+          for (int pt = 2 * k; pt <= 2 * k + 2; ++pt) {
+            c.limit_scale[j](pt, row) /= scaled_excess[row] * (1 + kMargin);
           }
           ++tightened;
         }
@@ -330,6 +418,21 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
     }
     warm = last;
     c.warm = &warm;
+    if (whole) {
+      // The full form re-solves from the last primal-dual point (without the multipliers,
+      // Ipopt re-centres and the re-solve costs as much as the first solve), starting its
+      // barrier at 1e-4 with pushes of 1e-4 (1e-6 and 1e-5 crawled; measured in docs/sotp.md).
+      warm_multipliers = last_multipliers;
+      c.warm_multipliers = &warm_multipliers;
+      if (round == 0) {
+        AddIpoptDefaults(&c.options, {{"mu_init", "1e-4"},
+                                      {"warm_start_bound_push", "1e-4"},
+                                      {"warm_start_bound_frac", "1e-4"},
+                                      {"warm_start_slack_bound_push", "1e-4"},
+                                      {"warm_start_slack_bound_frac", "1e-4"},
+                                      {"warm_start_mult_bound_push", "1e-4"}});
+      }
+    }
     if (round == 0 && c.options.formulation == TpFormulation::kReduced) {
       // Start near the last optimum rather than re-centring (Ipopt pushes the start into the
       // interior by bound_push and begins at mu_init = 0.1): circle re-solves 19 -> 9, 7, 5
@@ -421,16 +524,19 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
     r = internal::SolveWithLimitCheck(c, internal::PlanReduced);
   } else {
     double warm_s = 0.0;
+    Solution reduced;
     if (options.warm_start_full) {
       // The reduced problem is two orders cheaper and has the same optimum up to the ramp
       // time-law family: its key-node times and speeds make the full problem's guess.
       internal::TpContext cr = c;
       cr.options.formulation = TpFormulation::kReduced;
+      cr.solution_out = &reduced;
       const TrajectoryPlanningResult red = internal::PlanReduced(cr);
       warm_s = red.total_time_s;
       if (red.solved && red.key_times.size() == pp.key_s.size()) {
         c.guess_key_t = red.key_times;
         c.guess_key_v = red.key_speeds;
+        c.reduced_guess = &reduced;
       }
     }
     // The full problem reaches its optimum's objective to 1e-5 long before Ipopt's tol = 1e-8
@@ -440,10 +546,14 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
     // duration and objective to 2e-5; circle: 279 instead of > 2000). Stop, as "acceptable",
     // once the objective changes by less than 1e-5 (relative) over 5 iterations with the scaled
     // KKT error below 1e-4 and the constraints within 1e-6; options the user set win.
+    // MUMPS's workspace: Ipopt asks for 1000 % above MUMPS's estimate by default, and zeroing
+    // that at every factorization cost a quarter of the circle's solve (CPU 7.2 -> 5.4 s, the
+    // same iterates); 100 % is ample here, and Ipopt enlarges it and refactors if not.
     internal::AddIpoptDefaults(&c.options, {{"acceptable_obj_change_tol", "1e-5"},
                                             {"acceptable_iter", "5"},
                                             {"acceptable_tol", "1e-4"},
-                                            {"acceptable_constr_viol_tol", "1e-6"}});
+                                            {"acceptable_constr_viol_tol", "1e-6"},
+                                            {"mumps_mem_percent", "100"}});
     r = internal::SolveWithLimitCheck(c, internal::PlanFull);
     r.warm_start_time_s = warm_s;
   }
