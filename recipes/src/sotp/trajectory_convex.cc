@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <limits>
 #include <ostream>
+#include <string>
+#include <unordered_map>
 
 #include "convex_profile.h"
 #include "limit_polygon.h"
@@ -487,6 +489,10 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   Eigen::VectorXd x = InitialPoint(cs);
   Profile prof;
   bool solved = false;
+  // The last solve's multipliers by row label (the rows of a re-solve are the last ones plus
+  // new points; the variables stay the same).
+  std::unordered_map<std::string, double> last_lambda;
+  NlpMultipliers last_mult;
 
   for (int round = 0;; ++round) {
     const RowSelection sel = SelectRows(cs, pts);
@@ -507,7 +513,25 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
       r.derivative_error = std::max(check.max_rel_error_jacobian, check.max_rel_error_hessian);
       if (c.progress) *c.progress << "TP derivative check at the guess:\n" << check.ToString();
     }
+    if (!last_lambda.empty() && last_mult.z_lower.size() == nlp.num_variables()) {
+      NlpMultipliers start = last_mult;
+      start.lambda = Eigen::VectorXd::Zero(nlp.num_constraints());
+      for (int k = 0; k < nlp.num_constraints(); ++k) {
+        const auto it = last_lambda.find(nlp.constraint_label(k));
+        if (it != last_lambda.end()) start.lambda[k] = it->second;
+      }
+      nlp.set_initial_multipliers(start);
+    }
     const SolveResult sr = solver->Solve(nlp, solver_options);
+    if (sr.lambda.size() == nlp.num_constraints() && sr.z_lower.size() == nlp.num_variables() &&
+        sr.z_upper.size() == nlp.num_variables()) {
+      last_lambda.clear();
+      for (int k = 0; k < nlp.num_constraints(); ++k) {
+        last_lambda[nlp.constraint_label(k)] = sr.lambda[k];
+      }
+      last_mult.z_lower = sr.z_lower;
+      last_mult.z_upper = sr.z_upper;
+    }
     r.iterations += sr.iterations;
     r.solve_time_s += sr.wall_time_s;
     r.eval_time_s += sr.eval_time_s;
@@ -565,11 +589,16 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
       *c.progress << line << std::flush;
     }
     if (pw.added == 0) break;
-    // Re-solve from this solution, starting near the optimum instead of re-centring (circle:
-    // 18 iterations against 22 from Ipopt's defaults, 27 from mu_init 1e-6).
+    // Re-solve from this solution's primal-dual point (rows matched by label), starting the
+    // barrier near the optimum: circle re-solves 17 + 11 Ipopt iterations (1e-3: 19 + 16; the
+    // primal point alone with mu_init 1e-5: 18 + 15).
     if (round == 0) {
-      AddIpoptDefaults(&defaults,
-                       {{"mu_init", "1e-5"}, {"bound_push", "1e-4"}, {"bound_frac", "1e-4"}});
+      AddIpoptDefaults(&defaults, {{"mu_init", "1e-5"},
+                                   {"warm_start_bound_push", "1e-5"},
+                                   {"warm_start_bound_frac", "1e-5"},
+                                   {"warm_start_slack_bound_push", "1e-5"},
+                                   {"warm_start_slack_bound_frac", "1e-5"},
+                                   {"warm_start_mult_bound_push", "1e-5"}});
       solver_options = defaults.solver_options;
     }
   }
