@@ -276,7 +276,7 @@ TEST_F(PlanCli, TorqueLimitBelowGravityNamesJointAndS) {
 TEST_F(PlanCli, SolverFailureWritesSummaryAndExitsOne) {
   const RunResult r =
       RunSotp({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--set",
-               "execution.simulate=false", "--set", "solver.options.max_iterations=2"});
+               "execution.simulate=false", "--set", "solver.options.max_iterations=1"});
   ASSERT_EQ(r.exit_code, 1) << r.output;
   const auto j = Summary();
   EXPECT_EQ(j["status"], "pp-failed");
