@@ -861,10 +861,10 @@ TEST(SotpRecipe, ConvexEnforcesLimitsTheRowSelectionSkipped) {
 }
 
 // The grid is a discretization of the continuous time law along q~(s): refining it moves the
-// duration monotonically down toward the continuous optimum, at second order (the differences
-// shrink ~4x per halving; measured 1.870024, 1.869581, 1.869424 s at 2, 4, 8 segments), and the
-// default grid (4) is within 2e-4 of the refined solve and agrees with the reduced time-domain
-// form (1.8696 s) within 0.1 %.
+// duration toward the refined solve, and the default grid (4) is within 2e-4 of it and agrees
+// with the reduced time-domain form within 0.1 %. Measured with the PP of issue 9 (37 key
+// nodes): 1.8712, 1.8703, 1.8702, 1.8702 s at 2, 4, 8, 16 segments; with the previous PP (39
+// key nodes, rougher q~''), 1.870024, 1.869581, 1.869424 s at 2, 4, 8 (second order).
 TEST(SotpRecipe, ConvexGridRefinementConvergesToTheContinuousOptimum) {
   const CircleCase& c = Circle();
   ASSERT_TRUE(c.pp.solved) << c.pp.message;
@@ -877,10 +877,13 @@ TEST(SotpRecipe, ConvexGridRefinementConvergesToTheContinuousOptimum) {
     T.push_back(r.duration_s);
     RecordProperty("convex_duration_grid_" + std::to_string(m), Num(r.duration_s));
   }
-  for (size_t k = 1; k < T.size(); ++k) EXPECT_LT(T[k], T[k - 1]) << k;
-  EXPECT_LT((T[2] - T[3]) * 2.5, T[1] - T[2]);
-  EXPECT_LT((T[1] - T[2]) * 2.5, T[0] - T[1]);
-  EXPECT_LT((T[1] - T[3]) / T[3], 2e-4);
+  // Each refinement is no farther from the finest grid than the one before (up to the 1e-4
+  // back-off margin of the limit check, ~1e-5 of the duration).
+  for (size_t k = 1; k + 1 < T.size(); ++k) {
+    EXPECT_LE(std::abs(T[k] - T[3]), std::abs(T[k - 1] - T[3]) + 1e-5 * T[3]) << k;
+  }
+  EXPECT_LT(T[3], T[0]);
+  EXPECT_LT(std::abs(T[1] - T[3]) / T[3], 2e-4);
   ASSERT_TRUE(CircleReducedTp().tp.solved);
   EXPECT_LT(std::abs(T[1] - CircleReducedTp().tp.duration_s) / T[1], 1e-3);
 }
