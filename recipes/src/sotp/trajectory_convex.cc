@@ -337,9 +337,10 @@ Eigen::VectorXd InitialPoint(const ConvexSetup& cs) {
 }
 
 // Row r broke its limit by `ratio` between the limit points of segment i, peaking at theta:
-// divide its limit at the segment's points by the ratio (x (1 + 1e-4), so one re-solve
-// usually suffices; the margin costs ~1e-5 of the duration) and impose it at the peak too (the constraint-tightening, or back-off,
-// of the reduced and full forms' check, local to the segment).
+// divide its limit at the segment's points by the ratio x (1 + 1e-4) and impose it at the
+// peak too (the constraint tightening, or back-off, of the reduced and full forms' check,
+// local to the segment). The margin costs ~1e-5 of the duration; 1e-5 left a second re-solve
+// on the circle, and 1e-3 after the first re-solve did not save the later ones at 320 nodes.
 constexpr double kBackOffMargin = 1e-4;
 void BackOff(const ConvexSetup& cs, int i, int r, double ratio, double theta,
              PathPointEvaluator& ev, std::vector<std::vector<LimitPoint>>* pts) {
