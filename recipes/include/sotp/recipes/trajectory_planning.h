@@ -5,10 +5,11 @@
 ///
 /// Three formulations give the same answer:
 ///  - convex (the default of `sotp plan`): b = (ds/dt)^2 on a grid in s along the PP joint path,
-///    with d2s/dt2 constant per grid segment (Verscheure et al. 2009). Every torque, velocity
-///    and acceleration limit is linear in b, the time is convex, and the NLP has one variable
-///    per grid node; only the limit rows that can bind enter it, and the limits between the
-///    rows are certified densely (see `grid_per_phase`, `limit_rounds`);
+///    with d2s/dt2 linear on each grid segment and b' = 2 d2s/dt2 exactly (after Verscheure et
+///    al. 2009). Every torque, velocity and acceleration limit is linear in (b, d2s/dt2) for a
+///    rigid arm, time and energy are convex, and the NLP has two variables per grid node (one
+///    for the whole cruise); only the limit rows that can bind enter it, and the limits between
+///    the rows are certified densely (see `grid_per_phase`, `limit_rounds`);
 ///  - full (the paper's eqs. 42-53): a multiphase Hermite–Simpson problem in time with one phase
 ///    per pair of adjacent key nodes, states (q, dq/dt), controls (tau, d2q/dt2) with the
 ///    dynamics in implicit (inverse-dynamics) form ID(q, qd, qdd) = tau as a path equality,
