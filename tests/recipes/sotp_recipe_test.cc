@@ -812,6 +812,40 @@ TEST(SotpRecipe, ConvexMinimumTimeMatchesClosedFormWithoutCruise) {
   EXPECT_LE(run.tp.max_limit_ratio, 1 + kRatioSlack);
 }
 
+// One key-node interval: both ramps are that one phase, and the guess's accelerations do not
+// fit (it never decelerates); the time law still starts inside its domain and plans the
+// bang-bang motion (a std::bad_alloc from an infinite sample loop before the fix). Within a
+// phase a is continuous, so the switch from +a to -a is spread over a segment: measured 1.5 %
+// above T* with 4 segments, 0.07 % with 16.
+TEST(SotpRecipe, ConvexPlansASingleKeyNodeInterval) {
+  const double v = 0.1, a = 0.5, L_mm = 10.0;
+  const ModelPtr model = OneJointModel(v, a);
+  const PathPtr path = OneJointLine(*model, L_mm);
+  const PathPlanningResult pp = OneJointExactPp(L_mm, 1);
+  TrajectoryPlanningOptions o;
+  o.formulation = TpFormulation::kConvex;
+  o.objective = TpObjective::kTime;
+  o.limits.position_lower = Eigen::VectorXd::Constant(1, -10.0);
+  o.limits.position_upper = Eigen::VectorXd::Constant(1, 10.0);
+  o.limits.velocity = Eigen::VectorXd::Constant(1, v);
+  o.limits.acceleration = Eigen::VectorXd::Constant(1, a);
+  o.limits.torque = Eigen::VectorXd::Constant(1, kInf);
+  const TrajectoryPlanningResult r = PlanTrajectory(model, path, std::nullopt, pp, o);
+  ASSERT_TRUE(r.solved) << r.status << ": " << r.message;
+  const double T_star = ClosedFormTime(L_mm / 1000.0, v, a);
+  EXPECT_GE(r.duration_s, T_star * (1 - 1e-9));
+  EXPECT_LE(r.duration_s, T_star * 1.02);
+  EXPECT_LE(r.max_limit_ratio, 1 + kRatioSlack);
+  EXPECT_GT(r.trajectory.samples(), 10);
+  o.grid_per_phase = 16;
+  const TrajectoryPlanningResult fine = PlanTrajectory(model, path, std::nullopt, pp, o);
+  ASSERT_TRUE(fine.solved) << fine.message;
+  std::cout << "one interval: T = " << r.duration_s << " s (grid 4), " << fine.duration_s
+            << " s (grid 16), T* = " << T_star << " s\n";
+  EXPECT_GE(fine.duration_s, T_star * (1 - 1e-9));
+  EXPECT_LT(fine.duration_s, r.duration_s);
+}
+
 TrajectoryPlanningOptions CircleConvexOptions(int grid_per_phase) {
   TrajectoryPlanningOptions o;  // the example's settings: time-energy, w = 1, constant speed
   o.formulation = TpFormulation::kConvex;

@@ -175,6 +175,8 @@ void Profile::At(int i, double tau, double* theta, double* sd, double* sdd) cons
 }
 
 PlannedTrajectory Sampler::Sample(const Profile& p, double period) const {
+  PlannedTrajectory out;
+  if (p.t.empty() || !std::isfinite(p.t.back())) return out;  // no motion (a failed solve)
   std::vector<double> t, s;
   std::vector<Eigen::VectorXd> q, qd, tau;
   const int n = model_.dof();
@@ -206,7 +208,6 @@ PlannedTrajectory Sampler::Sample(const Profile& p, double period) const {
       tau.push_back(tv);
     }
   }
-  PlannedTrajectory out;
   FillTrajectory(t, s, q, qd, tau, &out);
   return out;
 }

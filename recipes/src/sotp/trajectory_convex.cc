@@ -318,20 +318,31 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
   nlp->Finalize();
 }
 
-// The initial point from the trapezoidal speed guess.
+// The initial point: b from the trapezoidal speed guess, a from its secants (so that a segment
+// that starts or ends at rest starts inside the domain of its time integrand, whatever the
+// guess's own acceleration says; with one key-node interval the guess's two ramps overlap).
 Eigen::VectorXd InitialPoint(const ConvexSetup& cs) {
   const Grid& g = cs.grid;
   const TimeLawGuess& law = cs.c->law;
   const int M = g.segments();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(g.num_b + g.num_a);
+  std::vector<double> b(M + 1, 0.0);
   for (int i = 1; i < M; ++i) {
     const double v = law.Speed(g.s[i]);
-    x[g.bvar[i]] = std::max(v * v / cs.b_ref, 1e-6);
+    b[i] = std::max(v * v, 1e-6 * cs.b_ref);
+    x[g.bvar[i]] = b[i] / cs.b_ref;
   }
+  // Cruise nodes share one variable: the secants see its value.
+  for (int i = 1; i < M; ++i) b[i] = x[g.bvar[i]] * cs.b_ref;
+  std::vector<double> secant(M);
+  for (int i = 0; i < M; ++i) secant[i] = (b[i + 1] - b[i]) / (2 * g.Length(i));
   for (int i = 0; i < M; ++i) {
-    const double eps = 1e-9 * g.Length(i);
-    if (g.al[i] >= 0) x[g.num_b + g.al[i]] = law.Accel(g.s[i] + eps) / cs.a_ref;
-    if (g.ar[i] >= 0) x[g.num_b + g.ar[i]] = law.Accel(g.s[i + 1] - eps) / cs.a_ref;
+    const bool first = i == 0 || g.phase[i - 1] != g.phase[i];
+    const bool last = i == M - 1 || g.phase[i + 1] != g.phase[i];
+    if (g.al[i] >= 0) {
+      x[g.num_b + g.al[i]] = (first ? secant[i] : 0.5 * (secant[i - 1] + secant[i])) / cs.a_ref;
+    }
+    if (g.ar[i] >= 0 && last) x[g.num_b + g.ar[i]] = secant[i] / cs.a_ref;
   }
   return x;
 }

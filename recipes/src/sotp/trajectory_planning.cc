@@ -100,6 +100,7 @@ std::vector<double> GridSampleTimes(double t0, double tf, double period, bool fi
   // the plan's own samples), plus the span's ends.
   std::vector<double> t;
   constexpr double kEps = 1e-9;
+  if (!std::isfinite(t0) || !std::isfinite(tf) || !(period > 0)) return t;
   if (first) t.push_back(t0);
   for (long k = static_cast<long>(std::floor(t0 / period + kEps)) + 1;
        k * period < tf - kEps * period; ++k) {
