@@ -272,10 +272,11 @@ TEST_F(PlanCli, TorqueLimitBelowGravityNamesJointAndS) {
   ExpectBadInput(kCircle, "joint 2", {"--set", "tp.limits.torque=0.001"});
 }
 
+// One Ipopt iteration is too few for the PP's first solve (it needs 2 from the IK guess).
 TEST_F(PlanCli, SolverFailureWritesSummaryAndExitsOne) {
   const RunResult r =
       RunSotp({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--set",
-               "execution.simulate=false", "--set", "solver.options.max_iterations=2"});
+               "execution.simulate=false", "--set", "solver.options.max_iterations=1"});
   ASSERT_EQ(r.exit_code, 1) << r.output;
   const auto j = Summary();
   EXPECT_EQ(j["status"], "pp-failed");
