@@ -10,7 +10,9 @@ target_include_directories(sotp_dynamics_residual_bench PRIVATE
   ${PROJECT_SOURCE_DIR}/recipes/src/sotp)
 sotp_target_defaults(sotp_dynamics_residual_bench)
 
-# SOTP vs. the time-domain baseline on the ROCR6 circle for several start meshes, one process.
+# SOTP vs. the time-domain baseline on a case set of example paths and tolerances, one process.
+find_package(yaml-cpp REQUIRED)
 add_executable(sotp_baseline_bench baseline_bench.cc)
-target_link_libraries(sotp_baseline_bench PRIVATE sotp_recipes sotp::models)
+target_link_libraries(sotp_baseline_bench PRIVATE sotp_recipes sotp::models yaml-cpp)
+target_compile_definitions(sotp_baseline_bench PRIVATE SOTP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sotp_target_defaults(sotp_baseline_bench)

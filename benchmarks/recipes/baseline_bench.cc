@@ -1,16 +1,21 @@
-// SOTP against the time-domain baseline it argues against (paper §1, §5), in one process, on the
-// paper's ROCR6 circle: for several initial meshes, the wall time of SOTP (PP with mesh
-// refinement + one TP) and of baseline (a) (the whole TP re-solved at every refinement iteration
-// until the same path tolerances hold), and their ratio. The scheme's advantage is the number of
-// TP solves it saves, so the ratio grows with the refinement iterations the start mesh needs.
+// SOTP against the time-domain baseline it argues against (paper §1, §5), in one process, on a
+// case set where refinement needs one or several iterations: the paper's ROCR6 circle at the
+// default tolerances and at tight ones (δ1 = 1e-4 rad, δ2 = 2e-4 mm), the polyline and the helix
+// (paths from examples/*.yaml, with the examples' defaults: 19 initial intervals, time-energy TP,
+// constant speed). Per case: SOTP = PP with mesh refinement + one TP (with its limit check);
+// baseline (a) = the whole TP re-solved at every refinement iteration until the same path
+// tolerances hold. Both sides measure the path error with one definition at the same points
+// (recipes/src/sotp/path_error.h), so "equal path accuracy" means the same on both sides.
 //
-//   sotp_baseline_bench [--formulation reduced|full] [--intervals 4,9,19]
+//   sotp_baseline_bench [--formulation reduced|full] [--cases circle,circle-tight,polyline,helix]
 //
-// The full formulation takes minutes per TP solve on the circle; the default is reduced.
+// The full formulation takes minutes per TP solve; the default is reduced.
+#include <yaml-cpp/yaml.h>
+
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,6 +27,7 @@
 #include "sotp/recipes/baseline.h"
 #include "sotp/recipes/orientation.h"
 #include "sotp/recipes/path.h"
+#include "sotp/recipes/path_config.h"
 #include "sotp/recipes/path_planning.h"
 #include "sotp/recipes/trajectory_planning.h"
 
@@ -34,76 +40,101 @@ double Since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::vector<int> ParseList(const char* s) {
-  std::vector<int> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) v.push_back(std::atoi(item.c_str()));
-  return v;
+struct Case {
+  std::string name;
+  std::string example;  // examples/<example>.yaml: its path
+  double tol_joint_rad, tol_cartesian_mm;
+};
+
+const std::vector<Case> kCases = {
+    {"circle", "rocr6_circle", 1e-3, 2e-3},
+    {"circle-tight", "rocr6_circle", 1e-4, 2e-4},
+    {"polyline", "rocr6_polyline", 1e-3, 2e-3},
+    {"helix", "rocr6_helix", 1e-3, 2e-3},
+};
+
+std::shared_ptr<const Path> ExamplePath(const std::string& example) {
+  const std::string dir = std::string(SOTP_SOURCE_DIR) + "/examples";
+  const YAML::Node root = YAML::LoadFile(dir + "/" + example + ".yaml");
+  return MakePath(ParsePathConfig(YAML::Dump(root["path"]), dir));
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   TpFormulation formulation = TpFormulation::kReduced;
-  std::vector<int> intervals = {4, 9, 19};
+  std::vector<std::string> names;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--formulation")) {
       formulation = ParseTpFormulation(argv[i + 1]);
-    } else if (!std::strcmp(argv[i], "--intervals")) {
-      intervals = ParseList(argv[i + 1]);
+    } else if (!std::strcmp(argv[i], "--cases")) {
+      std::stringstream ss(argv[i + 1]);
+      std::string item;
+      while (std::getline(ss, item, ',')) names.push_back(item);
     } else {
-      std::fprintf(stderr, "usage: %s [--formulation reduced|full] [--intervals 4,9,19]\n",
+      std::fprintf(stderr,
+                   "usage: %s [--formulation reduced|full] [--cases circle,circle-tight,...]\n",
                    argv[0]);
       return 2;
     }
   }
+  std::vector<Case> cases;
+  for (const Case& c : kCases) {
+    bool take = names.empty();
+    for (const std::string& n : names) take = take || n == c.name;
+    if (take) cases.push_back(c);
+  }
   const auto model = models::MakeModel("rocr6");
-  const std::shared_ptr<const Path> path = MakePaperCirclePath();
   const Eigen::VectorXd q0 = models::Rocr6Q0(), qmax = models::Rocr6Qmax();
   const std::optional<OrientationProfile> orientation =
       OrientationProfile::Constant(models::tool_pose<double>(*model, q0).R);
-  JointLimits limits;
-  limits.position_lower = model->position_lower().cwiseMax(-qmax);
-  limits.position_upper = model->position_upper().cwiseMin(qmax);
-  limits.velocity = model->velocity_limit();
-  limits.acceleration = model->acceleration_limit();
-  limits.torque = model->torque_limit();
-  TrajectoryPlanningOptions tp;  // the example's: time-energy, w = 1, constant speed, N = 3
+  TrajectoryPlanningOptions tp;  // the examples': time-energy, w = 1, constant speed, N = 3
   tp.formulation = formulation;
-  tp.limits = limits;
+  tp.limits.position_lower = model->position_lower().cwiseMax(-qmax);
+  tp.limits.position_upper = model->position_upper().cwiseMin(qmax);
+  tp.limits.velocity = model->velocity_limit();
+  tp.limits.acceleration = model->acceleration_limit();
+  tp.limits.torque = model->torque_limit();
 
-  std::printf("# SOTP vs. baseline (a), ROCR6 circle, TP %s, delta1 = 1e-3 rad, delta2 = 2e-3 mm\n\n",
+  std::printf("# SOTP vs. baseline (a), ROCR6, TP %s, same path-error definition and points\n\n",
               ToString(formulation).c_str());
+  std::printf("| case | δ1 [rad] | δ2 [mm] | SOTP key nodes | PP [s] | TP [s] | SOTP total [s] | "
+              "baseline TP solves | baseline nodes | baseline [s] | baseline / SOTP | T sotp [s] "
+              "| T baseline [s] |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
-  std::printf("| initial nodes | PP iterations | key nodes | SOTP PP + TP [s] | baseline TP solves "
-              "| baseline nodes | baseline [s] | baseline / SOTP | T sotp [s] | T baseline [s] |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-  for (int n_int : intervals) {
-    PathPlanningOptions pp;
-    pp.initial_intervals = n_int;
-    pp.tol_joint_rad = 1e-3;
-    pp.tol_cartesian_mm = 2e-3;
+  for (const Case& c : cases) {
+    const std::shared_ptr<const Path> path = ExamplePath(c.example);
+    const std::optional<Eigen::VectorXd> qf =
+        path->closed() ? std::optional<Eigen::VectorXd>(q0) : std::nullopt;
+    PathPlanningOptions pp;  // the examples': 19 initial intervals
+    pp.tol_joint_rad = c.tol_joint_rad;
+    pp.tol_cartesian_mm = c.tol_cartesian_mm;
     pp.qmax = qmax;
-    pp.solver_options.tolerance = 1e-9;
+    pp.solver_options.tolerance = 1e-9;  // what `sotp plan` uses for PP
     pp.solver_options.constraint_tolerance = 1e-9;
     const auto t0 = std::chrono::steady_clock::now();
-    const PathPlanningResult ppr = PlanPath(model, path, orientation, q0, q0, pp);
+    const PathPlanningResult ppr = PlanPath(model, path, orientation, q0, qf, pp);
+    const double pp_s = Since(t0);
     TrajectoryPlanningResult tpr;
     if (ppr.converged) tpr = PlanTrajectory(model, path, orientation, ppr, tp);
     const double sotp_s = Since(t0);
 
     BaselineOptions bo;
-    bo.initial_nodes = n_int + 1;
+    bo.initial_nodes = pp.initial_intervals + 1;
     bo.tol_joint_rad = pp.tol_joint_rad;
     bo.tol_cartesian_mm = pp.tol_cartesian_mm;
+    bo.error_samples = pp.error_samples;
     bo.tp = tp;
     bo.qmax = qmax;
     bo.max_iterations = 12;
     const BaselineResult b = RunBaseline(model, path, orientation, q0, bo);
-    std::printf("| %d | %zu | %zu | %.3f%s | %zu%s | %d | %.3f | %.2f | %.4f | %.4f |\n", n_int + 1,
-                ppr.iterations.size(), ppr.key_s.size(), sotp_s, tpr.solved ? "" : " (TP failed)",
-                b.iterations.size(), b.converged ? "" : " (not converged)", b.nodes, b.total_time_s,
+    std::printf("| %s | %.0e | %.0e | %zu%s | %.3f | %.3f | %.3f%s | %zu%s | %d | %.3f | %.2f | "
+                "%.4f | %.4f |\n",
+                c.name.c_str(), c.tol_joint_rad, c.tol_cartesian_mm, ppr.key_s.size(),
+                ppr.converged ? "" : " (not converged)", pp_s, sotp_s - pp_s, sotp_s,
+                tpr.solved ? "" : " (TP failed)", b.iterations.size(),
+                b.converged ? "" : " (not converged)", b.nodes, b.total_time_s,
                 sotp_s > 0 ? b.total_time_s / sotp_s : 0.0, tpr.duration_s, b.duration_s);
     std::fflush(stdout);
   }
