@@ -138,8 +138,8 @@ int main(int argc, char** argv) {
                 sotp_s > 0 ? b.total_time_s / sotp_s : 0.0, tpr.duration_s, b.duration_s);
     std::fflush(stdout);
   }
-  std::printf("\nBoth sides include the TP limit check's re-solves (tp.limit_rounds). The baseline's\n"
-              "uniform run (b) is not in its time. Reproduce: build/benchmarks/recipes/"
-              "sotp_baseline_bench\n");
+  std::printf("\nBoth sides include the TP limit check's re-solves (tp.limit_rounds). The "
+              "baseline's\nuniform run (b) is not in its time. Reproduce: "
+              "build/benchmarks/recipes/sotp_baseline_bench\n");
   return 0;
 }

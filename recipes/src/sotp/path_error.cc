@@ -10,7 +10,8 @@
 
 namespace sotp::recipes::internal {
 
-models::Pose<double> PathTarget(const Path& path, const std::optional<OrientationProfile>& orientation,
+models::Pose<double> PathTarget(const Path& path,
+                                const std::optional<OrientationProfile>& orientation,
                                 const Eigen::Matrix3d& fallback_R, double s) {
   models::Pose<double> pose;
   pose.p = path.position(s) / 1000.0;

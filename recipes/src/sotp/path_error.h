@@ -22,7 +22,8 @@
 namespace sotp::recipes::internal {
 
 /// The tool pose the path asks for at s (position in m; `fallback_R` without an orientation).
-models::Pose<double> PathTarget(const Path& path, const std::optional<OrientationProfile>& orientation,
+models::Pose<double> PathTarget(const Path& path,
+                                const std::optional<OrientationProfile>& orientation,
                                 const Eigen::Matrix3d& fallback_R, double s);
 
 struct IntervalPathErrors {

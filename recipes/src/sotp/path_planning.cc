@@ -51,7 +51,8 @@ Eigen::VectorXd SnapToPath(const models::RobotModel& model, const Path& path,
   }
   const models::Pose<double> pose = models::tool_pose<double>(model, q);
   models::IkOptions ik;
-  const auto r = models::SolveIk(model, internal::PathTarget(path, orientation, pose.R, s), q, ik, !orientation);
+  const models::Pose<double> target = internal::PathTarget(path, orientation, pose.R, s);
+  const auto r = models::SolveIk(model, target, q, ik, !orientation);
   if (!r.ok) throw InputError(std::string(name) + ": cannot be moved onto the path: " + r.message);
   return r.q;
 }
@@ -133,8 +134,8 @@ std::vector<Eigen::VectorXd> IdealJointPath(const models::RobotModel& model, con
   models::IkOptions ik;
   ik.max_joint_step = 0.5;
   const auto q = models::FollowPath(
-      model, [&](double si) { return internal::PathTarget(path, orientation, R0, si); }, s, q0, ik,
-      !orientation);
+      model, [&](double si) { return internal::PathTarget(path, orientation, R0, si); }, s, q0,
+      ik, !orientation);
   if (qmax.size() == model.dof()) {
     for (size_t k = 0; k < s.size(); ++k) CheckLimits(q[k], -qmax, qmax, s[k]);
   }

@@ -2,8 +2,11 @@
 /// @file path_planning.h
 /// Stage 1 of the SOTP scheme (paper §2): path planning (PP) by Hermite–Simpson collocation in
 /// arc length s, with the joint positions q as states and u = dq/ds as controls, the Cartesian
-/// path as a constraint at every collocation point (eq. 16), and mesh refinement by the paper's
-/// Algorithm 1 until the path discretization error is under the tolerances:
+/// path c(q, s) = 0 and its rate along the path dc/dq u + dc/ds = 0 as constraints at the mesh
+/// nodes (eq. 16 puts c at the midpoints too; with a full pose on six joints that makes the
+/// node slopes a running sum and the error O(h^3) and global, see docs/sotp.md), and mesh
+/// refinement by the paper's Algorithm 1 until the path discretization error is under the
+/// tolerances:
 ///  - joint space: the mean joint deviation on interval k,
 ///      e_k = max_i (1/h_k) ∫_{s_k}^{s_k+1} |q~_i(s) - q̄_i(s)| ds   (rad),
 ///    with q̄(s) = iKine(R(s)) the ideal joint path (eq. 21) and q~ the Hermite–Simpson
