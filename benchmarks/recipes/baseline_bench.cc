@@ -61,7 +61,7 @@ std::shared_ptr<const Path> ExamplePath(const std::string& example) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   TpFormulation formulation = TpFormulation::kReduced;
   std::vector<std::string> names;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -79,6 +79,11 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<Case> cases;
+  for (const std::string& n : names) {
+    bool known = false;
+    for (const Case& c : kCases) known = known || n == c.name;
+    if (!known) throw InputError("--cases: unknown case '" + n + "'");
+  }
   for (const Case& c : kCases) {
     bool take = names.empty();
     for (const std::string& n : names) take = take || n == c.name;
@@ -142,4 +147,13 @@ int main(int argc, char** argv) {
               "baseline's\nuniform run (b) is not in its time. Reproduce: "
               "build/benchmarks/recipes/sotp_baseline_bench\n");
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const sotp::InputError& e) {
+    std::fprintf(stderr, "sotp_baseline_bench: %s\n", e.what());
+    return 2;
+  }
 }
