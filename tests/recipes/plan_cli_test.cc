@@ -215,14 +215,15 @@ compare_formulations: on
 }
 
 // When a limit-check re-solve fails, the previous plan (a solution of the problem as posed) is
-// kept and the message says so. Ipopt's warm options 1e-6 make the full form's first re-solve on
-// this line end locally infeasible (measured; that is why the full form re-solves with Ipopt's
-// defaults).
+// kept and the message says so. Ipopt's warm options 1e-6 make a full-form re-solve on this line
+// fail (measured; that is why the full form re-solves with Ipopt's defaults). The line and mesh
+// were changed when the PP's key nodes got exact slopes (the old 34 mm line, 4 intervals, no
+// longer fails); which lines fail is an accident of Ipopt's path, so the trigger is fragile.
 TEST_F(PlanCli, FailedLimitCheckResolveKeepsThePreviousPlan) {
   const std::string line = R"(model: rocr6
-path: {type: line, start: [350, 350, 300], end: [320, 365, 300]}
+path: {type: line, start: [350, 350, 300], end: [325, 362, 300]}
 q0: [-2.61, 0.47, 0.96, 0.14, -1.57, -2.61]
-pp: {intervals: 4}
+pp: {intervals: 3}
 tp: {formulation: full}
 execution: {simulate: false}
 solver: {name: ipopt, options: {mu_init: 1.0e-6, bound_push: 1.0e-6, bound_frac: 1.0e-6}}
