@@ -214,6 +214,7 @@ int Run() {
     bo.initial_nodes = setup.pp.initial_intervals + 1;
     bo.tol_joint_rad = setup.pp.tol_joint_rad;
     bo.tol_cartesian_mm = setup.pp.tol_cartesian_mm;
+    bo.error_samples = setup.pp.error_samples;  // the same error definition as PP
     bo.tp = setup.tp;
     bo.qmax = setup.qmax;
     std::cout << "baseline: time-domain mesh refinement, re-solving TP (" 
