@@ -7,11 +7,14 @@
 // tolerances hold. Both sides measure the path error with one definition at the same points
 // (recipes/src/sotp/path_error.h), so "equal path accuracy" means the same on both sides.
 //
-//   sotp_baseline_bench [--formulation reduced|full] [--cases circle,circle-tight,polyline,helix]
+//   sotp_baseline_bench [--formulation convex|reduced|full] [--reps R]
+//                       [--cases circle,circle-tight,polyline,helix]
 //
-// The full formulation takes minutes per TP solve; the default is reduced.
+// The default is the convex TP (the default of `sotp plan`); each side's time is the fastest of
+// R runs (default 3).
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -62,18 +65,22 @@ std::shared_ptr<const Path> ExamplePath(const std::string& example) {
 }  // namespace
 
 int Run(int argc, char** argv) {
-  TpFormulation formulation = TpFormulation::kReduced;
+  TpFormulation formulation = TpFormulation::kConvex;  // the default of `sotp plan`
+  int reps = 3;
   std::vector<std::string> names;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--formulation")) {
       formulation = ParseTpFormulation(argv[i + 1]);
+    } else if (!std::strcmp(argv[i], "--reps")) {
+      reps = std::max(1, std::atoi(argv[i + 1]));
     } else if (!std::strcmp(argv[i], "--cases")) {
       std::stringstream ss(argv[i + 1]);
       std::string item;
       while (std::getline(ss, item, ',')) names.push_back(item);
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--formulation reduced|full] [--cases circle,circle-tight,...]\n",
+                   "usage: %s [--formulation convex|reduced|full] [--reps R] "
+                   "[--cases circle,circle-tight,...]\n",
                    argv[0]);
       return 2;
     }
@@ -101,8 +108,9 @@ int Run(int argc, char** argv) {
   tp.limits.acceleration = model->acceleration_limit();
   tp.limits.torque = model->torque_limit();
 
-  std::printf("# SOTP vs. baseline (a), ROCR6, TP %s, same path-error definition and points\n\n",
-              ToString(formulation).c_str());
+  std::printf("# SOTP vs. baseline (a), ROCR6, TP %s, same path-error definition and points, "
+              "fastest of %d runs per side\n\n",
+              ToString(formulation).c_str(), reps);
   std::printf("| case | δ1 [rad] | δ2 [mm] | SOTP key nodes | PP [s] | TP [s] | SOTP total [s] | "
               "baseline TP solves | baseline nodes | baseline [s] | baseline / SOTP | T sotp [s] "
               "| T baseline [s] |\n");
@@ -118,12 +126,19 @@ int Run(int argc, char** argv) {
     pp.qmax = qmax;
     pp.solver_options.tolerance = 1e-9;  // what `sotp plan` uses for PP
     pp.solver_options.constraint_tolerance = 1e-9;
-    const auto t0 = std::chrono::steady_clock::now();
-    const PathPlanningResult ppr = PlanPath(model, path, orientation, q0, qf, pp);
-    const double pp_s = Since(t0);
+    // Each side's time is the fastest of `reps` runs (the machine is shared; the results are
+    // the same every run).
+    PathPlanningResult ppr;
     TrajectoryPlanningResult tpr;
-    if (ppr.converged) tpr = PlanTrajectory(model, path, orientation, ppr, tp);
-    const double sotp_s = Since(t0);
+    double pp_s = 0, sotp_s = 0;
+    for (int k = 0; k < reps; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      ppr = PlanPath(model, path, orientation, q0, qf, pp);
+      const double p_s = Since(t0);
+      if (ppr.converged) tpr = PlanTrajectory(model, path, orientation, ppr, tp);
+      const double s_s = Since(t0);
+      if (k == 0 || s_s < sotp_s) pp_s = p_s, sotp_s = s_s;
+    }
 
     BaselineOptions bo;
     bo.initial_nodes = pp.initial_intervals + 1;
@@ -133,7 +148,11 @@ int Run(int argc, char** argv) {
     bo.tp = tp;
     bo.qmax = qmax;
     bo.max_iterations = 12;
-    const BaselineResult b = RunBaseline(model, path, orientation, q0, bo);
+    BaselineResult b;
+    for (int k = 0; k < reps; ++k) {
+      BaselineResult run = RunBaseline(model, path, orientation, q0, bo);
+      if (k == 0 || run.total_time_s < b.total_time_s) b = std::move(run);
+    }
     std::printf("| %s | %.0e | %.0e | %zu%s | %.3f | %.3f | %.3f%s | %zu%s | %d | %.3f | %.2f | "
                 "%.4f | %.4f |\n",
                 c.name.c_str(), c.tol_joint_rad, c.tol_cartesian_mm, ppr.key_s.size(),
