@@ -15,11 +15,12 @@ class Nlp;
 
 namespace sotp::internal {
 
-/// TNLP over an Nlp: bounds and starting point (and multiplier guess) from the Nlp, derivatives from its exact Jacobian
-/// (triplets of the CSC pattern) and, when `exact_hessian`, its Hessian of the Lagrangian
-/// (lower triangle). Evaluation failures are returned to Ipopt as `false` (Ipopt then cuts the
-/// step); exceptions from the callbacks are caught here and end the run, since they must not
-/// travel through Ipopt's C-compatible frames. Records the final iterate and multipliers.
+/// TNLP over an Nlp: bounds, starting point and multiplier guess from the Nlp, derivatives from
+/// its exact Jacobian (triplets of the CSC pattern) and, when `exact_hessian`, its Hessian of
+/// the Lagrangian (lower triangle). Evaluation failures are returned to Ipopt as `false` (Ipopt
+/// then cuts the step); exceptions from the callbacks are caught here and end the run, since
+/// they must not travel through Ipopt's C-compatible frames. Records the final iterate and
+/// multipliers.
 class NlpTnlp final : public Ipopt::TNLP {
  public:
   using Clock = std::chrono::steady_clock;

@@ -455,7 +455,8 @@ void ExpectLimitsHoldEverywhere(const OneJointRun& run, const char* tag) {
 
 TEST(SotpRecipe, FullFormulationPredictsTheWholeIntervalLimitsFromTheReducedPlan) {
   for (double L : {200.0, 10.0}) {
-    const OneJointRun run = RunOneJoint(L, TpFormulation::kFull, kOneJointFullIntervalsPerPhase, true);
+    const OneJointRun run =
+        RunOneJoint(L, TpFormulation::kFull, kOneJointFullIntervalsPerPhase, true);
     ASSERT_TRUE(run.tp.solved) << run.tp.message;
     const std::string tag = "full_warm_" + std::to_string(static_cast<int>(L)) + "mm";
     // 10 mm: one solve. 200 mm: the cruise at the velocity limit (a state, not covered by the

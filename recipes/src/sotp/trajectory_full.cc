@@ -208,15 +208,19 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
           const int block = r / n, i = r % n;
           if (!w(k, r) || block == 1 || !std::isfinite(limits[r])) continue;  // qd: a state
           const int offset = (block == 0 ? lay.tau : lay.qdd) + i;
-          const int v0 = cp.state_index(j, 2 * k) + offset, vm = cp.state_index(j, 2 * k + 1) + offset,
-                    v1 = cp.state_index(j, 2 * k + 2) + offset;
-          // The tightest bound of the interval's three points (the check may also have scaled them).
+          const int v0 = cp.state_index(j, 2 * k) + offset;
+          const int vm = cp.state_index(j, 2 * k + 1) + offset;
+          const int v1 = cp.state_index(j, 2 * k + 2) + offset;
+          // The tightest bound of the interval's three points (the check may have scaled them).
           double b = limits[r];
-          for (int pt = 2 * k; pt <= 2 * k + 2; ++pt) b = std::min(b, limits[r] * c.LimitScale(j, pt, r));
+          for (int pt = 2 * k; pt <= 2 * k + 2; ++pt) {
+            b = std::min(b, limits[r] * c.LimitScale(j, pt, r));
+          }
           const std::string where = "phase " + std::to_string(j) + " / interval " +
                                     std::to_string(k) + " / whole-interval " + LimitRowName(r, n);
           for (int half = 0; half < 2; ++half) {
-            const int row = nlp.AddConstraint(-b, b, where + (half ? " (second half)" : " (first half)"));
+            const int row =
+                nlp.AddConstraint(-b, b, where + (half ? " (second half)" : " (first half)"));
             nlp.AddLinearTerm(row, v0, half ? -0.25 : 0.25);
             nlp.AddLinearTerm(row, vm, 1.0);
             nlp.AddLinearTerm(row, v1, half ? 0.25 : -0.25);

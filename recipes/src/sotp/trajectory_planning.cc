@@ -205,9 +205,10 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   if (const TpMultipliers* guess = c.warm_multipliers) {
     const int m = nlp.num_constraints(), nv = nlp.num_variables();
     NlpMultipliers start = guess->nlp;
-    if (start.lambda.size() != m && static_cast<int>(guess->row_labels.size()) == start.lambda.size()) {
+    const int rows = static_cast<int>(guess->row_labels.size());
+    if (start.lambda.size() != m && rows == start.lambda.size()) {
       std::unordered_map<std::string, double> by_label;
-      for (size_t i = 0; i < guess->row_labels.size(); ++i) by_label[guess->row_labels[i]] = start.lambda[i];
+      for (int i = 0; i < rows; ++i) by_label[guess->row_labels[i]] = start.lambda[i];
       start.lambda = Eigen::VectorXd::Zero(m);
       for (int i = 0; i < m; ++i) {
         const auto it = by_label.find(nlp.constraint_label(i));
@@ -224,7 +225,8 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
     const bool have = sr.lambda.size() == nlp.num_constraints() &&
                       sr.z_lower.size() == nlp.num_variables() &&
                       sr.z_upper.size() == nlp.num_variables();
-    c.multipliers_out->nlp = have ? NlpMultipliers{sr.lambda, sr.z_lower, sr.z_upper} : NlpMultipliers{};
+    c.multipliers_out->nlp =
+        have ? NlpMultipliers{sr.lambda, sr.z_lower, sr.z_upper} : NlpMultipliers{};
     c.multipliers_out->row_labels.clear();
     if (have) {
       for (int i = 0; i < nlp.num_constraints(); ++i) {
