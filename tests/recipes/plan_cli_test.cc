@@ -218,14 +218,19 @@ compare_formulations: on
 // kept and the message says so. Ipopt's warm options 1e-6 make the full form's first re-solve on
 // this line end locally infeasible (measured; that is why the full form re-solves with Ipopt's
 // defaults).
+// The full form's control limits hold on whole intervals from the first solve, so a re-solve
+// here comes from a velocity limit (a state: its bounds are scaled) set low enough to bind; the
+// re-solves start at mu = 1e-6 without their multipliers (warm_start_init_point no overrides
+// the limit check's primal-dual warm start), which fails within 150 iterations on the second.
 TEST_F(PlanCli, FailedLimitCheckResolveKeepsThePreviousPlan) {
   const std::string line = R"(model: rocr6
 path: {type: line, start: [350, 350, 300], end: [320, 365, 300]}
 q0: [-2.61, 0.47, 0.96, 0.14, -1.57, -2.61]
 pp: {intervals: 4}
-tp: {formulation: full}
+tp: {formulation: full, limits: {velocity: [0.4, 0.4, 0.4, 0.4, 0.4, 0.4]}}
 execution: {simulate: false}
-solver: {name: ipopt, options: {mu_init: 1.0e-6, bound_push: 1.0e-6, bound_frac: 1.0e-6}}
+solver: {name: ipopt, options: {max_iterations: 150, mu_init: 1.0e-6, bound_push: 1.0e-6,
+                                bound_frac: 1.0e-6, warm_start_init_point: "no"}}
 )";
   const RunResult r = RunSotp({"plan", WriteConfig(line), "--out", Out(), "--no-plots"});
   EXPECT_NE(r.output.find("keeping the previous plan"), std::string::npos) << r.output;
