@@ -430,8 +430,9 @@ TEST(SotpRecipe, OneJointMinimumTimeMatchesClosedFormWithoutCruise) {
 
 TEST(SotpRecipe, OneJointFullFormulationMatchesClosedForm) {
   // Measured: 1.0e-3 (200 mm, T above T*: the limit check tightens the interval holding the
-  // acceleration switch) and 1.4e-5 (10 mm) relative error. At commit 3d324ad the full form
-  // failed here with "too few degrees of freedom" already at N = 3.
+  // acceleration switch) and 1.4e-5 (10 mm) relative error; 3.7e-4 and 1.5e-5 with the
+  // whole-interval control limits. At commit 3d324ad the full form failed here with "too few
+  // degrees of freedom" already at N = 3.
   const OneJointRun cruise =
       RunOneJoint(200.0, TpFormulation::kFull, kOneJointFullIntervalsPerPhase);
   ExpectClosedForm(cruise, "full_200mm");
@@ -466,9 +467,13 @@ TEST(SotpRecipe, FullFormulationPredictsTheWholeIntervalLimitsFromTheReducedPlan
   }
 }
 
-// The full form at N = 8. Measured: 3.2e-4 (200 mm) and 2.1e-4 (10 mm) relative error. It was
-// disabled while the 10 mm case ended locally infeasible; the full form's "acceptable" stop on a
-// stalled objective (trajectory_planning.cc) and the limit check's warm re-solves fixed that.
+// The full form at N = 8. Measured: 3.2e-4 (200 mm) and 2.1e-4 (10 mm) relative error with the
+// limit check's scaled bounds; 9.1e-5 and 3.8e-3 with the whole-interval control limits (10 mm
+// is bang-bang: all 152 interval limits are predicted, the rows are active together with the
+// bounds on every flat interval, Ipopt crawls for 257 iterations and stops "acceptable" at
+// 0.9989 x the limit; docs/sotp.md, "Speed: the full formulation"). It was disabled while the
+// 10 mm case ended locally infeasible; the full form's "acceptable" stop on a stalled objective
+// (trajectory_planning.cc) and the limit check's warm re-solves fixed that.
 TEST(SotpRecipe, OneJointFullFormulationWithMoreIntervals) {
   const OneJointRun cruise = RunOneJoint(200.0, TpFormulation::kFull, 8);
   ExpectClosedForm(cruise, "full_200mm_N8");
