@@ -216,18 +216,20 @@ compare_formulations: on
 }
 
 // When a limit-check re-solve fails, the previous plan (a solution of the problem as posed) is
-// kept and the message says so. Ipopt's warm options 1e-6 make a full-form re-solve on this line
-// fail (measured; that is why the full form re-solves with Ipopt's defaults). The line and mesh
-// were changed when the PP's key nodes got exact slopes (the old 34 mm line, 4 intervals, no
-// longer fails); which lines fail is an accident of Ipopt's path, so the trigger is fragile.
+// kept and the message says so.
+// The full form's control limits hold on whole intervals from the first solve, so a re-solve
+// here comes from a velocity limit (a state: its bounds are scaled) set low enough to bind; the
+// re-solves start at mu = 1e-6 without their multipliers (warm_start_init_point no overrides
+// the limit check's primal-dual warm start), which fails within 150 iterations on the second.
 TEST_F(PlanCli, FailedLimitCheckResolveKeepsThePreviousPlan) {
   const std::string line = R"(model: rocr6
 path: {type: line, start: [350, 350, 300], end: [325, 362, 300]}
 q0: [-2.61, 0.47, 0.96, 0.14, -1.57, -2.61]
-pp: {intervals: 3}
-tp: {formulation: full}
+pp: {intervals: 4}
+tp: {formulation: full, limits: {velocity: [0.4, 0.4, 0.4, 0.4, 0.4, 0.4]}}
 execution: {simulate: false}
-solver: {name: ipopt, options: {mu_init: 1.0e-6, bound_push: 1.0e-6, bound_frac: 1.0e-6}}
+solver: {name: ipopt, options: {max_iterations: 150, mu_init: 1.0e-6, bound_push: 1.0e-6,
+                                bound_frac: 1.0e-6, warm_start_init_point: "no"}}
 )";
   const RunResult r = RunSotp({"plan", WriteConfig(line), "--out", Out(), "--no-plots"});
   EXPECT_NE(r.output.find("keeping the previous plan"), std::string::npos) << r.output;
