@@ -800,24 +800,25 @@ TEST(SotpRecipe, BaselineRefinesTheCircleWithGrowingMeshes) {
 
 // --- 6. The convex (b, a) formulation (issue 9). ---------------------------------------------
 
-TEST(SotpRecipe, ConvexMinimumTimeMatchesClosedFormWhenCruising) {
-  // T* = L/v + v/a = 2.2 s. The grid's acceleration is linear per segment, so the switch from
-  // +a to 0 at s = 10 mm inside a segment costs a little time: measured 1.6e-4 above T*. Never
-  // below T*: the plan respects the limits everywhere (certified every 1 ms).
-  const OneJointRun run = RunOneJoint(200.0, TpFormulation::kConvex, kOneJointIntervalsPerPhase);
-  ExpectClosedForm(run, "convex_200mm");
+// The convex form on the one-joint line: within 1e-3 of T*, never below it (the plan respects
+// the limits everywhere, certified every 1 ms).
+void ExpectConvexClosedForm(double L_mm, const char* tag) {
+  const OneJointRun run = RunOneJoint(L_mm, TpFormulation::kConvex, kOneJointIntervalsPerPhase);
+  ExpectClosedForm(run, tag);
   EXPECT_GE(run.tp.duration_s, run.T_star * (1 - 1e-9));
   EXPECT_LE(run.tp.duration_s, run.T_star * (1 + 1e-3));
   EXPECT_LE(run.tp.max_limit_ratio, 1 + kRatioSlack);
 }
 
+TEST(SotpRecipe, ConvexMinimumTimeMatchesClosedFormWhenCruising) {
+  // T* = L/v + v/a = 2.2 s. The grid's acceleration is linear per segment, so the switch from
+  // +a to 0 at s = 10 mm inside a segment costs a little time: measured 1.6e-4 above T*.
+  ExpectConvexClosedForm(200.0, "convex_200mm");
+}
+
 TEST(SotpRecipe, ConvexMinimumTimeMatchesClosedFormWithoutCruise) {
   // T* = 2 sqrt(L/a) = 0.28284 s (bang-bang); measured 3.1e-5 above T*.
-  const OneJointRun run = RunOneJoint(10.0, TpFormulation::kConvex, kOneJointIntervalsPerPhase);
-  ExpectClosedForm(run, "convex_10mm");
-  EXPECT_GE(run.tp.duration_s, run.T_star * (1 - 1e-9));
-  EXPECT_LE(run.tp.duration_s, run.T_star * (1 + 1e-3));
-  EXPECT_LE(run.tp.max_limit_ratio, 1 + kRatioSlack);
+  ExpectConvexClosedForm(10.0, "convex_10mm");
 }
 
 // One key-node interval: both ramps are that one phase, and the guess's accelerations do not
