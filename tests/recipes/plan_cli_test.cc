@@ -180,6 +180,7 @@ TEST_F(PlanCli, PathLeavingQmaxNamesJoint) {
 TEST_F(PlanCli, BadValuesNameTheKey) {
   ExpectBadInput(kCircle, "tp.formulation", {"--set", "tp.formulation=fast"});
   ExpectBadInput(kCircle, "tp.grid_per_phase", {"--set", "tp.grid_per_phase=0"});
+  ExpectBadInput(kCircle, "tp.limit_points_between", {"--set", "tp.limit_points_between=1"});
   ExpectBadInput(kCircle, "tp.limits.torque", {"--set", "tp.limits.torque=[1, 2]"});
   ExpectBadInput(kCircle, "pp.guess", {"--set", "pp.guess=random"});
   ExpectBadInput(kCircle, "qmax[0]", {"--set", "qmax=-1"});

@@ -53,6 +53,12 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
   if (intervals_per_phase < 1) return "tp.intervals_per_phase must be >= 1";
   if (grid_per_phase < 1) return "tp.grid_per_phase must be >= 1";
   if (limit_points_between < 0) return "tp.limit_points_between must be >= 0";
+  if (limit_points_between > 0 && formulation != TpFormulation::kReduced) {
+    return "tp.limit_points_between applies to the reduced formulation only (the convex and "
+           "full ones check the limits between their points themselves), got " +
+           std::to_string(limit_points_between) + " with tp.formulation " +
+           ToString(formulation);
+  }
   if (limit_rounds < 0) return "tp.limit_rounds must be >= 0";
   if (!(check_period_s > 0)) return "tp.check_period_s must be > 0";
   if (!(energy_weight >= 0)) return "tp.energy_weight must be >= 0";
