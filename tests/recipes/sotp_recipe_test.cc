@@ -879,6 +879,8 @@ TEST(SotpRecipe, ConvexEnforcesLimitsTheRowSelectionSkipped) {
   // Far fewer rows than 3n limits at 2-3 points of every segment.
   EXPECT_LT(r.constraints, n * 3 * 2 * 4 * r.phases / 10) << r.constraints;
   EXPECT_GE(r.solves, 2) << "the first solve broke a limit between its points";
+  EXPECT_LT(r.limit_scale_min, 1.0) << "the broken limit was backed off";
+  EXPECT_GT(r.limit_scale_min, 0.99);
   EXPECT_LE(r.max_limit_ratio, 1 + kRatioSlack) << r.max_limit_label;
   const PlannedTrajectory& t = r.trajectory;
   double worst = 0;

@@ -615,6 +615,13 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     }
   }
   r.solved = solved;
+  // The smallest factor the check's back-off put on a limit (1: none).
+  r.limit_scale_min = 1.0;
+  for (const std::vector<LimitPoint>& seg : pts) {
+    for (const LimitPoint& lp : seg) {
+      for (double f : lp.scale) r.limit_scale_min = std::min(r.limit_scale_min, f);
+    }
+  }
 
   // Report: key-node times and speeds, cruise speed, energy, samples.
   for (int j = 0; j <= phases; ++j) {
