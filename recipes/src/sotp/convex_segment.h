@@ -109,7 +109,7 @@ struct SegmentCost {
       T sq = z[0] * 0.0;
       for (int i = 0; i < static_cast<int>(p.dq.size()); ++i) {
         T tau = a * p.A[i] + b * p.B[i] + p.g[i];
-        if (friction_model) tau += Friction(*friction_model, i, speed * p.dq[i]);
+        if (friction_model) tau += models::friction_torque(*friction_model, i, speed * p.dq[i]);
         sq += tau * tau;
       }
       time += density * quad[g].weight;

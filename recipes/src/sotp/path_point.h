@@ -9,11 +9,39 @@
 #include <cmath>
 #include <vector>
 
+#include "sotp/models/dynamics.h"
 #include "sotp/models/robot_data.h"
 #include "sotp/models/robot_model.h"
 #include "tp_common.h"
 
 namespace sotp::recipes::internal {
+
+/// What the path laws need of a model's drives: each joint's armature, and whether any joint
+/// has viscous or Coulomb friction (the torque is then not linear in b).
+struct DriveTerms {
+  explicit DriveTerms(const models::RobotModel& model);
+  std::vector<double> armature;
+  bool friction = false;
+};
+
+/// A, B, g at joint position q, path slope dq and curvature ddq (any scalar: double here, a
+/// Taylor-carrying Jet in the reduced form): three RNEA passes without drive terms, plus the
+/// armature on A and B. `zero` is a zero vector of size n; `d` a workspace.
+template <typename T>
+void PathTorqueCoefficients(const models::RobotModel& model, const DriveTerms& drive,
+                            models::RobotData<T>& d, const models::Vec<T>& q,
+                            const models::Vec<T>& dq, const models::Vec<T>& ddq,
+                            const models::Vec<T>& zero, models::Vec<T>* A, models::Vec<T>* B,
+                            models::Vec<T>* g) {
+  const models::DynamicsTerms rigid{false, false};
+  models::rnea(model, d, q, zero, dq, *A, rigid);
+  models::rnea(model, d, q, dq, ddq, *B, rigid);
+  models::rnea(model, d, q, zero, zero, *g, models::DynamicsTerms{true, false});
+  for (int i = 0; i < model.dof(); ++i) {
+    (*A)(i) = (*A)(i) + dq(i) * drive.armature[i];
+    (*B)(i) = (*B)(i) + ddq(i) * drive.armature[i];
+  }
+}
 
 struct PathPoint {
   double s = 0;
@@ -26,27 +54,17 @@ class PathPointEvaluator {
  public:
   PathPointEvaluator(const models::RobotModel& model, const std::vector<PpCubic>& cubics);
   /// True when a joint has viscous or Coulomb friction (the torque is then not linear in b).
-  bool friction() const { return friction_; }
+  bool friction() const { return drive_.friction; }
   /// The point at arc length s on the cubic of key-node interval `phase`.
   PathPoint At(int phase, double s);
 
  private:
   const models::RobotModel& model_;
   const std::vector<PpCubic>& cubics_;
-  int n_;
+  DriveTerms drive_;
   models::RobotData<double> data_;
   Eigen::VectorXd q_, dq_, ddq_, zero_;
-  std::vector<double> armature_;
-  bool friction_ = false;
 };
-
-/// Friction torque of joint i at joint speed qd (viscous + smoothed Coulomb), any scalar.
-template <typename T>
-T Friction(const models::RobotModel& model, int i, const T& qd) {
-  using std::tanh;
-  const models::JointDrive& d = model.joint(i).drive;
-  return qd * d.viscous + tanh(qd * (1.0 / d.coulomb_smoothing)) * d.coulomb;
-}
 
 /// [tau (n), qd^2 (n), qdd (n)] at a path point for given a and b; `speed` = sqrt(b) is read
 /// only with friction (null: b is identically zero, so is the friction).
@@ -56,7 +74,7 @@ void JointTerms(const models::RobotModel* friction_model, const PathPoint& p, co
   const int n = static_cast<int>(p.dq.size());
   for (int i = 0; i < n; ++i) {
     T tau = a * p.A[i] + b * p.B[i] + p.g[i];
-    if (friction_model && speed) tau += Friction(*friction_model, i, *speed * p.dq[i]);
+    if (friction_model && speed) tau += models::friction_torque(*friction_model, i, *speed * p.dq[i]);
     out[i] = tau;
     out[n + i] = b * (p.dq[i] * p.dq[i]);
     out[2 * n + i] = b * p.ddq[i] + a * p.dq[i];

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "model_workspaces.h"
+#include "path_point.h"
 #include "rnea_hessian.h"
 #include "sotp/core/point_function.h"
 #include "sotp/models/dynamics.h"
@@ -190,17 +191,12 @@ using J11 = ceres::Jet<ceres::Jet<double, 1>, 1>;
 class ArcTermsCache {
  public:
   ArcTermsCache(std::shared_ptr<const models::RobotModel> model, PpCubic cubic)
-      : model_(std::move(model)), cubic_(std::move(cubic)), n_(model_->dof()), data_(*model_),
-        q_(n_), dq_(n_), ddq_(n_), zero_(n_), tau_(n_) {
-    for (int i = 0; i < n_; ++i) {
-      const models::JointDrive& dr = model_->joint(i).drive;
-      armature_.push_back(dr.armature);
-      friction_ = friction_ || dr.viscous != 0.0 || dr.coulomb != 0.0;
-    }
+      : model_(std::move(model)), cubic_(std::move(cubic)), n_(model_->dof()), drive_(*model_),
+        data_(*model_), q_(n_), dq_(n_), ddq_(n_), zero_(n_), A_(n_), B_(n_), g_(n_) {
     for (auto& e : entries_) e.terms.resize(n_, 9);
     for (int i = 0; i < n_; ++i) zero_(i) = J11(ceres::Jet<double, 1>(0.0));
   }
-  bool friction() const { return friction_; }
+  bool friction() const { return drive_.friction; }
   const PpCubic& cubic() const { return cubic_; }
   const models::RobotModel& model() const { return *model_; }
 
@@ -217,22 +213,17 @@ class ArcTermsCache {
     J11 sj(inner);
     sj.v[0] = ceres::Jet<double, 1>(1.0);
     EvalCubic(cubic_, sj, q_.data(), dq_.data(), ddq_.data());
-    const models::DynamicsTerms rigid{false, false};
-    auto store = [&](int col, const models::Vec<J11>& extra) {
+    PathTorqueCoefficients(*model_, drive_, data_, q_, dq_, ddq_, zero_, &A_, &B_, &g_);
+    auto store = [&](int col, const models::Vec<J11>& v) {
       for (int i = 0; i < n_; ++i) {
-        J11 v = tau_(i);
-        if (extra.size()) v = v + extra(i) * armature_[i];
-        e.terms(i, col) = v.a.a;
-        e.terms(i, col + 1) = v.a.v[0];
-        e.terms(i, col + 2) = v.v[0].v[0];
+        e.terms(i, col) = v(i).a.a;
+        e.terms(i, col + 1) = v(i).a.v[0];
+        e.terms(i, col + 2) = v(i).v[0].v[0];
       }
     };
-    models::rnea(*model_, data_, q_, zero_, dq_, tau_, rigid);
-    store(0, dq_);
-    models::rnea(*model_, data_, q_, dq_, ddq_, tau_, rigid);
-    store(3, ddq_);
-    models::rnea(*model_, data_, q_, zero_, zero_, tau_, models::DynamicsTerms{true, false});
-    store(6, models::Vec<J11>());
+    store(0, A_);
+    store(3, B_);
+    store(6, g_);
     return e.terms;
   }
 
@@ -245,10 +236,9 @@ class ArcTermsCache {
   std::shared_ptr<const models::RobotModel> model_;
   PpCubic cubic_;
   int n_;
+  DriveTerms drive_;
   models::RobotData<J11> data_;
-  models::Vec<J11> q_, dq_, ddq_, zero_, tau_;
-  std::vector<double> armature_;
-  bool friction_ = false;
+  models::Vec<J11> q_, dq_, ddq_, zero_, A_, B_, g_;
   std::array<Entry, kEntries> entries_;
   int next_ = 0;
 };

@@ -218,17 +218,22 @@ Vec<T> nonlinear_effects(const RobotModel& model, const Vec<T>& q, const Vec<T>&
   return internal::rnea_zero_acceleration(model, q, qd, DynamicsTerms{});
 }
 
-/// Friction torques viscous * qd + coulomb * tanh(qd / smoothing) (n, N·m).
+/// Friction torque of joint i at joint speed qd: viscous * qd + coulomb * tanh(qd / smoothing)
+/// (N·m).
+template <typename T>
+T friction_torque(const RobotModel& model, int i, const T& qd) {
+  using std::tanh;
+  const JointDrive& dr = model.joint(i).drive;
+  return Const<T>(dr.viscous) * qd +
+         Const<T>(dr.coulomb) * tanh(qd / Const<T>(dr.coulomb_smoothing));
+}
+
+/// Friction torques of all joints (n, N·m), friction_torque per joint.
 template <typename T>
 Vec<T> friction_torques(const RobotModel& model, const Vec<T>& qd) {
   CheckSize(model, qd.size(), "qd");
-  using std::tanh;
   Vec<T> tau(model.dof());
-  for (int i = 0; i < model.dof(); ++i) {
-    const JointDrive& dr = model.joint(i).drive;
-    tau(i) = Const<T>(dr.viscous) * qd(i) +
-             Const<T>(dr.coulomb) * tanh(qd(i) / Const<T>(dr.coulomb_smoothing));
-  }
+  for (int i = 0; i < model.dof(); ++i) tau(i) = friction_torque(model, i, qd(i));
   return tau;
 }
 
