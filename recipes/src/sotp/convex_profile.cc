@@ -196,7 +196,7 @@ PlannedTrajectory Sampler::Sample(const Profile& p, double period) const {
       const int i = std::clamp(static_cast<int>(it - p.t.begin()) - 1, first, last - 1);
       double th, sd, sdd;
       p.At(i, std::clamp(tt - p.t[i], 0.0, p.t[i + 1] - p.t[i]), &th, &sd, &sdd);
-      const double si = grid_.s[i] + th * grid_.Length(i);
+      const double si = grid_.At(i, th);
       EvalCubic(cubics_[j], si, qv.data(), dq.data(), ddq.data());
       qdv = dq * sd;
       qddv = ddq * (sd * sd) + dq * sdd;
@@ -217,26 +217,12 @@ LimitCertificate Certify(const PlannedTrajectory& d, const Eigen::VectorXd& limi
   const int n = static_cast<int>(d.q.cols());
   LimitCertificate c;
   int worst_row = 0;
-  auto record = [&](int row, double value, double s) {
-    if (!std::isfinite(limits[row])) return;
-    const double r = std::abs(value) / limits[row];
-    if (r > c.ratio) {
-      c.ratio = r;
-      c.s = s;
-      worst_row = row;
-    }
-  };
-  for (int k = 0; k < d.samples(); ++k) {
-    for (int i = 0; i < n; ++i) {
-      record(i, d.tau(k, i), d.s[k]);
-      record(n + i, d.qd(k, i), d.s[k]);
-    }
-    const double dt = k > 0 ? d.t[k] - d.t[k - 1] : 0.0;
-    if (!(dt > 1e-12)) continue;
-    for (int i = 0; i < n; ++i) {
-      record(2 * n + i, (d.qd(k, i) - d.qd(k - 1, i)) / dt, 0.5 * (d.s[k] + d.s[k - 1]));
-    }
-  }
+  ForEachLimitRatio(d, limits, [&](int row, double ratio, int k, bool step) {
+    if (ratio <= c.ratio) return;
+    c.ratio = ratio;
+    c.s = step ? 0.5 * (d.s[k] + d.s[k - 1]) : d.s[k];
+    worst_row = row;
+  });
   const auto it = std::upper_bound(key_s.begin(), key_s.end(), c.s);
   const int phase = std::clamp(static_cast<int>(it - key_s.begin()) - 1, 0,
                                static_cast<int>(key_s.size()) - 2);

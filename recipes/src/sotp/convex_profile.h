@@ -27,6 +27,12 @@ struct Grid {
   int segments() const { return static_cast<int>(phase.size()); }
   bool Cruise(int i) const { return al[i] < 0; }
   double Length(int i) const { return s[i + 1] - s[i]; }
+  /// Arc length at fraction theta of segment i.
+  double At(int i, double theta) const { return s[i] + theta * Length(i); }
+  /// Whether b is identically zero at fraction theta of segment i (an end of the path).
+  bool AtRest(int i, double theta) const {
+    return (theta == 0.0 && bvar[i] < 0) || (theta == 1.0 && bvar[i + 1] < 0);
+  }
   SegmentKind Kind(int i) const {
     return bvar[i] < 0 ? SegmentKind::kRestLeft
                        : bvar[i + 1] < 0 ? SegmentKind::kRestRight : SegmentKind::kRegular;

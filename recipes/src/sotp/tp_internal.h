@@ -1,6 +1,7 @@
 #pragma once
 // Internal: what the two TP formulations share: their inputs, and the solve-and-report step.
 
+#include <cmath>
 #include <functional>
 #include <initializer_list>
 #include <utility>
@@ -34,6 +35,12 @@ struct TpMultipliers {
   NlpMultipliers nlp;
   std::vector<std::string> row_labels;
 };
+/// The multipliers `sr` returned for `nlp`, with its row labels (empty when it returned none).
+TpMultipliers CaptureMultipliers(const Nlp& nlp, const SolveResult& sr);
+/// Starts `nlp` (the same variables) from `guess`: where its rows are not the guess's own,
+/// rows are matched by label and new rows start at 0 (a re-solve after the limit check added
+/// or re-selected rows). No-op for an empty guess or other variables.
+void SetInitialMultipliers(const TpMultipliers& guess, Nlp* nlp);
 struct TpContext {
   std::shared_ptr<const models::RobotModel> model;
   std::shared_ptr<const Path> path;
@@ -104,6 +111,28 @@ void ForEachTightenedLimit(const TpContext& c, const CollocationProblem& cp, F f
 
 /// "tau3", "qd1", "qdd6": the name of limit row `row` of [tau, qd, qdd] for n joints.
 std::string LimitRowName(int row, int n);
+
+/// The limit ratios of a sampled plan, the definitions every TP check uses: calls
+/// f(row, ratio, k, step) with |tau|/tau_max and |qd|/qd_max of sample k (step false) and the
+/// mean |qdd| over the step from sample k - 1 to k, |Δqd|/Δt/qdd_max (step true; steps shorter
+/// than 1e-12 s, at phase boundaries, are skipped); rows [tau, qd, qdd], unlimited rows skipped.
+template <typename F>
+void ForEachLimitRatio(const PlannedTrajectory& d, const Eigen::VectorXd& limits, F f) {
+  const int n = static_cast<int>(d.q.cols());
+  auto ratio = [&](int row, double value) { return std::abs(value) / limits[row]; };
+  for (int k = 0; k < d.samples(); ++k) {
+    for (int i = 0; i < n; ++i) {
+      if (std::isfinite(limits[i])) f(i, ratio(i, d.tau(k, i)), k, false);
+      if (std::isfinite(limits[n + i])) f(n + i, ratio(n + i, d.qd(k, i)), k, false);
+    }
+    const double dt = k > 0 ? d.t[k] - d.t[k - 1] : 0.0;
+    if (!(dt > 1e-12)) continue;
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(limits[2 * n + i])) continue;
+      f(2 * n + i, ratio(2 * n + i, (d.qd(k, i) - d.qd(k - 1, i)) / dt), k, true);
+    }
+  }
+}
 
 LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
                             const std::vector<double>& key_times);

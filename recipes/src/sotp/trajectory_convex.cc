@@ -9,7 +9,6 @@
 #include <limits>
 #include <ostream>
 #include <string>
-#include <unordered_map>
 
 #include "convex_profile.h"
 #include "limit_polygon.h"
@@ -69,6 +68,17 @@ struct ConvexSetup {
     return r >= n && r < 2 * n ? f * f * limits[r] * limits[r] : f * limits[r];
   }
   bool Limited(int r) const { return std::isfinite(limits[r]); }
+  // The time and energy function of segment i.
+  SegmentCost Cost(int i) const {
+    SegmentCost cost;
+    cost.in = grid.Inputs(i, b_ref, a_ref);
+    cost.kind = grid.Kind(i);
+    cost.ds = grid.Length(i);
+    cost.quad = quad[i];
+    cost.points = quad_points[i];
+    cost.friction_model = friction_model;
+    return cost;
+  }
 };
 
 // Row r at a limit point as alpha a + beta b + gamma (the friction-free part).
@@ -167,7 +177,7 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
       hi.assign(R, 0);
       // The velocity rows at a node belong to the segment that ends there; b = 0 at rest.
       const bool node_start = lp.theta == 0.0;
-      const bool rest = (node_start && g.bvar[i] < 0) || (lp.theta == 1.0 && g.bvar[i + 1] < 0);
+      const bool rest = g.AtRest(i, lp.theta);
       std::vector<LimitRow> rows(R);
       for (int r = 0; r < R; ++r) {
         rows[r] = RowAt(cs, lp, r);
@@ -215,12 +225,13 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
       for (int r = 0; r < n && cs.friction_model && !rest; ++r) {
         if (cs.Limited(r)) lo[r] = hi[r] = 1;
       }
+      const bool skip_velocity = (node_start && i > 0) || rest;
       for (int r = n; r < 2 * n; ++r) {
         lo[r] = 0;  // qd^2 >= -inf
-        if ((node_start && i > 0) || rest) hi[r] = 0;
+        if (skip_velocity) hi[r] = 0;
       }
       for (int r = 0; r < R; ++r) {
-        if (!cs.Limited(r) || (r >= n && r < 2 * n && ((node_start && i > 0) || rest))) continue;
+        if (!cs.Limited(r) || (r >= n && r < 2 * n && skip_velocity)) continue;
         sel.candidates += (r >= n && r < 2 * n) ? 1 : 2;
         sel.kept += lo[r] + hi[r];
       }
@@ -276,14 +287,7 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
       nlp->AddLinearTerm(row, g.num_b + g.al[i], -k);
       nlp->AddLinearTerm(row, g.num_b + g.ar[i], -k);
     }
-    SegmentCost cost;
-    cost.in = in;
-    cost.kind = g.Kind(i);
-    cost.ds = g.Length(i);
-    cost.quad = cs.quad[i];
-    cost.points = cs.quad_points[i];
-    cost.friction_model = cs.friction_model;
-    const int fid = nlp->AddFunction(Differentiate(cost, ni, 2), in.vars, seg + " / cost");
+    const int fid = nlp->AddFunction(Differentiate(cs.Cost(i), ni, 2), in.vars, seg + " / cost");
     if (w_time > 0) nlp->AddObjectiveTerm(fid, 0, w_time);
     if (w_energy > 0) nlp->AddObjectiveTerm(fid, 1, w_energy);
     for (size_t k = 0; k < pts[i].size(); ++k) {
@@ -297,7 +301,7 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
       f.in = in;
       f.ds = g.Length(i);
       f.theta = pts[i][k].theta;
-      f.at_rest = (f.theta == 0.0 && g.bvar[i] < 0) || (f.theta == 1.0 && g.bvar[i + 1] < 0);
+      f.at_rest = g.AtRest(i, f.theta);
       f.point = pts[i][k].point;
       f.friction_model = cs.friction_model;
       char where[96];
@@ -365,7 +369,7 @@ void BackOff(const ConvexSetup& cs, int i, int r, double ratio, double theta,
     present = present || std::abs(lp.theta - theta) < 1e-12;
   }
   if (!present) {
-    LimitPoint lp{theta, ev.At(g.phase[i], g.s[i] + theta * g.Length(i)),
+    LimitPoint lp{theta, ev.At(g.phase[i], g.At(i, theta)),
                   std::vector<double>(3 * cs.n, 1.0)};
     for (int k = 0; k < 3 * cs.n; ++k) {
       for (const LimitPoint& o : seg) lp.scale[k] = std::min(lp.scale[k], o.scale[k]);
@@ -394,7 +398,7 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
     const SegmentState<double> v = prof.State(i);
     PathPoint fresh;
     auto ratios_at = [&](double th, const PathPoint* cached = nullptr) {
-      if (!cached) fresh = ev.At(g.phase[i], g.s[i] + th * g.Length(i));
+      if (!cached) fresh = ev.At(g.phase[i], g.At(i, th));
       const PathPoint& pt = cached ? *cached : fresh;
       const double sd = prof.Speed(i, th), a = v.A(th), b = sd * sd;
       double out3[3 * 16];
@@ -434,7 +438,7 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
       }
       if (val > out.max_ratio) {
         out.max_ratio = val;
-        out.worst_s = g.s[i] + th * g.Length(i);
+        out.worst_s = g.At(i, th);
         out.worst_row = r;
       }
     }
@@ -470,16 +474,16 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   for (int i = 0; i < M; ++i) {
     cs.quad[i] = SegmentQuadrature(g.Kind(i));
     for (const QuadraturePoint& q : cs.quad[i]) {
-      cs.quad_points[i].push_back(ev.At(g.phase[i], g.s[i] + q.theta * g.Length(i)));
+      cs.quad_points[i].push_back(ev.At(g.phase[i], g.At(i, q.theta)));
     }
     for (int q = 0; q <= ConvexSetup::kChecks; ++q) {
       const double th = static_cast<double>(q) / ConvexSetup::kChecks;
-      cs.check_points[i].push_back(ev.At(g.phase[i], g.s[i] + th * g.Length(i)));
+      cs.check_points[i].push_back(ev.At(g.phase[i], g.At(i, th)));
     }
     const bool phase_start = i == g.key_node[g.phase[i]];
     for (double th : {0.0, 0.5, 1.0}) {
       if (th == 0.0 && !phase_start) continue;
-      pts[i].push_back({th, ev.At(g.phase[i], g.s[i] + th * g.Length(i)),
+      pts[i].push_back({th, ev.At(g.phase[i], g.At(i, th)),
                         std::vector<double>(3 * cs.n, 1.0)});
     }
   }
@@ -491,20 +495,17 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   r.ramp_phases_end = c.constant_speed ? c.ramps.end : 0;
   r.check_period_s = c.options.check_period_s;
   const auto solver = MakeSolver(c.options.solver);
-  SolverOptions solver_options = c.options.solver_options;
   // MUMPS with AMD ordering: on these banded systems 12 % fewer instructions per TP than
   // Ipopt's automatic choice (callgrind, circle); options the user set win.
-  TrajectoryPlanningOptions defaults = c.options;
-  AddIpoptDefaults(&defaults, {{"mumps_pivot_order", "0"}});
-  solver_options = defaults.solver_options;
+  TrajectoryPlanningOptions options = c.options;
+  AddIpoptDefaults(&options, {{"mumps_pivot_order", "0"}});
   const Sampler sampler(model, g, c.cubics);
   Eigen::VectorXd x = InitialPoint(cs);
   Profile prof;
   bool solved = false;
-  // The last solve's multipliers by row label (the rows of a re-solve are the last ones plus
-  // new points; the variables stay the same).
-  std::unordered_map<std::string, double> last_lambda;
-  NlpMultipliers last_mult;
+  // The last solve's multipliers with its row labels (a re-solve keeps the variables; its rows
+  // are re-selected).
+  TpMultipliers last_multipliers;
 
   for (int round = 0;; ++round) {
     const RowSelection sel = SelectRows(cs, pts);
@@ -525,24 +526,10 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
       r.derivative_error = std::max(check.max_rel_error_jacobian, check.max_rel_error_hessian);
       if (c.progress) *c.progress << "TP derivative check at the guess:\n" << check.ToString();
     }
-    if (!last_lambda.empty() && last_mult.z_lower.size() == nlp.num_variables()) {
-      NlpMultipliers start = last_mult;
-      start.lambda = Eigen::VectorXd::Zero(nlp.num_constraints());
-      for (int k = 0; k < nlp.num_constraints(); ++k) {
-        const auto it = last_lambda.find(nlp.constraint_label(k));
-        if (it != last_lambda.end()) start.lambda[k] = it->second;
-      }
-      nlp.set_initial_multipliers(start);
-    }
-    const SolveResult sr = solver->Solve(nlp, solver_options);
-    if (sr.lambda.size() == nlp.num_constraints() && sr.z_lower.size() == nlp.num_variables() &&
-        sr.z_upper.size() == nlp.num_variables()) {
-      last_lambda.clear();
-      for (int k = 0; k < nlp.num_constraints(); ++k) {
-        last_lambda[nlp.constraint_label(k)] = sr.lambda[k];
-      }
-      last_mult.z_lower = sr.z_lower;
-      last_mult.z_upper = sr.z_upper;
+    SetInitialMultipliers(last_multipliers, &nlp);
+    const SolveResult sr = solver->Solve(nlp, options.solver_options);
+    if (TpMultipliers m = CaptureMultipliers(nlp, sr); m.nlp.z_lower.size() > 0) {
+      last_multipliers = std::move(m);
     }
     r.iterations += sr.iterations;
     r.solve_time_s += sr.wall_time_s;
@@ -605,13 +592,12 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     // barrier near the optimum: circle re-solves 17 + 11 Ipopt iterations (1e-3: 19 + 16; the
     // primal point alone with mu_init 1e-5: 18 + 15).
     if (round == 0) {
-      AddIpoptDefaults(&defaults, {{"mu_init", "1e-5"},
-                                   {"warm_start_bound_push", "1e-5"},
-                                   {"warm_start_bound_frac", "1e-5"},
-                                   {"warm_start_slack_bound_push", "1e-5"},
-                                   {"warm_start_slack_bound_frac", "1e-5"},
-                                   {"warm_start_mult_bound_push", "1e-5"}});
-      solver_options = defaults.solver_options;
+      AddIpoptDefaults(&options, {{"mu_init", "1e-5"},
+                                  {"warm_start_bound_push", "1e-5"},
+                                  {"warm_start_bound_frac", "1e-5"},
+                                  {"warm_start_slack_bound_push", "1e-5"},
+                                  {"warm_start_slack_bound_frac", "1e-5"},
+                                  {"warm_start_mult_bound_push", "1e-5"}});
     }
   }
   r.solved = solved;
@@ -634,13 +620,7 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   }
   r.duration_s = prof.t.back();
   for (int i = 0; i < M; ++i) {
-    SegmentCost cost;
-    cost.in = g.Inputs(i, cs.b_ref, cs.a_ref);
-    cost.kind = g.Kind(i);
-    cost.ds = g.Length(i);
-    cost.quad = cs.quad[i];
-    cost.points = cs.quad_points[i];
-    cost.friction_model = cs.friction_model;
+    const SegmentCost cost = cs.Cost(i);
     std::vector<double> z;
     for (int v : cost.in.vars) z.push_back(x[v]);
     double out[2] = {0, 0};

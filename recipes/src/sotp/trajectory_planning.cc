@@ -155,27 +155,15 @@ LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
     const int k = D > 0 ? static_cast<int>(std::floor((t - key_times[j]) / D * N)) : 0;
     return j * N + std::clamp(k, 0, N - 1);
   };
-  auto record = [&](int g, int row, double value) {
-    if (!std::isfinite(lim[row])) return;
-    double& r = check.ratio[g / N](g % N, row);
-    r = std::max(r, std::abs(value) / lim[row]);
-  };
-  for (int k = 0; k < dense.samples(); ++k) {
-    const int g = interval_of(dense.t[k]);
-    for (int i = 0; i < n; ++i) {
-      record(g, i, dense.tau(k, i));
-      record(g, n + i, dense.qd(k, i));
+  ForEachLimitRatio(dense, lim, [&](int row, double ratio, int k, bool step) {
+    // A step's mean acceleration belongs to every interval the step overlaps.
+    const int ga = step ? interval_of(dense.t[k - 1] + 1e-12) : interval_of(dense.t[k]);
+    const int gb = step ? interval_of(dense.t[k] - 1e-12) : ga;
+    for (int g = ga; g <= gb; ++g) {
+      double& r = check.ratio[g / N](g % N, row);
+      r = std::max(r, ratio);
     }
-    if (k == 0) continue;
-    const double dt = dense.t[k] - dense.t[k - 1];
-    if (!(dt > 1e-12)) continue;
-    // The step's mean acceleration belongs to every interval the step overlaps.
-    const int ga = interval_of(dense.t[k - 1] + 1e-12), gb = interval_of(dense.t[k] - 1e-12);
-    for (int i = 0; i < n; ++i) {
-      const double a = (dense.qd(k, i) - dense.qd(k - 1, i)) / dt;
-      for (int gg = ga; gg <= gb; ++gg) record(gg, 2 * n + i, a);
-    }
-  }
+  });
   for (int j = 0; j < phases; ++j) {
     Eigen::Index k = 0, row = 0;
     const double m = check.ratio[j].maxCoeff(&k, &row);
@@ -187,6 +175,39 @@ LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
     }
   }
   return check;
+}
+
+TpMultipliers CaptureMultipliers(const Nlp& nlp, const SolveResult& sr) {
+  TpMultipliers m;
+  if (sr.lambda.size() != nlp.num_constraints() || sr.z_lower.size() != nlp.num_variables() ||
+      sr.z_upper.size() != nlp.num_variables()) {
+    return m;
+  }
+  m.nlp = NlpMultipliers{sr.lambda, sr.z_lower, sr.z_upper};
+  for (int i = 0; i < nlp.num_constraints(); ++i) m.row_labels.push_back(nlp.constraint_label(i));
+  return m;
+}
+
+void SetInitialMultipliers(const TpMultipliers& guess, Nlp* nlp) {
+  const int m = nlp->num_constraints(), nv = nlp->num_variables();
+  const int rows = static_cast<int>(guess.row_labels.size());
+  if (guess.nlp.z_lower.size() != nv || guess.nlp.z_upper.size() != nv ||
+      guess.nlp.lambda.size() != rows) {
+    return;
+  }
+  bool same_rows = rows == m;
+  for (int i = 0; i < m && same_rows; ++i) same_rows = guess.row_labels[i] == nlp->constraint_label(i);
+  NlpMultipliers start = guess.nlp;
+  if (!same_rows) {
+    std::unordered_map<std::string, double> by_label;
+    for (int i = 0; i < rows; ++i) by_label[guess.row_labels[i]] = guess.nlp.lambda[i];
+    start.lambda = Eigen::VectorXd::Zero(m);
+    for (int i = 0; i < m; ++i) {
+      const auto it = by_label.find(nlp->constraint_label(i));
+      if (it != by_label.end()) start.lambda[i] = it->second;
+    }
+  }
+  nlp->set_initial_multipliers(start);
 }
 
 TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
@@ -220,38 +241,10 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
                   << sparse::DiagnoseEqualityRank(nlp, nlp.initial_point()).ToString() << "\n";
     }
   }
-  if (const TpMultipliers* guess = c.warm_multipliers) {
-    const int m = nlp.num_constraints(), nv = nlp.num_variables();
-    NlpMultipliers start = guess->nlp;
-    const int rows = static_cast<int>(guess->row_labels.size());
-    if (start.lambda.size() != m && rows == start.lambda.size()) {
-      std::unordered_map<std::string, double> by_label;
-      for (int i = 0; i < rows; ++i) by_label[guess->row_labels[i]] = start.lambda[i];
-      start.lambda = Eigen::VectorXd::Zero(m);
-      for (int i = 0; i < m; ++i) {
-        const auto it = by_label.find(nlp.constraint_label(i));
-        if (it != by_label.end()) start.lambda[i] = it->second;
-      }
-    }
-    if (start.lambda.size() == m && start.z_lower.size() == nv && start.z_upper.size() == nv) {
-      nlp.set_initial_multipliers(start);
-    }
-  }
+  if (c.warm_multipliers) SetInitialMultipliers(*c.warm_multipliers, &nlp);
   const auto solver = MakeSolver(c.options.solver);
   const SolveResult sr = solver->Solve(nlp, c.options.solver_options);
-  if (c.multipliers_out) {
-    const bool have = sr.lambda.size() == nlp.num_constraints() &&
-                      sr.z_lower.size() == nlp.num_variables() &&
-                      sr.z_upper.size() == nlp.num_variables();
-    c.multipliers_out->nlp =
-        have ? NlpMultipliers{sr.lambda, sr.z_lower, sr.z_upper} : NlpMultipliers{};
-    c.multipliers_out->row_labels.clear();
-    if (have) {
-      for (int i = 0; i < nlp.num_constraints(); ++i) {
-        c.multipliers_out->row_labels.push_back(nlp.constraint_label(i));
-      }
-    }
-  }
+  if (c.multipliers_out) *c.multipliers_out = CaptureMultipliers(nlp, sr);
   r.solved = sr.success();
   r.status = ToString(sr.status);
   r.message = sr.message;
