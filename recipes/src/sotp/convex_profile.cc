@@ -181,7 +181,7 @@ PlannedTrajectory Sampler::Sample(const Profile& p, double period) const {
   std::vector<Eigen::VectorXd> q, qd, tau;
   const int n = model_.dof();
   models::RobotData<double> data(model_);
-  Eigen::VectorXd qv(n), dq(n), ddq(n), qdv(n), qddv(n), tv(n);
+  Eigen::VectorXd qv, qdv, qddv, tv(n);
   const int phases = static_cast<int>(grid_.key_node.size()) - 1;
   for (int j = 0; j < phases; ++j) {
     const int first = grid_.key_node[j], last = grid_.key_node[j + 1];
@@ -197,9 +197,7 @@ PlannedTrajectory Sampler::Sample(const Profile& p, double period) const {
       double th, sd, sdd;
       p.At(i, std::clamp(tt - p.t[i], 0.0, p.t[i + 1] - p.t[i]), &th, &sd, &sdd);
       const double si = grid_.At(i, th);
-      EvalCubic(cubics_[j], si, qv.data(), dq.data(), ddq.data());
-      qdv = dq * sd;
-      qddv = ddq * (sd * sd) + dq * sdd;
+      JointMotion(cubics_[j], si, sd, sdd, &qv, &qdv, &qddv);
       models::rnea(model_, data, qv, qdv, qddv, tv);
       t.push_back(tt);
       s.push_back(si);

@@ -23,6 +23,20 @@ std::vector<PpCubic> PpCubics(const PhaseSolution& pp) {
   return out;
 }
 
+void JointMotion(const PpCubic& cu, double s, double sd, double sdd, Eigen::VectorXd* q,
+                 Eigen::VectorXd* qd, Eigen::VectorXd* qdd) {
+  const int n = static_cast<int>(cu.c.rows());
+  Eigen::VectorXd dq(n), ddq(n);
+  q->resize(n);
+  qd->resize(n);
+  qdd->resize(n);
+  EvalCubic(cu, s, q->data(), dq.data(), ddq.data());
+  for (int i = 0; i < n; ++i) {
+    (*qd)[i] = dq[i] * sd;
+    (*qdd)[i] = ddq[i] * sd * sd + dq[i] * sdd;
+  }
+}
+
 RampSplit SplitRamps(const std::vector<double>& key_s, double ramp_length_mm) {
   const int phases = static_cast<int>(key_s.size()) - 1;
   const double L = key_s.back();

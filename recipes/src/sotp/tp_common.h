@@ -30,6 +30,11 @@ void EvalCubic(const PpCubic& cu, const T& s, T* q, T* dq, T* ddq) {
   }
 }
 
+/// The joint motion of the arc-length law (s, sd, sdd) along cubic `cu`: q = q~(s),
+/// qd = q~'(s) sd, qdd = q~''(s) sd^2 + q~'(s) sdd (each resized to n).
+void JointMotion(const PpCubic& cu, double s, double sd, double sdd, Eigen::VectorXd* q,
+                 Eigen::VectorXd* qd, Eigen::VectorXd* qdd);
+
 /// Which phases are ramps (accelerate from / decelerate to rest) under a constant profile.
 struct RampSplit {
   int start = 1;  ///< phases [0, start) accelerate

@@ -26,20 +26,14 @@ std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c,
   std::vector<Eigen::MatrixXi> flags(phases, Eigen::MatrixXi::Zero(N, 3 * n));
   if (static_cast<int>(reduced.phases.size()) != phases) return flags;
   const Eigen::VectorXd limits = c.Limits();
-  std::vector<double> q(n), dq(n), ddq(n);
   for (int j = 0; j < phases; ++j) {
     const PhaseSolution& ps = reduced.phases[j];
     if (ps.intervals() != N || ps.nx() != 2 || ps.nu() != 1 || ps.xm.cols() != N) continue;
     // [tau, qdd] at the interval's node, midpoint, node along the PP cubic.
     auto controls = [&](double s, double sd, double sdd) {
-      EvalCubic(c.cubics[j], std::clamp(s, c.key_s[j], c.key_s[j + 1]), q.data(), dq.data(),
-                ddq.data());
-      Eigen::VectorXd qv(n), qdv(n), qddv(n);
-      for (int i = 0; i < n; ++i) {
-        qv[i] = q[i];
-        qdv[i] = dq[i] * sd;
-        qddv[i] = ddq[i] * sd * sd + dq[i] * sdd;
-      }
+      Eigen::VectorXd qv, qdv, qddv;
+      JointMotion(c.cubics[j], std::clamp(s, c.key_s[j], c.key_s[j + 1]), sd, sdd, &qv, &qdv,
+                  &qddv);
       Eigen::VectorXd u(2 * n);
       u << models::inverse_dynamics<double>(*c.model, qv, qdv, qddv), qddv;
       return u;
@@ -72,7 +66,6 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
   const int nx = FullPointLayout::kStates(n), nu = FullPointLayout::kControls(n);
   Problem problem;
   problem.name = "trajectory-planning (full)";
-  std::vector<double> q(n), dq(n), ddq(n);
   for (int j = 0; j < phases; ++j) {
     const double s0 = c.key_s[j], s1 = c.key_s[j + 1];
     const bool cruise = c.constant_speed && !c.ramps.IsRamp(j, phases);
@@ -170,13 +163,8 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
       }
       if (cruise) sdd = 0.0;
       if (red) s = std::clamp(s, s0, s1);
-      EvalCubic(c.cubics[j], s, q.data(), dq.data(), ddq.data());
-      Eigen::VectorXd qv(n), qdv(n), qddv(n);
-      for (int i = 0; i < n; ++i) {
-        qv[i] = q[i];
-        qdv[i] = dq[i] * sd;
-        qddv[i] = ddq[i] * sd * sd + dq[i] * sdd;
-      }
+      Eigen::VectorXd qv, qdv, qddv;
+      JointMotion(c.cubics[j], s, sd, sdd, &qv, &qdv, &qddv);
       ph.guess.t[k] = t;
       ph.guess.x.col(k) << qv, qdv, s, sd;
       ph.guess.u.col(k) << models::inverse_dynamics<double>(*c.model, qv, qdv, qddv), qddv, sdd;

@@ -124,7 +124,6 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
                                  double* cruise_speed) {
     std::vector<double> t, s;
     std::vector<Eigen::VectorXd> qs, qds, taus;
-    std::vector<double> q(n), dq(n), ddq(n);
     *cruise_speed = 0.0;
     key_times->clear();
     key_speeds->clear();
@@ -137,13 +136,8 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
       }
       for (double tt : PhaseSampleTimes(ps, period, j == 0)) {
         const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
-        EvalCubic(c.cubics[j], x[0], q.data(), dq.data(), ddq.data());
-        Eigen::VectorXd qv(n), qdv(n), qddv(n);
-        for (int i = 0; i < n; ++i) {
-          qv[i] = q[i];
-          qdv[i] = dq[i] * x[1];
-          qddv[i] = ddq[i] * x[1] * x[1] + dq[i] * u[0];
-        }
+        Eigen::VectorXd qv, qdv, qddv;
+        JointMotion(c.cubics[j], x[0], x[1], u[0], &qv, &qdv, &qddv);
         t.push_back(tt);
         s.push_back(x[0]);
         qs.push_back(qv);
