@@ -319,6 +319,17 @@ ModelPtr OneJointModel(double v_max, double a_max) {
   return std::make_shared<const models::RobotModel>(std::move(spec));
 }
 
+// The one-joint model's TP limits: velocity and acceleration only, a wide position range.
+JointLimits OneJointLimits(double v_max, double a_max) {
+  JointLimits l;
+  l.position_lower = Eigen::VectorXd::Constant(1, -10.0);
+  l.position_upper = Eigen::VectorXd::Constant(1, 10.0);
+  l.velocity = Eigen::VectorXd::Constant(1, v_max);
+  l.acceleration = Eigen::VectorXd::Constant(1, a_max);
+  l.torque = Eigen::VectorXd::Constant(1, kInf);
+  return l;
+}
+
 // T* of REFERENCES.md: L/v + v/a if L >= v^2/a, else 2 sqrt(L/a).
 double ClosedFormTime(double L, double v, double a) {
   return L >= v * v / a ? L / v + v / a : 2 * std::sqrt(L / a);
@@ -382,11 +393,7 @@ OneJointRun RunOneJoint(double L_mm, TpFormulation formulation, int intervals_pe
   o.speed_profile = SpeedProfile::kFree;
   o.intervals_per_phase = intervals_per_phase;
   o.warm_start_full = warm_start_full;
-  o.limits.position_lower = Eigen::VectorXd::Constant(1, -10.0);
-  o.limits.position_upper = Eigen::VectorXd::Constant(1, 10.0);
-  o.limits.velocity = Eigen::VectorXd::Constant(1, v);
-  o.limits.acceleration = Eigen::VectorXd::Constant(1, a);
-  o.limits.torque = Eigen::VectorXd::Constant(1, kInf);
+  o.limits = OneJointLimits(v, a);
   run.tp = PlanTrajectory(model, path, std::nullopt, pp, o);
   run.wall_s = Seconds(t0);
   run.T_star = ClosedFormTime(L_mm / 1000.0, v, a);
@@ -521,11 +528,7 @@ TEST(SotpRecipe, OneJointClosedFormThroughBothStages) {
   o.objective = TpObjective::kTime;
   o.speed_profile = SpeedProfile::kFree;
   o.intervals_per_phase = kOneJointIntervalsPerPhase;
-  o.limits.position_lower = Eigen::VectorXd::Constant(1, -10.0);
-  o.limits.position_upper = Eigen::VectorXd::Constant(1, 10.0);
-  o.limits.velocity = Eigen::VectorXd::Constant(1, v);
-  o.limits.acceleration = Eigen::VectorXd::Constant(1, a);
-  o.limits.torque = Eigen::VectorXd::Constant(1, kInf);
+  o.limits = OneJointLimits(v, a);
   const TrajectoryPlanningResult tp = PlanTrajectory(model, path, std::nullopt, pp, o);
   ASSERT_TRUE(tp.solved) << tp.message;
   const double T_star = ClosedFormTime(L_mm / 1000.0, v, a);
@@ -834,11 +837,7 @@ TEST(SotpRecipe, ConvexPlansASingleKeyNodeInterval) {
   TrajectoryPlanningOptions o;
   o.formulation = TpFormulation::kConvex;
   o.objective = TpObjective::kTime;
-  o.limits.position_lower = Eigen::VectorXd::Constant(1, -10.0);
-  o.limits.position_upper = Eigen::VectorXd::Constant(1, 10.0);
-  o.limits.velocity = Eigen::VectorXd::Constant(1, v);
-  o.limits.acceleration = Eigen::VectorXd::Constant(1, a);
-  o.limits.torque = Eigen::VectorXd::Constant(1, kInf);
+  o.limits = OneJointLimits(v, a);
   const TrajectoryPlanningResult r = PlanTrajectory(model, path, std::nullopt, pp, o);
   ASSERT_TRUE(r.solved) << r.status << ": " << r.message;
   const double T_star = ClosedFormTime(L_mm / 1000.0, v, a);
