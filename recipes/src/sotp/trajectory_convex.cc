@@ -480,10 +480,11 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
       const double th = static_cast<double>(q) / ConvexSetup::kChecks;
       cs.check_points[i].push_back(ev.At(g.phase[i], g.At(i, th)));
     }
+    // The limit points are check points too (fractions 0, 1/2, 1): reuse them.
     const bool phase_start = i == g.key_node[g.phase[i]];
-    for (double th : {0.0, 0.5, 1.0}) {
-      if (th == 0.0 && !phase_start) continue;
-      pts[i].push_back({th, ev.At(g.phase[i], g.At(i, th)),
+    for (int q : {0, ConvexSetup::kChecks / 2, ConvexSetup::kChecks}) {
+      if (q == 0 && !phase_start) continue;
+      pts[i].push_back({static_cast<double>(q) / ConvexSetup::kChecks, cs.check_points[i][q],
                         std::vector<double>(3 * cs.n, 1.0)});
     }
   }
