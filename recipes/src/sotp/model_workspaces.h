@@ -1,6 +1,6 @@
 #pragma once
 // Internal: one robot workspace per scalar type an AD functor is evaluated with (double, a Jet of
-// kChunk directions and the nested Jet), so repeated evaluations do not allocate.
+// kChunk directions and the second-order Jet), so repeated evaluations do not allocate.
 
 #include <memory>
 #include <type_traits>
@@ -14,8 +14,8 @@ namespace sotp::recipes::internal {
 template <int kChunk>
 class ModelWorkspaces {
  public:
-  using J1 = ceres::Jet<double, kChunk>;
-  using J2 = ceres::Jet<J1, kChunk>;
+  using J1 = ad::Jet1<kChunk>;
+  using J2 = ad::Jet2<kChunk>;
 
   explicit ModelWorkspaces(const models::RobotModel& m)
       : d0_(m), d1_(m), d2_(m), v0_(3, models::Vec<double>(m.dof())),

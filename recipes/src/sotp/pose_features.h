@@ -12,8 +12,8 @@
 namespace sotp::recipes::internal {
 
 constexpr int kPoseChunk = 8;
-using PoseJet1 = ceres::Jet<double, kPoseChunk>;
-using PoseJet2 = ceres::Jet<PoseJet1, kPoseChunk>;
+using PoseJet1 = ad::Jet1<kPoseChunk>;
+using PoseJet2 = ad::Jet2<kPoseChunk>;
 
 struct PoseFeatures {
   struct Workspaces {

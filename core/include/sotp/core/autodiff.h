@@ -9,14 +9,14 @@
 ///     template <typename T> bool operator()(const T* z, T* out) const;  // z: n, out: m
 ///   };
 /// @endcode
-/// Jacobians use `Jet<double, C>` in ceil(n / C) passes of C directions each; Hessians of a
-/// weighted sum of outputs use forward-over-forward `Jet<Jet<double, C>, C>` over the lower
-/// triangle of chunk pairs. When n is known at compile time and small, choose C = n for a single
-/// pass (MakeAutoDiff picks this).
+/// Jacobians use `ad::Jet1<C>` in ceil(n / C) passes of C directions each; Hessians of a
+/// weighted sum of outputs use forward-over-forward `ad::Jet2<C>` over the lower triangle of
+/// chunk pairs. When n is known at compile time and small, choose C = n for a single pass
+/// (MakeAutoDiff picks this). Write the functor as for `double`: constants as `T(1.0)`, mixed
+/// int/double arithmetic, `pow`, `std::max(x, 0.0)` and the like compile for every one of these
+/// scalars (see scalar.h).
 
-#include <ceres/jet.h>
-
-#include "sotp/core/nested_jet.h"
+#include "sotp/core/scalar.h"
 
 #include <algorithm>
 #include <memory>
@@ -31,8 +31,8 @@ namespace sotp {
 template <typename Functor, int kChunk>
 class AutoDiffFunction final : public NlpFunction {
  public:
-  using Jet1 = ceres::Jet<double, kChunk>;
-  using Jet2 = ceres::Jet<Jet1, kChunk>;
+  using Jet1 = ad::Jet1<kChunk>;
+  using Jet2 = ad::Jet2<kChunk>;
 
   AutoDiffFunction(Functor functor, int num_inputs, int num_outputs)
       : functor_(std::move(functor)), n_(num_inputs), m_(num_outputs),
@@ -83,10 +83,10 @@ class AutoDiffFunction final : public NlpFunction {
           continue;
         }
         for (int j = 0; j < n_; ++j) {
-          Jet1 inner(z[j]);
+          ad::InnerJet<kChunk> inner(z[j]);
           if (j >= bb && j < bb + kChunk) inner.v[j - bb] = 1.0;
           z2_[j] = Jet2(inner);
-          if (j >= ba && j < ba + kChunk) z2_[j].v[j - ba] = Jet1(1.0);
+          if (j >= ba && j < ba + kChunk) z2_[j].v[j - ba] = 1.0;
         }
         if (!functor_(z2_.data(), out2_.data())) return false;
         const int wa = std::min(kChunk, n_ - ba), wb = std::min(kChunk, n_ - bb);

@@ -16,6 +16,10 @@ namespace ceres {
 template <typename T, int N>
 struct Jet;
 }  // namespace ceres
+namespace sotp::ad {
+template <int N>
+struct InnerJet;
+}  // namespace sotp::ad
 
 namespace sotp::models {
 
@@ -48,6 +52,13 @@ template <typename U, int N>
 struct ScalarOps<ceres::Jet<U, N>> {
   static ceres::Jet<U, N> From(double x) { return ceres::Jet<U, N>(ScalarOps<U>::From(x)); }
   static double Value(const ceres::Jet<U, N>& x) { return ScalarOps<U>::Value(x.a); }
+};
+
+/// The inner scalar of the framework's second-order Jets (sotp/core/scalar.h).
+template <int N>
+struct ScalarOps<ad::InnerJet<N>> {
+  static ad::InnerJet<N> From(double x) { return ad::InnerJet<N>(x); }
+  static double Value(const ad::InnerJet<N>& x) { return x.a; }
 };
 
 /// Shorthand for `ScalarOps<T>::From(x)`.
