@@ -1,6 +1,7 @@
 #include "sotp/core/ocp.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -122,6 +123,14 @@ void Phase::Validate() const {
   }
 }
 
+std::string MessageNumber(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+  return buffer;
+}
+
 void Problem::LinkConsecutivePhases() {
   for (int j = 0; j + 1 < static_cast<int>(phases.size()); ++j) {
     Linkage l;
@@ -149,9 +158,16 @@ void Problem::Validate() const {
       if (a.nx != b.nx) throw InputError(where + ": continuity between phases of different nx");
     } else {
       const int in = a.nx + 1 + a.np + b.nx + 1 + b.np;
-      if (!l.function.function || l.function.function->num_inputs() != in) {
-        throw InputError(where + " ('" + l.function.name + "') must take " +
-                         std::to_string(in) + " inputs");
+      if (!l.function.function) {
+        throw InputError(where + " ('" + l.function.name + "') has no function");
+      }
+      if (l.function.function->num_inputs() != in) {
+        throw InputError(where + " ('" + l.function.name + "') takes " +
+                         std::to_string(l.function.function->num_inputs()) +
+                         " inputs; the linkage packs " + std::to_string(in) + " = xf_a (" +
+                         std::to_string(a.nx) + ") + tf_a (1) + p_a (" + std::to_string(a.np) +
+                         ") + x0_b (" + std::to_string(b.nx) + ") + t0_b (1) + p_b (" +
+                         std::to_string(b.np) + "); build it with MakeLinkageFunction");
       }
       const int m = l.function.function->num_outputs();
       if (l.function.lower.size() != m || l.function.upper.size() != m) {

@@ -149,6 +149,11 @@ int Run() {
   OcpSolveReport rep = SolveOcp(s.builtin.problem, s.options);
   const SolveResult& r = rep.result;
   std::cout << r.BriefReport() << "\n";
+  if (rep.refined) {
+    std::cout << "refinement " << (rep.refinement_converged ? "converged" : "NOT converged")
+              << " (tolerance " << s.options.refinement.tolerance << ", estimated error "
+              << rep.estimated_error << "): " << rep.refinement_message << "\n";
+  }
 
   int exit_code = r.success() ? kExitOk : kExitSolverFailed;
   if (!r.success()) {
@@ -200,6 +205,7 @@ int Run() {
   j["max_constraint_violation"] = Number(r.max_violation);
   j["max_violation_label"] = r.max_violation_label;
   j["max_defect"] = Number(rep.max_defect);
+  j["estimated_error"] = Number(rep.estimated_error);
   j["variables"] = rep.problem->nlp().num_variables();
   j["constraints"] = rep.problem->nlp().num_constraints();
   j["jacobian_nonzeros"] = rep.problem->nlp().jacobian_pattern().nnz();
@@ -213,7 +219,9 @@ int Run() {
     nlohmann::json its = nlohmann::json::array();
     for (const auto& it : rep.refinement) {
       its.push_back({{"iteration", it.iteration}, {"intervals", it.intervals},
-                     {"max_error", Number(it.max_error)}, {"solver_status", it.solver_status},
+                     {"max_error", Number(it.max_error)},
+                     {"estimated_error", Number(it.estimated_error)},
+                     {"solver_status", it.solver_status},
                      {"solver_iterations", it.solver_iterations}});
     }
     j["mesh_refinement"] = {{"converged", rep.refinement_converged},

@@ -6,6 +6,7 @@
 #include "sotp/core/sparse/colored_fd.h"
 #include "sotp/core/sparse/projection.h"
 #include "sotp/solvers/registry.h"
+#include "sotp/transcription/error_estimate.h"
 
 namespace sotp {
 
@@ -105,6 +106,9 @@ OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) 
   report.objective = report.problem->Objective(report.x);
   report.solution.objective = report.objective;
   report.max_defect = report.problem->MaxDefect(report.x);
+  report.estimated_error =
+      EstimateDiscretizationError(problem, report.solution, *transcription).estimate;
+  report.result.estimated_error = report.estimated_error;
   return report;
 }
 

@@ -34,9 +34,11 @@ bool SolveResult::success() const {
 
 std::string SolveResult::BriefReport() const {
   std::ostringstream os;
-  os << (solver.empty() ? "solver" : solver) << ": " << ToString(status)
-     << ", objective " << Format("%.10g", objective) << ", " << iterations << " iterations, "
-     << Format("%.3f", wall_time_s) << " s, max violation " << Format("%.2e", max_violation);
+  os << (solver.empty() ? "solver" : solver) << ": " << ToString(status) << ", objective "
+     << Format("%.10g", objective) << (maximized ? " (maximized)" : "") << ", " << iterations
+     << " iterations, " << Format("%.3f", wall_time_s) << " s, max violation "
+     << Format("%.2e", max_violation);
+  if (!std::isnan(estimated_error)) os << ", estimated error " << Format("%.2e", estimated_error);
   return os.str();
 }
 
@@ -45,7 +47,8 @@ std::string SolveResult::FullReport() const {
   os << "Solver:            " << (solver.empty() ? "(unknown)" : solver) << "\n"
      << "Status:            " << ToString(status) << (success() ? "" : " (not a success)") << "\n"
      << "Message:           " << message << "\n"
-     << "Objective:         " << Format("%.16g", objective) << "\n"
+     << "Objective:         " << Format("%.16g", objective) << (maximized ? " (maximized)" : "")
+     << "\n"
      << "Iterations:        " << iterations << "\n"
      << "Variables:         " << x.size() << "\n"
      << "Multipliers:       "
@@ -62,6 +65,9 @@ std::string SolveResult::FullReport() const {
      << "Max violation:     " << Format("%.3e", max_violation);
   if (!max_violation_label.empty()) os << " at " << max_violation_label;
   os << "\n";
+  if (!std::isnan(estimated_error)) {
+    os << "Estimated error:   " << Format("%.3e", estimated_error) << " (discretization)\n";
+  }
   return os.str();
 }
 
@@ -100,6 +106,7 @@ SolveResult NlpSolver::Solve(Nlp& nlp, const SolverOptions& options) const {
   result.eval_time_s = nlp.stats().seconds;
   result.solver_time_s = std::max(0.0, result.wall_time_s - result.eval_time_s);
   result.solver = name();
+  result.maximized = nlp.maximization();
 
   if (result.status == SolveStatus::kNotAvailable) return result;
   result.objective = std::numeric_limits<double>::quiet_NaN();
@@ -114,7 +121,7 @@ SolveResult NlpSolver::Solve(Nlp& nlp, const SolverOptions& options) const {
       result.max_violation = v.max;
       result.max_violation_label = v.label;
       double f = 0.0;
-      if (nlp.EvalObjective(result.x.data(), &f)) result.objective = f;
+      if (nlp.EvalObjective(result.x.data(), &f)) result.objective = nlp.maximization() ? -f : f;
     } catch (const std::exception& e) {
       result.max_violation_label = std::string("(evaluation at x threw: ") + e.what() + ")";
     }

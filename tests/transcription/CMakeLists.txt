@@ -3,6 +3,7 @@
 # orders. The solving tests use the Ipopt backend.
 if(SOTP_WITH_IPOPT AND TARGET sotp::examples)
   add_executable(sotp_transcription_tests
+    accuracy_test.cc
     convergence_test.cc
     derivatives_test.cc
     interpolation_test.cc

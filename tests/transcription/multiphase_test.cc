@@ -159,6 +159,144 @@ TEST(Multiphase, BuildRejectsBadLinkagesAndMeshCounts) {
   EXPECT_THROW(tr->Build(p, {Mesh::Uniform(4), Mesh::Uniform(4)}), InputError);
 }
 
+// The same jump written against the linkage's own arguments, built by MakeLinkageFunction.
+struct TypedStateJump {
+  template <typename T>
+  bool operator()(const T* xf_a, const T& /*tf_a*/, const T* /*p_a*/, const T* x0_b,
+                  const T& /*t0_b*/, const T* /*p_b*/, T* out) const {
+    out[0] = xf_a[0] - x0_b[0];
+    out[1] = xf_a[1] - x0_b[1];
+    return true;
+  }
+};
+
+Linkage TypedJumpLinkage(std::shared_ptr<NlpFunction> f) {
+  Linkage l;
+  l.continuity = false;
+  l.function.name = "state jump";
+  l.function.function = std::move(f);
+  l.function.lower = l.function.upper = Eigen::Vector2d::Zero();
+  return l;
+}
+
+TEST(Multiphase, MakeLinkageFunctionPacksTheLinkageArguments) {
+  for (int runtime = 0; runtime < 2; ++runtime) {
+    Problem p = TwoPhaseBlockMove(0.5);
+    p.linkages.push_back(TypedJumpLinkage(
+        runtime ? MakeLinkageFunction(TypedStateJump{}, 2, 0, 2, 0, 2)
+                : MakeLinkageFunction<2, 0, 2, 0>(TypedStateJump{}, 2)));
+    const Solved s =
+        Solve(p, TranscriptionKind::kHermiteSimpson, {Mesh::Uniform(4), Mesh::Uniform(4)});
+    EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-6);
+  }
+}
+
+TEST(Multiphase, LinkageOfTheWrongSizeSaysWhatItGotAndWhatThePackingIs) {
+  Problem p = TwoPhaseBlockMove(0.5);
+  p.linkages.push_back(TypedJumpLinkage(MakeLinkageFunction(TypedStateJump{}, 2, 1, 2, 0, 2)));
+  try {
+    p.Validate();
+    FAIL() << "accepted a 7-input linkage between 6-input phases";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("takes 7 inputs"), std::string::npos) << m;
+    EXPECT_NE(m.find("packs 6"), std::string::npos) << m;
+    EXPECT_NE(m.find("xf_a (2) + tf_a (1) + p_a (0)"), std::string::npos) << m;
+  }
+}
+
+int CountRows(CollocationProblem& cp, const std::string& needle) {
+  int n = 0;
+  for (int r = 0; r < cp.nlp().num_constraints(); ++r) {
+    n += cp.nlp().constraint_label(r).find(needle) != std::string::npos;
+  }
+  return n;
+}
+
+TEST(Multiphase, ContinuityRowsThatTheBoundsFixAreNotAdded) {
+  const auto tr = MakeTranscription(TranscriptionKind::kHermiteSimpson);
+  Problem fixed = TwoPhaseBlockMove(0.5);  // tf_a = t0_b = 0.5 fixed
+  fixed.LinkConsecutivePhases();
+  auto cp = tr->Build(fixed, {Mesh::Uniform(4), Mesh::Uniform(4)});
+  EXPECT_EQ(CountRows(*cp, "/ time"), 0);
+  EXPECT_EQ(CountRows(*cp, "/ state"), 2);
+  Problem free = fixed;
+  free.phases[0].tf = free.phases[1].t0 = EndpointBounds::Free(0.2, 0.8);
+  cp = tr->Build(free, {Mesh::Uniform(4), Mesh::Uniform(4)});
+  EXPECT_EQ(CountRows(*cp, "/ time"), 1);
+  // Fixed to different values: continuity is impossible, and the message says why.
+  Problem clash = fixed;
+  clash.phases[1].t0 = EndpointBounds::Fixed(0.6);
+  try {
+    tr->Build(clash, {Mesh::Uniform(4), Mesh::Uniform(4)});
+    FAIL() << "accepted tf_a = 0.5 linked to t0_b = 0.6";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("time is fixed to 0.5"), std::string::npos) << e.what();
+  }
+}
+
+// Minimum time for the double integrator from rest at 0 to rest at 1 with |u| <= 1: bang-bang,
+// T* = 2 (switch at t = 1).
+struct UnitDynamics {
+  template <typename T>
+  bool operator()(const T* x, const T* u, const T*, const T&, T* xdot) const {
+    xdot[0] = x[1];
+    xdot[1] = u[0];
+    return true;
+  }
+};
+
+TEST(Helpers, MakeFinalTimeGivesMinimumTime) {
+  Phase ph("min-time", 2, 1);
+  ph.tf = EndpointBounds::Free(0.1, 10.0);
+  ph.tf_guess = 3.0;
+  ph.u_lower[0] = -1.0;
+  ph.u_upper[0] = 1.0;
+  ph.x0_lower = ph.x0_upper = Eigen::Vector2d(0.0, 0.0);
+  ph.xf_lower = ph.xf_upper = Eigen::Vector2d(1.0, 0.0);
+  ph.xf_guess = Eigen::Vector2d(1.0, 0.0);
+  ph.dynamics = MakePointFunction<2, 1, 0>(UnitDynamics{}, 2);
+  ph.mayer = MakeFinalTime(ph);
+  Problem p;
+  p.phases.push_back(ph);
+  const Solved s = Solve(p, TranscriptionKind::kHermiteSimpson, {Mesh::Uniform(40)});
+  EXPECT_NEAR(s.objective, 2.0, 2e-3);
+  // MakeDuration with a free start gives the same duration.
+  p.phases[0].t0 = EndpointBounds::Free(-1.0, 1.0);
+  p.phases[0].mayer = MakeDuration(2, 0);
+  const Solved d = Solve(p, TranscriptionKind::kHermiteSimpson, {Mesh::Uniform(40)});
+  EXPECT_NEAR(d.solution.phases[0].tf - d.solution.phases[0].t0, 2.0, 2e-3);
+}
+
+struct FinalX {
+  template <typename T>
+  bool operator()(const T*, const T&, const T* xf, const T&, const T*, T* out) const {
+    out[0] = xf[0];
+    return true;
+  }
+};
+
+TEST(Helpers, MaximizationIsReportedAsTheMaximizedValue) {
+  // Maximum range of the double integrator: x(1)* = 0.25 (see examples/double_integrator.cc).
+  Phase ph("range", 2, 1);
+  ph.u_lower[0] = -1.0;
+  ph.u_upper[0] = 1.0;
+  ph.x0_lower = ph.x0_upper = Eigen::Vector2d(0.0, 0.0);
+  ph.xf_lower[1] = ph.xf_upper[1] = 0.0;
+  ph.dynamics = MakePointFunction<2, 1, 0>(UnitDynamics{}, 2);
+  ph.mayer = MakeEventFunction<2, 0>(FinalX{}, 1);
+  Problem p;
+  p.phases.push_back(ph);
+  p.maximize = true;
+  const Solved s = Solve(p, TranscriptionKind::kHermiteSimpson, {Mesh::Uniform(40)});
+  EXPECT_NEAR(s.objective, 0.25, 1e-3);
+  EXPECT_NEAR(s.result.objective, 0.25, 1e-3);  // not -0.25
+  EXPECT_TRUE(s.result.maximized);
+  EXPECT_NE(s.result.BriefReport().find("(maximized)"), std::string::npos);
+  EXPECT_NE(s.result.BriefReport().find("objective 0.25"), std::string::npos)
+      << s.result.BriefReport();
+}
+
 struct Control {
   template <typename T>
   bool operator()(const T*, const T* u, const T*, const T&, T* out) const {
@@ -208,6 +346,28 @@ TEST(Multiphase, PathRowsCanBeRetightenedAfterTheBuild) {
   EXPECT_THROW(nlp.SetConstraintBounds(row, 1, 0), InputError);
   EXPECT_THROW(nlp.SetVariableBounds(-1, 0, 1), InputError);
   EXPECT_THROW(nlp.SetVariableBounds(0, std::nan(""), 1), InputError);
+}
+
+}  // namespace
+}  // namespace sotp
+
+namespace sotp {
+namespace {
+
+TEST(Messages, EndpointBoundsOutsideTheStateBoundsShowBothIntervals) {
+  Problem p = TwoPhaseBlockMove(0.5);
+  p.phases[0].x_upper[0] = 0.8;
+  p.phases[0].x0_lower[0] = p.phases[0].x0_upper[0] = 0.9;
+  try {
+    MakeTranscription(TranscriptionKind::kHermiteSimpson)
+        ->Build(p, {Mesh::Uniform(4), Mesh::Uniform(4)});
+    FAIL() << "accepted x0 = 0.9 with x <= 0.8";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bounds on x0 component x0 [0.9, 0.9] do not meet the "
+                                         "state bounds x_lower/x_upper [-inf, 0.8]"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 // carries over, and the stopping rules (tolerance, iteration cap, interval cap, solver failure).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -79,9 +81,10 @@ TEST_P(Refinement, ReducesTheResidualAndReportsEachIteration) {
   // The final NLP is on the final mesh, and its solution still solves the problem.
   ASSERT_NE(r.problem, nullptr);
   EXPECT_EQ(r.problem->total_intervals(), last.intervals);
-  // A small residual does not bound the objective error (trapezoidal Bryson–Denham ends with
-  // J = 4.06 on 26 intervals at tol 1e-4), but the refined mesh is closer to the reference than
-  // the initial one.
+  // The estimate includes the objective's quadrature error and a check on the halved mesh, so a
+  // converged J is within a small multiple of the (relative) tolerance of the reference, up to
+  // the reference's own digits (2e-6). (With the dynamics residual alone, trapezoidal
+  // Bryson–Denham used to "converge" at J = 4.06 on 26 intervals at tol 1e-4: 1.5 % off.)
   ASSERT_TRUE(bp.reference.has_value());
   auto initial = transcription->Build(bp.problem, {Mesh::Uniform(8)});
   const NlpSolveOutcome first_solve = IpoptSolve()(*initial);
@@ -89,9 +92,10 @@ TEST_P(Refinement, ReducesTheResidualAndReportsEachIteration) {
   const double initial_error = std::abs(initial->Objective(first_solve.x) - *bp.reference);
   const double final_error = std::abs(r.solution.objective - *bp.reference);
   EXPECT_LT(final_error, initial_error);
-  if (kind == TranscriptionKind::kHermiteSimpson) {
-    EXPECT_LT(final_error, 1e-4 * *bp.reference);
-  }
+  std::printf("%s %s: relative J error %.3e at tol %.1e\n", name.c_str(),
+              transcription->name().c_str(), final_error / std::abs(*bp.reference),
+              options.tolerance);
+  EXPECT_LT(final_error, (10 * options.tolerance + 2e-6) * std::abs(*bp.reference));
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -15,10 +15,10 @@ std::string RowLabel(const Phase& ph, int k, const char* kind, int i) {
 class Trapezoidal final : public Transcription {
  public:
   TranscriptionKind kind() const override { return TranscriptionKind::kTrapezoidal; }
-
- protected:
   std::vector<double> InteriorPoints() const override { return {}; }
   std::vector<double> QuadratureWeights(double h) const override { return {h / 2, h / 2}; }
+
+ protected:
   void AddIntervalRows(Nlp& nlp, const Phase& ph, int k, double h, int xk, int /*xm*/, int x1,
                        int Fk, int /*Fm*/, int F1, std::vector<int>* rows) const override {
     for (int i = 0; i < ph.nx; ++i) {
@@ -36,12 +36,12 @@ class Trapezoidal final : public Transcription {
 class HermiteSimpson final : public Transcription {
  public:
   TranscriptionKind kind() const override { return TranscriptionKind::kHermiteSimpson; }
-
- protected:
   std::vector<double> InteriorPoints() const override { return {0.5}; }
   std::vector<double> QuadratureWeights(double h) const override {
     return {h / 6, 4 * h / 6, h / 6};
   }
+
+ protected:
   void AddIntervalRows(Nlp& nlp, const Phase& ph, int k, double h, int xk, int xm, int x1,
                        int Fk, int Fm, int F1, std::vector<int>* rows) const override {
     for (int i = 0; i < ph.nx; ++i) {

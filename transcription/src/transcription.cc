@@ -71,6 +71,7 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
   const std::vector<double> interior = InteriorPoints();
   const int per_interval = 1 + static_cast<int>(interior.size());
   const double sign = problem.maximize ? -1.0 : 1.0;
+  nlp.set_maximization(problem.maximize);
 
   for (size_t j = 0; j < problem.phases.size(); ++j) {
     const Phase& ph = problem.phases[j];
@@ -133,8 +134,16 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
       }
       for (int i = 0; i < ph.nx; ++i) {
         if (xl[i] > xu[i]) {
-          throw InputError("phase '" + ph.name + "': bounds on " + (is_first ? "x0" : "xf") +
-                           " component " + ph.state_name(i) + " do not meet the state bounds");
+          const bool first = is_first && (ph.x0_lower[i] > ph.x_upper[i] ||
+                                          ph.x0_upper[i] < ph.x_lower[i]);
+          const Eigen::VectorXd& el = first ? ph.x0_lower : ph.xf_lower;
+          const Eigen::VectorXd& eu = first ? ph.x0_upper : ph.xf_upper;
+          throw InputError("phase '" + ph.name + "': bounds on " + (first ? "x0" : "xf") +
+                           " component " + ph.state_name(i) + " [" + MessageNumber(el[i]) + ", " +
+                           MessageNumber(eu[i]) + "] do not meet the state bounds x_lower/" +
+                           "x_upper [" + MessageNumber(ph.x_lower[i]) + ", " +
+                           MessageNumber(ph.x_upper[i]) + "]" +
+                           (is_first && is_last ? " (or x0 and xf bounds do not meet)" : ""));
         }
       }
       const std::string where = is_first ? "start" : is_last ? "end" :
@@ -240,14 +249,27 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
     const auto& lb = cp->layout_[l.phase_b];
     const std::string where = "linkage '" + a.name + "' -> '" + b.name + "'";
     if (l.continuity) {
+      // v_a = v_b, unless the bounds already fix both to the same value: such a row would be a
+      // redundant equality (a rank-deficient Jacobian that costs the solver digits).
+      auto link = [&](int va, int vb, const std::string& what) {
+        const double la_lo = nlp.variable_lower()[va], la_hi = nlp.variable_upper()[va];
+        const double lb_lo = nlp.variable_lower()[vb], lb_hi = nlp.variable_upper()[vb];
+        if (la_lo == la_hi && lb_lo == lb_hi && l.skip_fixed_rows) {
+          if (la_lo != lb_lo) {
+            throw InputError(where + ": " + what + " is fixed to " + MessageNumber(la_lo) +
+                             " at the end of '" + a.name + "' and to " + MessageNumber(lb_lo) +
+                             " at the start of '" + b.name + "', so continuity cannot hold");
+          }
+          return;
+        }
+        const int r = nlp.AddConstraint(0.0, 0.0, where + " / " + what);
+        nlp.AddLinearTerm(r, va, 1.0);
+        nlp.AddLinearTerm(r, vb, -1.0);
+      };
       for (int i = 0; i < a.nx; ++i) {
-        const int r = nlp.AddConstraint(0.0, 0.0, where + " / state " + a.state_name(i));
-        nlp.AddLinearTerm(r, la.point_start.back() + i, 1.0);
-        nlp.AddLinearTerm(r, lb.point_start.front() + i, -1.0);
+        link(la.point_start.back() + i, lb.point_start.front() + i, "state " + a.state_name(i));
       }
-      const int r = nlp.AddConstraint(0.0, 0.0, where + " / time");
-      nlp.AddLinearTerm(r, la.t0 + 1, 1.0);
-      nlp.AddLinearTerm(r, lb.t0, -1.0);
+      link(la.t0 + 1, lb.t0, "time");
       continue;
     }
     std::vector<int> in;

@@ -172,6 +172,11 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
     problem.phases.push_back(std::move(ph));
   }
   problem.LinkConsecutivePhases();  // q, qd, s, sd and time (eqs. 39, 50)
+  // The q and s rows at the key nodes are fixed on both sides, so the transcription would leave
+  // them out. Measured: without them Ipopt ends 7.8 % above the closed-form duration on the
+  // one-joint 10 mm case (tests/recipes, OneJointFullFormulationMatchesClosedForm) and takes 3.6x
+  // longer on the 200 mm one; with them it matches to 2e-5. So the full form keeps them.
+  for (Linkage& l : problem.linkages) l.skip_fixed_rows = false;
 
   // Limits tightened by the a-posteriori check: bounds on tau and qdd (controls) and qd (states).
   const Transcription::Extension extend = [&](CollocationProblem& cp, Nlp& nlp) {

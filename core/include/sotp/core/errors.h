@@ -22,4 +22,7 @@ class NumericalError : public std::runtime_error {
   explicit NumericalError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// A number for an error message: %.6g, and "inf" / "-inf" / "nan" spelled out.
+std::string MessageNumber(double value);
+
 }  // namespace sotp

@@ -73,6 +73,10 @@ class Nlp {
   void AddObjectiveLinearTerm(int variable, double coeff);
   /// Adds a constant to the objective.
   void AddObjectiveConstant(double c) { objective_constant_ += c; }
+  /// Declares that the NLP's objective is the negative of the problem's (a maximization):
+  /// solvers still minimize it, and results report the problem's own, maximized value.
+  void set_maximization(bool maximize) { maximization_ = maximize; }
+  bool maximization() const { return maximization_; }
 
   /// Replaces the bounds of constraint `row` / variable `index` (before or after Finalize: bounds
   /// do not change the patterns). @throws sotp::InputError for a bad index, NaN or lower > upper.
@@ -182,6 +186,7 @@ class Nlp {
   std::vector<Term> terms_;
   std::vector<LinearTerm> linear_terms_;
   double objective_constant_ = 0.0;
+  bool maximization_ = false;
 
   // Set up by Finalize.
   sparse::SparsityPattern jac_pattern_, hess_pattern_;

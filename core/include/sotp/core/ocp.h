@@ -96,6 +96,9 @@ struct Linkage {
   int phase_b = 1;
   /// Continuity: x_f^a = x_0^b (all states) and t_f^a = t_0^b. If false, `function` applies.
   bool continuity = true;
+  /// Continuity only: leave out the rows whose two sides the bounds already fix to the same
+  /// value (e.g. a fixed switching time), which would be redundant equalities.
+  bool skip_fixed_rows = true;
   BoundedFunction function;  ///< linkage function (see file comment) when !continuity
 };
 

@@ -67,6 +67,9 @@ struct OcpSolveReport {
   Solution solution;                            ///< reconstructed trajectories
   double objective = 0;                         ///< the problem's own objective
   double max_defect = 0;
+  /// Relative discretization error of the solution (EstimateDiscretizationError().estimate),
+  /// also in result.estimated_error. With refinement, converged means it is <= the tolerance.
+  double estimated_error = 0;
   bool success() const { return result.success(); }
 };
 

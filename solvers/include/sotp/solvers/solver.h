@@ -104,8 +104,15 @@ struct SolveResult {
   SolveStatus status = SolveStatus::kFailed;
   std::string message;  ///< the backend's own words on how it ended, plus our notes
   std::string solver;   ///< name of the backend that produced this result
-  /// NLP objective (the minimized one) at x, evaluated by Solve; NaN if it cannot be evaluated.
+  /// The problem's own objective at x, evaluated by Solve (for a maximization, Nlp::
+  /// maximization(), the maximized value, not the minimized negative); NaN if it cannot be
+  /// evaluated.
   double objective = std::numeric_limits<double>::quiet_NaN();
+  bool maximized = false;  ///< the objective was maximized (reports say so)
+  /// Estimated discretization error of the trajectory behind x, relative (see
+  /// sotp/transcription/error_estimate.h); NaN when the NLP is not a transcription, set by
+  /// SolveOcp.
+  double estimated_error = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd x;        ///< final point, size num_variables (empty if the run never started)
   Eigen::VectorXd lambda;   ///< constraint multipliers, size num_constraints (empty if none)
   Eigen::VectorXd z_lower;  ///< lower-bound multipliers, >= 0, size num_variables (or empty)

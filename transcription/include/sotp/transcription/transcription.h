@@ -111,17 +111,19 @@ class Transcription {
                                             const Solution* warm_start,
                                             const Extension& extend) const;
 
- protected:
   /// Collocation points of one interval other than its nodes: normalized offsets in (0, 1).
   virtual std::vector<double> InteriorPoints() const = 0;
+  /// Quadrature weights of node k, the interior points, node k+1 for an interval of width h
+  /// (the method's quadrature of the Lagrange term).
+  virtual std::vector<double> QuadratureWeights(double h) const = 0;
+
+ protected:
   /// Adds the collocation rows of interval k of a phase. `xk`, `xm`, `x1` are the state
   /// indices of node k, the midpoint (-1 if none), node k+1; `Fk`, `Fm`, `F1` the ids of the
   /// scaled-dynamics functions at those points (-1 if none); h the normalized width.
   virtual void AddIntervalRows(Nlp& nlp, const Phase& phase, int interval, double h, int xk,
                                int xm, int x1, int Fk, int Fm, int F1,
                                std::vector<int>* defect_rows) const = 0;
-  /// Quadrature weights of node k, midpoint, node k+1 for an interval of width h.
-  virtual std::vector<double> QuadratureWeights(double h) const = 0;
 };
 
 std::unique_ptr<Transcription> MakeTranscription(TranscriptionKind kind);
