@@ -30,8 +30,8 @@ endif()
 if(SOTP_WITH_NLOPT)
   find_package(NLopt REQUIRED CONFIG)
   target_sources(sotp_solvers PRIVATE
-    nlopt/slsqp_problem.cc
-    nlopt/slsqp_solver.cc)
+    nlopt/nlopt_problem.cc
+    nlopt/nlopt_solver.cc)
   target_link_libraries(sotp_solvers PRIVATE NLopt::nlopt)
   target_compile_definitions(sotp_solvers PRIVATE SOTP_SOLVERS_HAVE_NLOPT)
 endif()

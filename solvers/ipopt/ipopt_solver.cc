@@ -107,14 +107,21 @@ bool HasKey(const SolverOptions& options, const std::string& key) {
   return false;
 }
 
+// "ipopt", or with `lbfgs_preset` "ipopt-lbfgs": the same backend with
+// hessian_approximation limited-memory whatever SolverOptions::hessian says.
 class IpoptSolver final : public NlpSolver {
  public:
-  std::string name() const override { return "ipopt"; }
+  explicit IpoptSolver(bool lbfgs_preset) : lbfgs_preset_(lbfgs_preset) {}
+  std::string name() const override { return lbfgs_preset_ ? "ipopt-lbfgs" : "ipopt"; }
   bool available() const override { return true; }
 
  protected:
   void DoValidateOptions(const SolverOptions& options) const override {
     if (options.backend_options.empty()) return;
+    if (lbfgs_preset_ && HasKey(options, "hessian_approximation")) {
+      throw InputError("Ipopt option 'hessian_approximation' is fixed to limited-memory by the "
+                       "ipopt-lbfgs preset; use the solver 'ipopt' to choose it");
+    }
     // Ipopt's option registry is the same for every application; building one costs ~10 ms,
     // so the registry of one application, made once, serves every validation (read only).
     static const Ipopt::SmartPtr<Ipopt::IpoptApplication> registry =
@@ -125,6 +132,9 @@ class IpoptSolver final : public NlpSolver {
   }
 
   SolveResult DoSolve(Nlp& nlp, const SolverOptions& options) const override;
+
+ private:
+  bool lbfgs_preset_;
 };
 
 SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
@@ -144,7 +154,8 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   list.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   list.SetStringValue("linear_solver", "mumps");
   list.SetStringValue("hessian_approximation",
-                      options.hessian == SolverOptions::Hessian::kExact && nlp.has_hessian()
+                      !lbfgs_preset_ && options.hessian == SolverOptions::Hessian::kExact &&
+                              nlp.has_hessian()
                           ? "exact"
                           : "limited-memory");
   // A multiplier guess on the Nlp means a warm start from (initial point, multipliers); the
@@ -213,8 +224,8 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     result.x = nlp.initial_point();  // Ipopt stopped before it had an iterate.
   }
   if (options.verbosity >= 1) {
-    std::printf("ipopt: %s, objective %.10g, %d iterations\n", result.message.c_str(),
-                result.objective, result.iterations);
+    std::printf("%s: %s, objective %.10g, %d iterations\n", name().c_str(),
+                result.message.c_str(), result.objective, result.iterations);
     std::fflush(stdout);
   }
   return result;
@@ -222,6 +233,8 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
 
 }  // namespace
 
-std::unique_ptr<NlpSolver> MakeIpoptSolver() { return std::make_unique<IpoptSolver>(); }
+std::unique_ptr<NlpSolver> MakeIpoptSolver(bool lbfgs_preset) {
+  return std::make_unique<IpoptSolver>(lbfgs_preset);
+}
 
 }  // namespace sotp::internal

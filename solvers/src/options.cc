@@ -1,11 +1,14 @@
 // SolverOptions: validation, string conversions and parsing from a string map.
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sotp/core/errors.h"
 #include "internal/option_parsing.h"
@@ -62,6 +65,39 @@ std::string Trim(const std::string& s) {
   if (begin == std::string::npos) return "";
   const auto end = s.find_last_not_of(" \t\r\n");
   return s.substr(begin, end - begin + 1);
+}
+
+namespace {
+// Levenshtein distance (insertions, deletions, substitutions of one character each).
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::string SimilarNames(const std::string& key, const std::vector<std::string>& known) {
+  std::vector<std::pair<int, std::string>> hits;
+  for (const std::string& name : known) {
+    const int d = EditDistance(key, name);
+    const bool stem = key.size() >= 4 && name.compare(0, 4, key, 0, 4) == 0;
+    if (d <= 3 || stem) hits.emplace_back(stem ? std::min(d, 3) : d, name);
+  }
+  std::stable_sort(hits.begin(), hits.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (hits.empty()) return "";
+  std::string s = "; similar options: ";
+  for (size_t i = 0; i < hits.size() && i < 3; ++i) s += (i ? ", " : "") + hits[i].second;
+  return s;
 }
 
 }  // namespace internal

@@ -3,6 +3,7 @@
 #include "sotp/solvers/registry.h"
 
 #include <string>
+#include <vector>
 
 #include "internal/backends.h"
 #include "sotp/core/errors.h"
@@ -42,7 +43,47 @@ std::unique_ptr<NlpSolver> MakeUnavailableSolver(const std::string& name,
 
 }  // namespace internal
 
-std::vector<std::string> SolverNames() { return {"ipopt", "nlopt-slsqp"}; }
+namespace {
+
+struct Entry {
+  const char* name;
+  const char* description;
+  bool ipopt;  // which library the backend needs
+};
+
+// Every backend the project knows, in the order of SolverNames().
+const std::vector<Entry>& Entries() {
+  static const std::vector<Entry> kEntries = {
+      {"ipopt", "Ipopt interior point, sparse, exact Hessian (falls back to L-BFGS without one)",
+       true},
+      {"ipopt-lbfgs", "Ipopt interior point, sparse, limited-memory (L-BFGS) Hessian always",
+       true},
+      {"nlopt-slsqp", "NLopt SLSQP, dense sequential quadratic programming, BFGS Hessian", false},
+      {"nlopt-auglag",
+       "NLopt augmented Lagrangian; inner optimizer `inner`: slsqp (default), lbfgs or mma",
+       false},
+      {"nlopt-mma", "NLopt MMA (method of moving asymptotes); inequality constraints only", false},
+      {"nlopt-ccsaq", "NLopt CCSAQ (conservative quadratic approximations); inequality "
+       "constraints only", false},
+  };
+  return kEntries;
+}
+
+}  // namespace
+
+std::vector<std::string> SolverNames() {
+  std::vector<std::string> names;
+  for (const Entry& e : Entries()) names.push_back(e.name);
+  return names;
+}
+
+std::string SolverDescription(const std::string& name) {
+  for (const Entry& e : Entries()) {
+    if (name == e.name) return e.description;
+  }
+  MakeSolver(name);  // throws the message that lists the known names
+  return "";
+}
 
 std::vector<std::string> AvailableSolverNames() {
   std::vector<std::string> names;
@@ -53,20 +94,24 @@ std::vector<std::string> AvailableSolverNames() {
 }
 
 std::unique_ptr<NlpSolver> MakeSolver(const std::string& name) {
-  if (name == "ipopt") {
+  for (const Entry& e : Entries()) {
+    if (name != e.name) continue;
+    if (e.ipopt) {
 #ifdef SOTP_SOLVERS_HAVE_IPOPT
-    return internal::MakeIpoptSolver();
+      return internal::MakeIpoptSolver(name == "ipopt-lbfgs");
 #else
-    return internal::MakeUnavailableSolver(
-        name, "solver 'ipopt' is not available: sotp was built with SOTP_WITH_IPOPT=OFF");
+      return internal::MakeUnavailableSolver(
+          name, "solver '" + name + "' is not available: sotp was built with SOTP_WITH_IPOPT=OFF");
 #endif
-  }
-  if (name == "nlopt-slsqp") {
+    }
 #ifdef SOTP_SOLVERS_HAVE_NLOPT
-    return internal::MakeNloptSlsqpSolver();
+    if (name == "nlopt-slsqp") return internal::MakeNloptSlsqpSolver();
+    if (name == "nlopt-auglag") return internal::MakeNloptAuglagSolver();
+    if (name == "nlopt-mma") return internal::MakeNloptMmaSolver();
+    return internal::MakeNloptCcsaqSolver();
 #else
     return internal::MakeUnavailableSolver(
-        name, "solver 'nlopt-slsqp' is not available: sotp was built with SOTP_WITH_NLOPT=OFF");
+        name, "solver '" + name + "' is not available: sotp was built with SOTP_WITH_NLOPT=OFF");
 #endif
   }
   std::string known;

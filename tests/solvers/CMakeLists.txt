@@ -4,6 +4,7 @@ add_executable(sotp_solvers_tests
   backend_suite_test.cc
   convert_test.cc
   ipopt_test.cc
+  nlopt_methods_test.cc
   options_test.cc
   slsqp_test.cc)
 target_link_libraries(sotp_solvers_tests PRIVATE sotp::solvers sotp::core GTest::gtest_main)

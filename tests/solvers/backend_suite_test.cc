@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <iostream>
 #include <string>
 #include <tuple>
 
@@ -17,15 +18,43 @@
 namespace sotp::testing {
 namespace {
 
+bool HasEqualityRows(const Nlp& nlp) {
+  for (int r = 0; r < nlp.num_constraints(); ++r) {
+    if (nlp.constraint_lower()[r] == nlp.constraint_upper()[r]) return true;
+  }
+  return false;
+}
+
 class BackendSuite : public ::testing::TestWithParam<std::tuple<std::string, int>> {
  protected:
   std::unique_ptr<NlpSolver> solver() const { return MakeSolver(std::get<0>(GetParam())); }
   KnownProblem problem() const { return KnownProblems()[std::get<1>(GetParam())]; }
+
+  // A backend that takes inequality rows only must refuse a problem with equalities, by an
+  // InputError that points to nlopt-auglag; the case is then reported (not silently skipped) as
+  // unsupported and true is returned.
+  bool RefusedAsUnsupported(Nlp& nlp) {
+    const std::unique_ptr<NlpSolver> s = solver();
+    if (s->handles_equality_constraints() || !HasEqualityRows(nlp)) return false;
+    try {
+      s->Solve(nlp, SolverOptions{});
+      ADD_FAILURE() << s->name() << " solved a problem with equality rows instead of refusing it";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("nlopt-auglag"), std::string::npos) << msg;
+      EXPECT_NE(msg.find(s->name()), std::string::npos) << msg;
+    }
+    RecordProperty("unsupported", "equality constraints");
+    std::cout << "[ UNSUPPORTED ] " << s->name() << " refuses " << problem().name
+              << ": it has equality constraints\n";
+    return true;
+  }
 };
 
 TEST_P(BackendSuite, ReachesKnownOptimum) {
   const KnownProblem p = problem();
   std::unique_ptr<Nlp> nlp = p.make();
+  if (RefusedAsUnsupported(*nlp)) return;
   SolverOptions options;
   const SolveResult r = solver()->Solve(*nlp, options);
   SCOPED_TRACE(p.name + ": " + r.FullReport());
@@ -46,6 +75,7 @@ TEST_P(BackendSuite, ReachesKnownOptimum) {
 TEST_P(BackendSuite, LimitedMemoryAlsoConverges) {
   const KnownProblem p = problem();
   std::unique_ptr<Nlp> nlp = p.make();
+  if (RefusedAsUnsupported(*nlp)) return;
   SolverOptions options;
   options.hessian = SolverOptions::Hessian::kLimitedMemory;
   const SolveResult r = solver()->Solve(*nlp, options);
@@ -56,6 +86,7 @@ TEST_P(BackendSuite, LimitedMemoryAlsoConverges) {
 
 TEST_P(BackendSuite, IsSilentAtVerbosityZero) {
   std::unique_ptr<Nlp> nlp = problem().make();
+  if (!solver()->handles_equality_constraints() && HasEqualityRows(*nlp)) return;  // see above
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   solver()->Solve(*nlp, SolverOptions{});
@@ -108,13 +139,34 @@ TEST_P(BackendFailures, UnboundedProblemIsNotASuccess) {
 }
 
 TEST_P(BackendFailures, IterationLimit) {
-  std::unique_ptr<Nlp> nlp = MakeHs071();
+  // HS071 has an equality row; the inequality-only backends get the cut Rosenbrock instead.
+  const bool equalities = MakeSolver(GetParam())->handles_equality_constraints();
+  std::unique_ptr<Nlp> nlp = equalities ? MakeHs071() : MakeConstrainedRosenbrock();
   SolverOptions options;
   options.max_iterations = 2;
   const SolveResult r = MakeSolver(GetParam())->Solve(*nlp, options);
   SCOPED_TRACE(r.FullReport());
   EXPECT_EQ(r.status, SolveStatus::kMaxIterations);
-  EXPECT_EQ(r.x.size(), 4);
+  EXPECT_EQ(r.x.size(), nlp->num_variables());
+}
+
+TEST_P(BackendFailures, EqualityRowsAreRefusedOnlyByInequalityOnlyBackends) {
+  std::unique_ptr<Nlp> nlp = MakeEqualityQp(false);
+  const std::unique_ptr<NlpSolver> s = MakeSolver(GetParam());
+  if (s->handles_equality_constraints()) {
+    EXPECT_TRUE(s->Solve(*nlp, SolverOptions{}).success());
+    return;
+  }
+  try {
+    s->Solve(*nlp, SolverOptions{});
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("inequality constraints only"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("2 equality row(s)"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'sum'"), std::string::npos) << msg;  // the first equality row's label
+    EXPECT_NE(msg.find("nlopt-auglag"), std::string::npos) << msg;
+  }
 }
 
 TEST_P(BackendFailures, WallTimeLimit) {

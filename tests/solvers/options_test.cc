@@ -99,10 +99,18 @@ TEST(SolverOptions, EnumsRoundTripThroughStrings) {
   EXPECT_EQ(h, SolverOptions::Hessian::kLimitedMemory);
 }
 
-TEST(Registry, KnowsBothNames) {
+TEST(Registry, KnowsEveryName) {
   const std::vector<std::string> names = SolverNames();
-  EXPECT_EQ(names, (std::vector<std::string>{"ipopt", "nlopt-slsqp"}));
-  for (const std::string& n : names) EXPECT_EQ(MakeSolver(n)->name(), n);
+  EXPECT_EQ(names, (std::vector<std::string>{"ipopt", "ipopt-lbfgs", "nlopt-slsqp", "nlopt-auglag",
+                                             "nlopt-mma", "nlopt-ccsaq"}));
+  for (const std::string& n : names) {
+    EXPECT_EQ(MakeSolver(n)->name(), n);
+    EXPECT_FALSE(SolverDescription(n).empty()) << n;
+  }
+  EXPECT_FALSE(MakeSolver("nlopt-mma")->handles_equality_constraints());
+  EXPECT_FALSE(MakeSolver("nlopt-ccsaq")->handles_equality_constraints());
+  EXPECT_TRUE(MakeSolver("nlopt-auglag")->handles_equality_constraints());
+  EXPECT_THROW(SolverDescription("snopt"), InputError);
 #ifdef SOTP_TEST_HAVE_IPOPT
   EXPECT_TRUE(MakeSolver("ipopt")->available());
 #endif

@@ -9,8 +9,12 @@
 
 namespace sotp::internal {
 
-std::unique_ptr<NlpSolver> MakeIpoptSolver();
+/// Ipopt; `lbfgs_preset` makes "ipopt-lbfgs" (hessian_approximation limited-memory, always).
+std::unique_ptr<NlpSolver> MakeIpoptSolver(bool lbfgs_preset = false);
 std::unique_ptr<NlpSolver> MakeNloptSlsqpSolver();
+std::unique_ptr<NlpSolver> MakeNloptAuglagSolver();
+std::unique_ptr<NlpSolver> MakeNloptMmaSolver();
+std::unique_ptr<NlpSolver> MakeNloptCcsaqSolver();
 
 /// A stand-in for a backend that was not compiled in: available() is false, option validation
 /// accepts only the common fields, and Solve returns kNotAvailable with `reason`.

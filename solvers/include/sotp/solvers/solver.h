@@ -136,12 +136,17 @@ class NlpSolver {
   virtual std::string name() const = 0;
   /// False if the backend was not compiled in; Solve then returns kNotAvailable.
   virtual bool available() const = 0;
+  /// False for a backend that takes inequality rows only (nlopt-mma, nlopt-ccsaq): Solve then
+  /// refuses an NLP with an equality row (lower == upper) with an InputError that names a
+  /// backend which takes it.
+  virtual bool handles_equality_constraints() const { return true; }
 
   /// Solves `nlp` from nlp.initial_point(). Validates the options, checks that the NLP is
   /// finalized, times the run (wall and CPU), calls DoSolve, and fills the timing split (from
   /// nlp.stats().seconds, which it resets first), the objective and the maximum violation at
   /// the final x (two evaluations after the timed part).
-  /// @throws sotp::InputError for invalid options (naming the key) or a non-finalized NLP.
+  /// @throws sotp::InputError for invalid options (naming the key), a non-finalized NLP, or an
+  ///         NLP with equality rows given to a backend without handles_equality_constraints().
   /// A solver that ran and failed does not throw: the result carries the status.
   SolveResult Solve(Nlp& nlp, const SolverOptions& options) const;
 

@@ -1,4 +1,4 @@
-#include "slsqp_problem.h"
+#include "nlopt_problem.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 namespace sotp::internal {
 
-SlsqpProblem::SlsqpProblem(Nlp& nlp, int verbosity)
+NloptProblem::NloptProblem(Nlp& nlp, int verbosity)
     : nlp_(nlp), verbosity_(verbosity), nlp_num_variables_(nlp.num_variables()) {
   const int n = nlp.num_variables();
   const Eigen::VectorXd& xl = nlp.variable_lower();
@@ -63,7 +63,7 @@ SlsqpProblem::SlsqpProblem(Nlp& nlp, int verbosity)
   grad_.assign(n, 0.0);
 }
 
-std::vector<double> SlsqpProblem::lower() const {
+std::vector<double> NloptProblem::lower() const {
   std::vector<double> v(free_.size());
   for (size_t i = 0; i < free_.size(); ++i) {
     const double b = nlp_.variable_lower()[free_[i]];
@@ -72,7 +72,7 @@ std::vector<double> SlsqpProblem::lower() const {
   return v;
 }
 
-std::vector<double> SlsqpProblem::upper() const {
+std::vector<double> NloptProblem::upper() const {
   std::vector<double> v(free_.size());
   for (size_t i = 0; i < free_.size(); ++i) {
     const double b = nlp_.variable_upper()[free_[i]];
@@ -81,7 +81,7 @@ std::vector<double> SlsqpProblem::upper() const {
   return v;
 }
 
-std::vector<double> SlsqpProblem::start() const {
+std::vector<double> NloptProblem::start() const {
   std::vector<double> v(free_.size());
   for (size_t i = 0; i < free_.size(); ++i) {
     const int j = free_[i];
@@ -91,17 +91,17 @@ std::vector<double> SlsqpProblem::start() const {
   return v;
 }
 
-Eigen::VectorXd SlsqpProblem::Expand(const double* y) const {
+Eigen::VectorXd NloptProblem::Expand(const double* y) const {
   Eigen::VectorXd x = x_;
   for (size_t i = 0; i < free_.size(); ++i) x[free_[i]] = y[i];
   return x;
 }
 
-void SlsqpProblem::Load(const double* y) {
+void NloptProblem::Load(const double* y) {
   for (size_t i = 0; i < free_.size(); ++i) x_[free_[i]] = y[i];
 }
 
-void SlsqpProblem::Fail(const std::string& why, bool fatal) {
+void NloptProblem::Fail(const std::string& why, bool fatal) {
   ++failed_evaluations_;
   if (fatal && !stop_requested_) {
     stop_requested_ = true;
@@ -109,17 +109,17 @@ void SlsqpProblem::Fail(const std::string& why, bool fatal) {
   }
 }
 
-bool SlsqpProblem::Constraints(const double* y) {
+bool NloptProblem::Constraints(const double* y) {
   Load(y);
   return nlp_.EvalConstraints(x_.data(), g_.data());
 }
 
-bool SlsqpProblem::Jacobian(const double* y) {
+bool NloptProblem::Jacobian(const double* y) {
   Load(y);
   return nlp_.EvalJacobian(x_.data(), jac_.data());
 }
 
-double SlsqpProblem::Objective(const double* y, double* grad) {
+double NloptProblem::Objective(const double* y, double* grad) {
   const bool first = objective_evaluations_ == 0;
   ++objective_evaluations_;
   try {
@@ -152,7 +152,7 @@ double SlsqpProblem::Objective(const double* y, double* grad) {
   return HUGE_VAL;
 }
 
-void SlsqpProblem::Equalities(const double* y, double* result, double* grad) {
+void NloptProblem::Equalities(const double* y, double* result, double* grad) {
   const int m = num_equalities(), n = num_free();
   try {
     bool ok = Constraints(y);
@@ -172,7 +172,7 @@ void SlsqpProblem::Equalities(const double* y, double* result, double* grad) {
   if (grad) std::fill(grad, grad + static_cast<size_t>(m) * n, 0.0);
 }
 
-void SlsqpProblem::Inequalities(const double* y, double* result, double* grad) {
+void NloptProblem::Inequalities(const double* y, double* result, double* grad) {
   const int m = num_inequalities(), n = num_free();
   try {
     bool ok = Constraints(y);

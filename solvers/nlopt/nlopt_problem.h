@@ -1,5 +1,6 @@
 #pragma once
-// Internal to the NLopt backend: the NLP as SLSQP sees it. Includes no NLopt header.
+// Internal to the NLopt backends: the NLP as NLopt's gradient-based algorithms see it. Includes no
+// NLopt header.
 //
 //   variables    the free variables only: those with lower == upper are fixed at that value and
 //                removed (SLSQP's least-squares subproblem can misbehave on zero-width boxes);
@@ -26,16 +27,18 @@ class Nlp;
 
 namespace sotp::internal {
 
-class SlsqpProblem {
+class NloptProblem {
  public:
   /// @param verbosity 1 or more prints one line per gradient evaluation (an SQP iteration).
-  SlsqpProblem(Nlp& nlp, int verbosity);
+  NloptProblem(Nlp& nlp, int verbosity);
 
   int num_free() const { return static_cast<int>(free_.size()); }
   int num_fixed() const { return nlp_num_variables_ - num_free(); }
   int num_equalities() const { return static_cast<int>(eq_rows_.size()); }
   int num_inequalities() const { return static_cast<int>(ineq_.size()); }
   int num_dropped_rows() const { return dropped_rows_; }
+  /// NLP row of equality i (0 <= i < num_equalities()).
+  int equality_row(int i) const { return eq_rows_[i]; }
 
   /// Bounds of the free variables (HUGE_VAL for none) and the initial point clipped into them.
   std::vector<double> lower() const;

@@ -1,10 +1,24 @@
-// The NLopt SLSQP backend: D. Kraft, "Algorithm 733: TOMP - Fortran modules for optimal control
-// calculations", ACM Trans. Math. Software 20(3) (1994) 262-281, as translated into NLopt
-// (NLOPT_LD_SLSQP). Dense: every iteration solves a least-squares QP with the full m x n
-// constraint Jacobian and a dense quasi-Newton Hessian, so it suits small and medium NLPs.
+// The NLopt backends (S. G. Johnson, The NLopt nonlinear-optimization package), one class for
+// every gradient-based NLopt algorithm sotp offers; they differ in the algorithm, whether they
+// take equality rows, and their extra options:
+//  - nlopt-slsqp: D. Kraft, "Algorithm 733: TOMP - Fortran modules for optimal control
+//    calculations", ACM Trans. Math. Software 20(3) (1994) 262-281 (NLOPT_LD_SLSQP). Dense: every
+//    iteration solves a least-squares QP with the full m x n constraint Jacobian and a dense
+//    quasi-Newton Hessian, so it suits small and medium NLPs.
+//  - nlopt-mma: K. Svanberg, "The method of moving asymptotes", Int. J. Numer. Methods Eng. 24
+//    (1987) 359-373, in the globally convergent CCSA form of Svanberg, SIAM J. Optim. 12 (2002)
+//    555-573 (NLOPT_LD_MMA). Inequality constraints only.
+//  - nlopt-ccsaq: the same CCSA scheme with quadratic (instead of MMA's) separable
+//    approximations (NLOPT_LD_CCSAQ). Inequality constraints only.
+//  - nlopt-auglag: the augmented Lagrangian of A. R. Conn, N. I. M. Gould, P. L. Toint, SIAM J.
+//    Numer. Anal. 28 (1991) 545-572 and E. G. Birgin, J. M. Martinez, Optim. Methods Softw. 23
+//    (2008) 177-195 (NLOPT_AUGLAG): every constraint row goes into the penalty, and an inner
+//    bound-constrained optimizer (option `inner`: slsqp, the default, lbfgs or mma) minimizes each
+//    subproblem. Equalities and inequalities.
 
 #include <nlopt.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,18 +26,20 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "internal/backends.h"
 #include "internal/option_parsing.h"
-#include "slsqp_problem.h"
+#include "nlopt_problem.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/nlp.h"
 
 namespace sotp::internal {
 namespace {
 
-// A "converged" SLSQP point counts as solved only if its violation is within this factor of
-// SolverOptions::constraint_tolerance: SLSQP can stop at an infeasible point and call it success.
+// A "converged" NLopt point counts as solved only if its violation is within this factor of
+// SolverOptions::constraint_tolerance: SLSQP (and the others) can stop at an infeasible point and
+// call it success.
 constexpr double kFeasibilityFactor = 10.0;
 
 // NLopt's per-row constraint tolerance is constraint_tolerance times this. NLopt returns the
@@ -32,22 +48,53 @@ constexpr double kFeasibilityFactor = 10.0;
 // against removes that bias (on Rosenbrock cut at x0 = 1/2 it moves x from 1.6e-6 to 1e-16).
 constexpr double kNloptToleranceFactor = 1e-2;
 
+// nlopt-auglag's inner optimizer stops at SolverOptions::tolerance times this.
+constexpr double kInnerToleranceFactor = 1e-2;
+
 // |objective| or |x| beyond this means the run diverged (Ipopt's diverging_iterates_tol).
 constexpr double kDivergence = 1e20;
 
 // Backend options: the stopping criteria NLopt offers, by their NLopt names.
 // constraint_tol is the per-row tolerance given to NLopt (default constraint_tolerance / 100).
-const char* const kKeys[] = {"ftol_rel", "ftol_abs", "xtol_rel", "xtol_abs",      "maxeval",
-                             "maxtime",  "stopval",  "constraint_tol"};
+const std::vector<std::string> kStopKeys = {"ftol_rel", "ftol_abs", "xtol_rel", "xtol_abs",
+                                            "maxeval",  "maxtime",  "stopval",  "constraint_tol"};
 
-std::string KnownKeys() {
+// One NLopt algorithm as an sotp backend.
+struct Method {
+  std::string name;
+  nlopt::algorithm algorithm;
+  bool equalities;  // takes equality rows (MMA and CCSAQ do not)
+  bool inner;       // has the `inner` option (the augmented Lagrangian's subproblem solver)
+  // SolverOptions::tolerance becomes ftol_rel as well as xtol_rel (SLSQP, as before the other
+  // methods existed), or xtol_rel alone: MMA, CCSAQ and the augmented Lagrangian take many
+  // small steps, and a relative objective change of 1e-8 stops them with x still ~1e-5 off.
+  bool ftol_from_tolerance;
+};
+
+// The inner optimizers of nlopt-auglag, by option value.
+bool InnerAlgorithm(const std::string& value, nlopt::algorithm* algorithm) {
+  const std::string v = Trim(value);
+  if (v == "lbfgs") *algorithm = nlopt::LD_LBFGS;
+  else if (v == "slsqp") *algorithm = nlopt::LD_SLSQP;
+  else if (v == "mma") *algorithm = nlopt::LD_MMA;
+  else return false;
+  return true;
+}
+
+std::vector<std::string> Keys(const Method& method) {
+  std::vector<std::string> keys = kStopKeys;
+  if (method.inner) keys.push_back("inner");
+  return keys;
+}
+
+std::string Join(const std::vector<std::string>& names) {
   std::string s;
-  for (const char* k : kKeys) s += (s.empty() ? "" : ", ") + std::string(k);
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
   return s;
 }
 
 double ObjectiveThunk(unsigned, const double* y, double* grad, void* data) {
-  auto* problem = static_cast<SlsqpProblem*>(data);
+  auto* problem = static_cast<NloptProblem*>(data);
   const double f = problem->Objective(y, grad);
   if (problem->stop_requested()) throw nlopt::forced_stop();  // caught by nlopt.hpp's wrapper
   return f;
@@ -55,33 +102,39 @@ double ObjectiveThunk(unsigned, const double* y, double* grad, void* data) {
 
 void EqualityThunk(unsigned, double* result, unsigned, const double* y, double* grad,
                    void* data) {
-  auto* problem = static_cast<SlsqpProblem*>(data);
+  auto* problem = static_cast<NloptProblem*>(data);
   problem->Equalities(y, result, grad);
   if (problem->stop_requested()) throw nlopt::forced_stop();
 }
 
 void InequalityThunk(unsigned, double* result, unsigned, const double* y, double* grad,
                      void* data) {
-  auto* problem = static_cast<SlsqpProblem*>(data);
+  auto* problem = static_cast<NloptProblem*>(data);
   problem->Inequalities(y, result, grad);
   if (problem->stop_requested()) throw nlopt::forced_stop();
 }
 
-class SlsqpSolver final : public NlpSolver {
+class NloptSolver final : public NlpSolver {
  public:
-  std::string name() const override { return "nlopt-slsqp"; }
+  explicit NloptSolver(Method method) : method_(std::move(method)) {}
+  std::string name() const override { return method_.name; }
   bool available() const override { return true; }
+  bool handles_equality_constraints() const override { return method_.equalities; }
 
  protected:
   void DoValidateOptions(const SolverOptions& options) const override {
+    const std::vector<std::string> keys = Keys(method_);
     for (const auto& [key, value] : options.backend_options) {
-      bool known = false;
-      for (const char* k : kKeys) known = known || key == k;
-      if (!known) {
-        throw InputError("unknown nlopt-slsqp option '" + key + "' (value '" + value +
-                         "'; known options: " + KnownKeys() + ")");
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+        throw InputError("unknown " + name() + " option '" + key + "' (value '" + value +
+                         "'; known options: " + Join(keys) + ")" + SimilarNames(key, keys));
       }
-      const std::string prefix = "nlopt-slsqp option '" + key + "' = '" + value + "': ";
+      const std::string prefix = name() + " option '" + key + "' = '" + value + "': ";
+      if (key == "inner") {
+        nlopt::algorithm a;
+        if (!InnerAlgorithm(value, &a)) throw InputError(prefix + "expected lbfgs, slsqp or mma");
+        continue;
+      }
       if (key == "maxeval") {
         int v = 0;
         if (!ParseInt(value, &v) || v < 0) {
@@ -103,12 +156,21 @@ class SlsqpSolver final : public NlpSolver {
   }
 
   SolveResult DoSolve(Nlp& nlp, const SolverOptions& options) const override;
+
+ private:
+  Method method_;
 };
 
-SolveResult SlsqpSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
+SolveResult NloptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   const auto start = std::chrono::steady_clock::now();
   SolveResult result;
-  SlsqpProblem problem(nlp, options.verbosity);
+  NloptProblem problem(nlp, options.verbosity);
+  if (!method_.equalities && problem.num_equalities() > 0) {
+    throw InputError(name() + " handles inequality constraints only, and this problem has " +
+                     std::to_string(problem.num_equalities()) + " equality row(s) (the first: '" +
+                     nlp.constraint_label(problem.equality_row(0)) +
+                     "'); use nlopt-auglag (or nlopt-slsqp, ipopt) instead");
+  }
   const double tol_ok = kFeasibilityFactor * options.constraint_tolerance;
   std::string notes = " [iterations = objective evaluations]";
   if (problem.num_fixed() > 0) {
@@ -138,7 +200,19 @@ SolveResult SlsqpSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   nlopt::result code = nlopt::FAILURE;
   bool threw = false;
   try {
-    nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(problem.num_free()));
+    const unsigned n = static_cast<unsigned>(problem.num_free());
+    nlopt::opt opt(method_.algorithm, n);
+    if (method_.inner) {
+      nlopt::algorithm inner = nlopt::LD_SLSQP;
+      for (const auto& [key, value] : options.backend_options) {
+        if (key == "inner") InnerAlgorithm(value, &inner);
+      }
+      // The subproblems are solved 100x tighter than the outer iteration needs.
+      nlopt::opt local(inner, n);
+      local.set_ftol_rel(kInnerToleranceFactor * options.tolerance);
+      local.set_xtol_rel(kInnerToleranceFactor * options.tolerance);
+      opt.set_local_optimizer(local);
+    }
     opt.set_lower_bounds(problem.lower());
     opt.set_upper_bounds(problem.upper());
     opt.set_min_objective(ObjectiveThunk, &problem);
@@ -154,7 +228,7 @@ SolveResult SlsqpSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     }
     // NLopt reads maxeval 0 as "no limit"; max_iterations 0 means "evaluate the start only".
     opt.set_maxeval(options.max_iterations > 0 ? options.max_iterations : 1);
-    opt.set_ftol_rel(options.tolerance);
+    if (method_.ftol_from_tolerance) opt.set_ftol_rel(options.tolerance);
     opt.set_xtol_rel(options.tolerance);
     if (std::isfinite(options.max_wall_time_s)) {
       const double used =
@@ -184,7 +258,7 @@ SolveResult SlsqpSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     threw = true;
   } catch (const std::bad_alloc&) {
     code = nlopt::OUT_OF_MEMORY;
-    outcome = "NLopt: out of memory (SLSQP is dense: n and m may be too large)";
+    outcome = "NLopt: out of memory (n and m may be too large for a dense method)";
     threw = true;
   } catch (const std::invalid_argument& e) {
     code = nlopt::INVALID_ARGS;
@@ -207,6 +281,13 @@ SolveResult SlsqpSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     }
   }
 
+  // A callback that threw or failed at the start stops the run through nlopt::forced_stop; the
+  // augmented Lagrangian's inner optimizer reports that to the outer one as a generic failure.
+  if (problem.stop_requested() && code != nlopt::FORCED_STOP) {
+    code = nlopt::FORCED_STOP;
+    outcome = "NLopt: forced stop";
+  }
+
   // NLopt leaves its best point in y even when it throws.
   result.x = problem.Expand(y.data());
   if (std::isfinite(f)) result.objective = f;
@@ -217,7 +298,7 @@ SolveResult SlsqpSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   std::snprintf(feasibility, sizeof(feasibility), " [max violation %.3e %s %.1e = 10 x "
                 "constraint_tolerance]", v.max, feasible ? "<=" : ">", tol_ok);
 
-  // Like Ipopt's diverging_iterates_tol: SLSQP on an unbounded problem stops "roundoff limited"
+  // Like Ipopt's diverging_iterates_tol: NLopt on an unbounded problem stops "roundoff limited"
   // (or even converged) at an enormous point, which must not pass for a solution.
   const bool diverged = !(std::abs(f) < kDivergence) ||
                         !(result.x.lpNorm<Eigen::Infinity>() < kDivergence);
@@ -255,7 +336,7 @@ SolveResult SlsqpSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   }
   result.message = outcome + feasibility + notes;
   if (options.verbosity >= 1) {
-    std::printf("nlopt-slsqp: %s\n", result.message.c_str());
+    std::printf("%s: %s\n", name().c_str(), result.message.c_str());
     std::fflush(stdout);
   }
   return result;
@@ -263,6 +344,21 @@ SolveResult SlsqpSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
 
 }  // namespace
 
-std::unique_ptr<NlpSolver> MakeNloptSlsqpSolver() { return std::make_unique<SlsqpSolver>(); }
+std::unique_ptr<NlpSolver> MakeNloptSlsqpSolver() {
+  return std::make_unique<NloptSolver>(
+      Method{"nlopt-slsqp", nlopt::LD_SLSQP, /*equalities=*/true, /*inner=*/false, /*ftol_from_tolerance=*/true});
+}
+std::unique_ptr<NlpSolver> MakeNloptAuglagSolver() {
+  return std::make_unique<NloptSolver>(
+      Method{"nlopt-auglag", nlopt::AUGLAG, /*equalities=*/true, /*inner=*/true, /*ftol_from_tolerance=*/false});
+}
+std::unique_ptr<NlpSolver> MakeNloptMmaSolver() {
+  return std::make_unique<NloptSolver>(
+      Method{"nlopt-mma", nlopt::LD_MMA, /*equalities=*/false, /*inner=*/false, /*ftol_from_tolerance=*/false});
+}
+std::unique_ptr<NlpSolver> MakeNloptCcsaqSolver() {
+  return std::make_unique<NloptSolver>(
+      Method{"nlopt-ccsaq", nlopt::LD_CCSAQ, /*equalities=*/false, /*inner=*/false, /*ftol_from_tolerance=*/false});
+}
 
 }  // namespace sotp::internal
