@@ -11,22 +11,17 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "cli/command.h"
 #include "cli/config.h"
 #include "cli/output.h"
 #include "cli/plan_config.h"
 #include "cli/plan_output.h"
+#include "cli/plot_runner.h"
 #include "sotp/core/errors.h"
 #include "sotp/recipes/execution.h"
 #include "sotp/recipes/path_planning.h"
 #include "sotp/recipes/trajectory_planning.h"
-
-#ifndef SOTP_SOURCE_DIR
-#define SOTP_SOURCE_DIR ""
-#endif
 
 namespace sotp::cli {
 namespace {
@@ -100,50 +95,6 @@ void SetStatus(PlanRun* run) {
     }
   }
   if (run->status.empty()) set("ok", "PP converged, TP solved, limits respected, within accuracy");
-}
-
-std::string PlotScript() {
-  if (const char* env = std::getenv("SOTP_PLOT_SCRIPT"); env && *env) return env;
-  std::vector<fs::path> candidates;
-  if (std::string(SOTP_SOURCE_DIR).size()) {
-    candidates.push_back(fs::path(SOTP_SOURCE_DIR) / "recipes/plots/plot_plan.py");
-  }
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) candidates.push_back(exe.parent_path() / "../../recipes/plots/plot_plan.py");
-  for (const auto& c : candidates) {
-    if (fs::exists(c, ec)) return c.lexically_normal().string();
-  }
-  return "";
-}
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// Plots are a convenience: a missing python, matplotlib or script is a warning, never a failure.
-void MakePlots(const std::string& dir) {
-  const std::string python = "/usr/bin/python3";
-  const std::string script = PlotScript();
-  if (script.empty()) {
-    std::cerr << "sotp plan: warning: plot script plot_plan.py not found (set SOTP_PLOT_SCRIPT); "
-                 "no plots\n";
-    return;
-  }
-  if (::access(python.c_str(), X_OK) != 0) {
-    std::cerr << "sotp plan: warning: " << python << " not found; no plots\n";
-    return;
-  }
-  std::cout << std::flush;
-  const std::string cmd = Quote(python) + " " + Quote(script) + " " + Quote(dir);
-  const int status = std::system(cmd.c_str());
-  const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (rc != 0) {
-    std::cerr << "sotp plan: warning: plotting failed (" << cmd << " exited with " << rc
-              << "; is matplotlib installed?); the results are unaffected\n";
-  }
 }
 
 int Run() {
@@ -244,7 +195,7 @@ int Run() {
             << "/{";
   for (size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : "") << written[i];
   std::cout << "}\n";
-  if (!args.no_plots) MakePlots(out.path());
+  if (!args.no_plots) RunPlotScript("plan", "plot_plan.py", {out.path()});
   return run.status == "ok" ? kExitOk : kExitSolverFailed;
 }
 

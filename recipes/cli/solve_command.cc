@@ -1,14 +1,18 @@
-// `sotp solve CONFIG.yaml [--out DIR] [--set key=value ...]`: solve a built-in OCP.
+// `sotp solve CONFIG.yaml [--out DIR] [--set key=value ...]`: solve a built-in OCP or one from a
+// problem plugin.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "cli/command.h"
 #include "cli/config.h"
+#include "cli/method_lists.h"
 #include "cli/output.h"
+#include "cli/problem_source.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/sparse/derivative_check.h"
 #include "sotp/core/sparse/rank.h"
@@ -24,13 +28,16 @@ struct SolveArgs {
   std::string out = "out/solve";
   std::vector<std::string> sets;
   bool list = false;
+  bool list_problems = false;
+  bool list_transcriptions = false;
+  bool list_solvers = false;
   bool check_derivatives = false;
   bool diagnose = false;
   double check_tolerance = 1e-6;
 } args;
 
 const std::vector<std::string> kKnownKeys = {
-    "problem", "transcription", "intervals", "derivatives", "warm_start",
+    "problem", "problem.plugin", "problem.name", "transcription", "intervals", "derivatives", "warm_start",
     "solver", "solver.name", "solver.options.*",
     "mesh_refinement", "mesh_refinement.tolerance", "mesh_refinement.max_iterations",
     "mesh_refinement.max_intervals", "mesh_refinement.max_new_points_per_interval"};
@@ -41,7 +48,7 @@ struct SolveSetup {
   OcpSolveOptions options;
 };
 
-SolveSetup Setup(const Config& cfg) {
+SolveSetup Setup(const Config& cfg, const std::filesystem::path& base_dir) {
   cfg.CheckKnownKeys(kKnownKeys);
   // Sections given as a scalar would otherwise be ignored silently (`solver: nlopt-slsqp`
   // solving with Ipopt, `mesh_refinement: 1e-3` refining to the default tolerance).
@@ -54,7 +61,7 @@ SolveSetup Setup(const Config& cfg) {
     }
   }
   SolveSetup s;
-  s.builtin = examples::MakeProblem(cfg.GetRequiredString("problem"));
+  s.builtin = MakeProblem(ProblemSpecFromConfig(cfg, "problem", base_dir), "problem");
   OcpSolveOptions& o = s.options;
   o.transcription = ParseTranscriptionKind(cfg.GetString("transcription", "hermite-simpson"));
   o.intervals = cfg.GetInt("intervals", s.builtin.default_intervals);
@@ -131,16 +138,19 @@ nlohmann::json Number(double v) {
 }
 
 int Run() {
-  if (args.list) {
-    for (const auto& name : examples::ProblemNames()) {
-      const auto b = examples::MakeProblem(name);
-      std::cout << name << "\t" << b.description << "\n";
-    }
+  if (args.list || args.list_problems || args.list_transcriptions || args.list_solvers) {
+    const bool all = args.list;
+    if (all) std::cout << "problems:\n";
+    if (all || args.list_problems) PrintProblems(std::cout);
+    if (all) std::cout << "transcriptions:\n";
+    if (all || args.list_transcriptions) PrintTranscriptions(std::cout);
+    if (all) std::cout << "solvers:\n";
+    if (all || args.list_solvers) PrintSolvers(std::cout);
     return kExitOk;
   }
   if (args.config.empty()) throw InputError("solve: a CONFIG.yaml argument is required");
   const Config cfg = Config::Load(args.config, args.sets);
-  SolveSetup s = Setup(cfg);
+  SolveSetup s = Setup(cfg, std::filesystem::path(args.config).parent_path());
   s.options.progress = &std::cout;
 
   std::cout << "sotp solve: " << s.builtin.name << ", " << ToString(s.options.transcription)
@@ -229,13 +239,18 @@ int Run() {
 }
 
 const CommandRegistrar kRegistrar(Command{
-    "solve", "solve a built-in optimal-control problem from a YAML config",
+    "solve", "solve an optimal-control problem (built-in or from a plugin) from a YAML config",
     [](CLI::App& sub) {
       sub.add_option("config", args.config, "YAML config (keys: problem, transcription, ...)");
       sub.add_option("--out", args.out, "output directory (default out/solve)");
       sub.add_option("--set", args.sets, "override a config key: key.path=value")
           ->allow_extra_args(false);
-      sub.add_flag("--list", args.list, "list the built-in problems and exit");
+      sub.add_flag("--list", args.list,
+                   "list the built-in problems, the transcriptions and the solvers, and exit");
+      sub.add_flag("--list-problems", args.list_problems, "list the built-in problems and exit");
+      sub.add_flag("--list-transcriptions", args.list_transcriptions,
+                   "list the transcriptions and exit");
+      sub.add_flag("--list-solvers", args.list_solvers, "list the solver backends and exit");
       sub.add_flag("--check-derivatives", args.check_derivatives,
                    "compare derivatives with central differences at the guess and the solution");
       sub.add_option("--check-tolerance", args.check_tolerance,
