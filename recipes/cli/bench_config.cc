@@ -139,7 +139,8 @@ std::vector<BenchSolver> Solvers(const Config& cfg, double cell_time_limit_s) {
     auto kv = common;
     if (items[i].IsMap()) {
       const Config item = ItemConfig(key, items[i]);
-      item.CheckKnownKeys({key + ".name", key + ".label", key + ".options", key + ".options.*"});
+      item.CheckKnownKeys(
+          {key, key + ".name", key + ".label", key + ".options", key + ".options.*"});
       s.name = CheckedSolverName(key + ".name", item.GetRequiredString(key + ".name"));
       s.label = item.GetString(key + ".label", s.name);
       for (const auto& o : item.GetScalarMap(key + ".options")) kv.push_back(o);

@@ -140,13 +140,39 @@ TEST_F(SolveCli, SolverFailureExitsOneAndStillWritesTheSummary) {
   EXPECT_TRUE(fs::exists(dir_ / "out" / "solution.csv"));
 }
 
-TEST_F(SolveCli, ListPrintsEveryBuiltinProblem) {
+TEST_F(SolveCli, ListPrintsEveryProblemTranscriptionAndSolver) {
   const RunResult r = RunSotp({"solve", "--list"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* name : {"block-move", "lq-scalar", "bryson-denham", "brachistochrone",
-                           "double-integrator", "robot-arm", "cart-pole"}) {
-    EXPECT_NE(r.output.find(std::string(name) + "\t"), std::string::npos)
-        << name << " missing from:\n" << r.output;
+  for (const char* name : {"problems:", "block-move\t", "lq-scalar\t", "bryson-denham\t",
+                           "brachistochrone\t", "double-integrator\t", "robot-arm\t",
+                           "cart-pole\t", "transcriptions:", "trapezoidal\t",
+                           "hermite-simpson\t", "solvers:", "ipopt\t", "ipopt-lbfgs\t",
+                           "nlopt-slsqp\t", "nlopt-auglag\t", "nlopt-mma\t", "nlopt-ccsaq\t"}) {
+    EXPECT_NE(r.output.find(name), std::string::npos) << name << " missing from:\n" << r.output;
+  }
+}
+
+// One kind each, one line per method: "name<TAB>description".
+TEST_F(SolveCli, ListOfOneKindHasOneLinePerMethod) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> kinds = {
+      {"--list-solvers",
+       {"ipopt", "ipopt-lbfgs", "nlopt-slsqp", "nlopt-auglag", "nlopt-mma", "nlopt-ccsaq"}},
+      {"--list-transcriptions", {"trapezoidal", "hermite-simpson"}},
+      {"--list-problems", {"block-move", "lq-scalar", "bryson-denham", "brachistochrone",
+                           "double-integrator", "robot-arm", "cart-pole"}}};
+  for (const auto& [flag, names] : kinds) {
+    const RunResult r = RunSotp({"solve", flag});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::istringstream lines(r.output);
+    std::vector<std::string> listed;
+    std::string line;
+    while (std::getline(lines, line)) {
+      const auto tab = line.find('\t');
+      ASSERT_NE(tab, std::string::npos) << flag << ": " << line;
+      EXPECT_GT(line.size(), tab + 10) << flag << ": no description in '" << line << "'";
+      listed.push_back(line.substr(0, tab));
+    }
+    EXPECT_EQ(listed, names) << flag;
   }
 }
 
@@ -230,7 +256,16 @@ INSTANTIATE_TEST_SUITE_P(
                  {"mesh_refinement.max_iterations", "2.5"}},
         BadInput{"IntervalsSequence", "problem: block-move\nintervals: [10]\n", {},
                  {"intervals", "[10]"}},
-        BadInput{"ProblemNotAScalar", "problem: {name: block-move}\n", {}, {"problem"}},
+        BadInput{"ProblemMapWithoutPlugin", "problem: {name: block-move}\n", {},
+                 {"problem.plugin", "missing"}},
+        BadInput{"ProblemMapUnknownKey", "problem: {plugin: x.so, nam: y}\n", {},
+                 {"problem.nam"}},
+        BadInput{"PluginNotFound", "problem: {plugin: no_such_lib.so}\n", {},
+                 {"problem.plugin", "no_such_lib.so", "no such file"}},
+        BadInput{"MmaOnEqualities", kBase + "solver: {name: nlopt-mma}\n", {},
+                 {"nlopt-mma", "equality", "nlopt-auglag"}},
+        BadInput{"UnknownAuglagInner", kBase + "solver: {name: nlopt-auglag, options: "
+                 "{inner: newton}}\n", {}, {"solver.options", "inner", "newton"}},
         BadInput{"SetUnknownSolver", kBase, {"solver.name=snopt"}, {"solver.name", "snopt"}}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
