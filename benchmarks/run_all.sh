@@ -3,7 +3,9 @@
 # as `make bench` does. A benchmark is an executable under BUILD_DIR/benchmarks whose name ends
 # in _bench, or one listed (path relative to BUILD_DIR/benchmarks, one per line, # comments) in
 # benchmarks/extra_benchmarks.txt. Each one's output goes to the terminal and to
-# BUILD_DIR/benchmarks/results/NAME.md. A failing benchmark does not stop the others; the exit
+# BUILD_DIR/benchmarks/results/NAME.md. Then `sotp bench examples/bench_transcriptions.yaml`
+# runs the transcription x solver matrix into BUILD_DIR/benchmarks/results/bench_transcriptions/
+# (bench.csv, bench.md, PNG plots). A failing benchmark does not stop the others; the exit
 # status is 1 if any failed.
 set -u
 
@@ -39,7 +41,9 @@ if [ -f "$extra_list" ]; then
   done < "$extra_list"
 fi
 
-if [ ${#benchmarks[@]} -eq 0 ]; then
+sotp_exe="$build_dir/recipes/sotp"
+bench_config="$script_dir/../examples/bench_transcriptions.yaml"
+if [ ${#benchmarks[@]} -eq 0 ] && [ ! -x "$sotp_exe" ]; then
   echo "run_all.sh: no benchmark executables (*_bench) under $bench_dir" >&2
   exit 1
 fi
@@ -47,7 +51,7 @@ fi
 results_dir="$bench_dir/results"
 mkdir -p "$results_dir"
 failed=()
-for exe in "${benchmarks[@]}"; do
+for exe in "${benchmarks[@]+"${benchmarks[@]}"}"; do
   name=$(basename "$exe")
   echo
   echo "=== $name ($exe)"
@@ -57,6 +61,17 @@ for exe in "${benchmarks[@]}"; do
   echo "=== $name: exit $rc, $(( $(date +%s) - start )) s"
   [ "$rc" -ne 0 ] && failed+=("$name")
 done
+
+if [ -x "$sotp_exe" ]; then
+  echo
+  echo "=== sotp bench $bench_config"
+  start=$(date +%s)
+  "$sotp_exe" bench "$bench_config" --out "$results_dir/bench_transcriptions"
+  rc=$?
+  echo "=== sotp bench: exit $rc, $(( $(date +%s) - start )) s"
+  [ "$rc" -ne 0 ] && failed+=("sotp bench")
+  benchmarks+=("$sotp_exe bench")
+fi
 
 echo
 echo "run_all.sh: ran ${#benchmarks[@]} benchmark(s); results in $results_dir"

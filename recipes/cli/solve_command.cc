@@ -156,7 +156,15 @@ int Run() {
   std::cout << "sotp solve: " << s.builtin.name << ", " << ToString(s.options.transcription)
             << ", " << s.options.intervals << " intervals, solver " << s.options.solver
             << ", derivatives " << ToString(s.options.derivatives) << "\n";
-  OcpSolveReport rep = SolveOcp(s.builtin.problem, s.options);
+  OcpSolveReport rep;
+  try {
+    rep = SolveOcp(s.builtin.problem, s.options);
+  } catch (const InputError& e) {
+    // A backend that refuses the problem (nlopt-mma and equality rows) names itself, not the key.
+    const std::string msg = e.what();
+    if (msg.rfind(s.options.solver + " ", 0) == 0) throw InputError("solver.name: " + msg);
+    throw;
+  }
   const SolveResult& r = rep.result;
   std::cout << r.BriefReport() << "\n";
 

@@ -263,7 +263,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"PluginNotFound", "problem: {plugin: no_such_lib.so}\n", {},
                  {"problem.plugin", "no_such_lib.so", "no such file"}},
         BadInput{"MmaOnEqualities", kBase + "solver: {name: nlopt-mma}\n", {},
-                 {"nlopt-mma", "equality", "nlopt-auglag"}},
+                 {"solver.name", "nlopt-mma", "equality", "nlopt-auglag"}},
         BadInput{"UnknownAuglagInner", kBase + "solver: {name: nlopt-auglag, options: "
                  "{inner: newton}}\n", {}, {"solver.options", "inner", "newton"}},
         BadInput{"SetUnknownSolver", kBase, {"solver.name=snopt"}, {"solver.name", "snopt"}}),

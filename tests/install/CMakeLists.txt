@@ -1,6 +1,7 @@
 # The installed package works for another project: install this build into a temporary prefix,
 # build tests/install/consumer (find_package(sotp), sotp::core/transcription/solvers) against it
-# and run it (block-move with Ipopt, J = 12). Needs a complete build, as `make test` has.
+# and run it (block-move with Ipopt, J = 12); then build the example problem plugin against it and
+# solve it with the installed `sotp solve` (tf* = 2). Needs a complete build, as `make test` has.
 if(SOTP_WITH_IPOPT)
   add_test(NAME install_consumer
     COMMAND ${CMAKE_COMMAND}
@@ -8,6 +9,8 @@ if(SOTP_WITH_IPOPT)
       -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
       -DCXX=${CMAKE_CXX_COMPILER}
+      -DPLUGIN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/plugin
+      -DPLUGIN_SOURCE=${PROJECT_SOURCE_DIR}/examples/plugin_problem/example_ocp.cc
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
   set_tests_properties(install_consumer PROPERTIES LABELS "install" TIMEOUT 180)
 endif()

@@ -34,4 +34,27 @@ message(STATUS "${last_output}")
 if(NOT last_output MATCHES "consumer: OK")
   message(FATAL_ERROR "install test: the consumer did not report OK:\n${last_output}")
 endif()
+
+# A problem plugin built against the installed package, solved by the installed `sotp solve`.
+if(DEFINED PLUGIN_DIR)
+  run("configure plugin" ${CMAKE_COMMAND} -S ${PLUGIN_DIR} -B ${WORK_DIR}/plugin
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DPLUGIN_SOURCE=${PLUGIN_SOURCE}
+      ${compiler_args})
+  run("build plugin" ${CMAKE_COMMAND} --build ${WORK_DIR}/plugin)
+  file(WRITE ${WORK_DIR}/plugin.yaml
+       "problem: {plugin: ${WORK_DIR}/plugin/libmyocp.so, name: min-time-double-integrator}\n"
+       "intervals: 40\n")
+  run("solve with the plugin" ${prefix}/bin/sotp solve ${WORK_DIR}/plugin.yaml
+      --out ${WORK_DIR}/plugin_out)
+  message(STATUS "${last_output}")
+  file(READ ${WORK_DIR}/plugin_out/summary.json summary)
+  string(JSON objective GET "${summary}" objective)
+  string(JSON status GET "${summary}" status)
+  # The plugin's analytic optimum: tf* = 2 (bang-bang); Hermite-Simpson on 40 intervals is
+  # within 1e-4 of it.
+  if(NOT status STREQUAL "solved" OR objective LESS 1.9998 OR objective GREATER 2.0002)
+    message(FATAL_ERROR "install test: the plugin problem was not solved to tf* = 2: status "
+                        "${status}, objective ${objective}")
+  endif()
+endif()
 file(REMOVE_RECURSE ${WORK_DIR})
