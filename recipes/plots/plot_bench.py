@@ -78,15 +78,21 @@ def plot(data, x_index, x_label, title, path):
     rows = int(math.ceil(len(problems) / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
     methods = sorted({m for p in problems for m in data[p]})
-    colors = {m: plt.cm.tab10(i % 10) for i, m in enumerate(methods)}
+    # Colour by transcription, line style by solver, so that methods whose errors coincide (the
+    # same NLP solved by two solvers) stay visible.
+    transcriptions = sorted({m.split(" / ")[0] for m in methods})
+    solvers = sorted({m.split(" / ")[1] for m in methods})
+    styles = ["-", "--", ":", "-."]
+    colors = {m: plt.cm.tab10(transcriptions.index(m.split(" / ")[0]) % 10) for m in methods}
+    lines = {m: styles[solvers.index(m.split(" / ")[1]) % len(styles)] for m in methods}
     for k, problem in enumerate(problems):
         ax = axes[k // cols][k % cols]
         for method, points in data[problem].items():
             if not points:
                 continue
             pts = sorted(points, key=lambda p: p[0])  # in mesh order, whatever the x axis
-            ax.loglog([p[x_index] for p in pts], [p[2] for p in pts], "o-", ms=3,
-                      color=colors[method], label=method)
+            ax.loglog([p[x_index] for p in pts], [p[2] for p in pts], marker="o", ms=3,
+                      linestyle=lines[method], color=colors[method], label=method)
         ax.set_title(problem, fontsize=9)
         ax.set_xlabel(x_label, fontsize=8)
         ax.set_ylabel("relative error of J", fontsize=8)
@@ -94,7 +100,8 @@ def plot(data, x_index, x_label, title, path):
         ax.grid(True, which="both", alpha=0.3)
     for k in range(len(problems), rows * cols):
         axes[k // cols][k % cols].axis("off")
-    handles = [plt.Line2D([], [], color=colors[m], marker="o", ms=3) for m in methods]
+    handles = [plt.Line2D([], [], color=colors[m], linestyle=lines[m], marker="o", ms=3)
+               for m in methods]
     fig.legend(handles, methods, loc="lower center", ncol=min(4, len(methods)), fontsize=8)
     fig.suptitle(title, fontsize=10)
     fig.tight_layout(rect=(0, 0.04 + 0.03 * math.ceil(len(methods) / 4), 1, 0.96))
