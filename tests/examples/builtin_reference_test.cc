@@ -1,5 +1,5 @@
 // Known-answer suite: every built-in problem with a reference value, under both transcriptions
-// and both backends where the size allows, solved through the one-call driver (SolveOcp), and
+// and the backends that take it where the size allows, solved through the one-call driver (SolveOcp), and
 // the two backends against each other on the same NLP.
 //
 // Tolerances are the issue's (relative): block-move 1e-6, lq-scalar 1e-8, Bryson–Denham 1e-3,
@@ -90,6 +90,13 @@ const std::vector<Case>& ReferenceCases() {
       {"robot-arm", kHS, "ipopt", 20, 1e-3},
       {"robot-arm", kHS, "ipopt", 50, 1e-3},
       {"robot-arm", kTrap, "ipopt", 80, 1e-3},
+      // The L-BFGS preset on the Hermite-Simpson meshes above (same NLPs, other Hessian).
+      {"block-move", kHS, "ipopt-lbfgs", 20, 1e-6},
+      {"lq-scalar", kHS, "ipopt-lbfgs", 40, 1e-8},
+      {"bryson-denham", kHS, "ipopt-lbfgs", 20, 1e-3},
+      {"brachistochrone", kHS, "ipopt-lbfgs", 20, 1e-4},
+      {"double-integrator", kHS, "ipopt-lbfgs", 20, 1e-3},
+      {"robot-arm", kHS, "ipopt-lbfgs", 20, 1e-3},
   };
   return cases;
 }
@@ -169,6 +176,34 @@ INSTANTIATE_TEST_SUITE_P(Builtins, SlsqpMatchesIpopt, ::testing::ValuesIn(PairCa
                            const Pair& c = info.param;
                            return CaseName(c.problem, c.kind, "both", c.intervals);
                          });
+
+// What docs/framework.md ("Solver backends") says of the other NLopt backends on the OCPs:
+// MMA and CCSAQ refuse every collocation NLP (its defects are equality rows), and the augmented
+// Lagrangian reaches block-move's optimum given enough evaluations.
+TEST(OtherBackends, MmaAndCcsaqRefuseEveryBuiltinProblem) {
+  for (const std::string& name : examples::ProblemNames()) {
+    for (const char* solver : {"nlopt-mma", "nlopt-ccsaq"}) {
+      try {
+        Solve(examples::MakeProblem(name), kHS, solver, 5);
+        ADD_FAILURE() << solver << " did not refuse " << name;
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("nlopt-auglag"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+TEST(OtherBackends, AugmentedLagrangianReachesBlockMove) {
+  OcpSolveOptions o;
+  o.intervals = 10;
+  o.solver = "nlopt-auglag";
+  o.solver_options.tolerance = 1e-6;
+  o.solver_options.max_iterations = 100000;
+  const OcpSolveReport rep = SolveOcp(examples::MakeBlockMove().problem, o);
+  ASSERT_TRUE(rep.success()) << rep.result.FullReport();
+  EXPECT_NEAR(rep.objective, 12.0, 12.0 * 1e-6);
+  EXPECT_LT(rep.result.max_violation, 1e-7);
+}
 
 TEST(BuiltinProblems, RegistryListsTheSevenProblemsWithTheIssuesReferences) {
   const std::vector<std::string> expected = {"block-move",      "lq-scalar",
