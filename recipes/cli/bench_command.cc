@@ -217,10 +217,12 @@ std::string Markdown(const BenchConfig& cfg, const std::vector<Row>& rows,
     for (size_t c = 0; c < columns; ++c) {
       const Row& r = rows[i + c];
       if (std::isfinite(r.solve_s)) total += r.solve_s;
-      os << " " << (Solved(r) ? Sci(r.error) : "") << (refine && Solved(r)
-                                                           ? " (N " + std::to_string(r.intervals) + ")"
-                                                           : "")
-         << " |";
+      std::string cell;
+      if (Solved(r)) {
+        cell = Sci(r.error);
+        if (refine) cell += " (N " + std::to_string(r.intervals) + ")";
+      }
+      os << " " << cell << " |";
     }
     os << " " << Fixed(total, 3) << " |\n";
   }
@@ -233,7 +235,9 @@ std::string Markdown(const BenchConfig& cfg, const std::vector<Row>& rows,
     os << "| " << r.problem << " | " << r.transcription << " | " << r.solver << " |";
     if (refine) os << " " << Sci(r.tolerance) << " |";
     char objective[64] = "";
-    if (std::isfinite(r.objective)) std::snprintf(objective, sizeof(objective), "%.10g", r.objective);
+    if (std::isfinite(r.objective)) {
+      std::snprintf(objective, sizeof(objective), "%.10g", r.objective);
+    }
     os << " " << r.intervals << " | " << r.variables << " | " << r.constraints << " | "
        << objective << " | " << Sci(r.error) << " | " << r.iterations << " | "
        << Fixed(1e3 * r.setup_s, 1) << " | " << Fixed(1e3 * r.solve_s, 1) << " | "

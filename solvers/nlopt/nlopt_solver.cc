@@ -346,19 +346,23 @@ SolveResult NloptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
 
 std::unique_ptr<NlpSolver> MakeNloptSlsqpSolver() {
   return std::make_unique<NloptSolver>(
-      Method{"nlopt-slsqp", nlopt::LD_SLSQP, /*equalities=*/true, /*inner=*/false, /*ftol_from_tolerance=*/true});
+      Method{"nlopt-slsqp", nlopt::LD_SLSQP, /*equalities=*/true, /*inner=*/false,
+             /*ftol_from_tolerance=*/true});
 }
 std::unique_ptr<NlpSolver> MakeNloptAuglagSolver() {
   return std::make_unique<NloptSolver>(
-      Method{"nlopt-auglag", nlopt::AUGLAG, /*equalities=*/true, /*inner=*/true, /*ftol_from_tolerance=*/false});
+      Method{"nlopt-auglag", nlopt::AUGLAG, /*equalities=*/true, /*inner=*/true,
+             /*ftol_from_tolerance=*/false});
 }
 std::unique_ptr<NlpSolver> MakeNloptMmaSolver() {
   return std::make_unique<NloptSolver>(
-      Method{"nlopt-mma", nlopt::LD_MMA, /*equalities=*/false, /*inner=*/false, /*ftol_from_tolerance=*/false});
+      Method{"nlopt-mma", nlopt::LD_MMA, /*equalities=*/false, /*inner=*/false,
+             /*ftol_from_tolerance=*/false});
 }
 std::unique_ptr<NlpSolver> MakeNloptCcsaqSolver() {
   return std::make_unique<NloptSolver>(
-      Method{"nlopt-ccsaq", nlopt::LD_CCSAQ, /*equalities=*/false, /*inner=*/false, /*ftol_from_tolerance=*/false});
+      Method{"nlopt-ccsaq", nlopt::LD_CCSAQ, /*equalities=*/false, /*inner=*/false,
+             /*ftol_from_tolerance=*/false});
 }
 
 }  // namespace sotp::internal

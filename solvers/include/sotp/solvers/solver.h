@@ -43,14 +43,15 @@ bool ParseSolveStatus(const std::string& name, SolveStatus* status);
 
 /// Options common to all backends. Each backend documents how it maps them.
 struct SolverOptions {
-  /// Iteration limit (count, default 3000). Ipopt: `max_iter`. SLSQP: the limit on objective
-  /// evaluations (`maxeval`), which is a few times the number of SQP iterations. Lower values
+  /// Iteration limit (count, default 3000). Ipopt: `max_iter`. NLopt backends: the limit on
+  /// objective evaluations (`maxeval`), which is a few times the number of SQP iterations. Lower values
   /// bound the run time; too low stops before convergence with kMaxIterations.
   int max_iterations = 3000;
 
   /// Optimality tolerance (dimensionless, default 1e-8, > 0). Ipopt: `tol` (scaled KKT error).
   /// SLSQP: both `ftol_rel` (relative change of the objective between iterations) and
-  /// `xtol_rel` (relative step). Tighter costs iterations; looser ends early.
+  /// `xtol_rel` (relative step); the other NLopt backends (auglag, mma, ccsaq): `xtol_rel` only.
+  /// Tighter costs iterations; looser ends early.
   double tolerance = 1e-8;
 
   /// Absolute constraint-violation tolerance (units of the constraints, default 1e-8, > 0).
