@@ -126,8 +126,15 @@ class NloptSolver final : public NlpSolver {
     const std::vector<std::string> keys = Keys(method_);
     for (const auto& [key, value] : options.backend_options) {
       if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+        // A misspelt common field (max_iteration) lands here too: suggest those as well.
+        std::vector<std::string> candidates = keys;
+        for (const char* common : {"max_iterations", "tolerance", "constraint_tolerance",
+                                   "verbosity", "hessian", "max_wall_time_s"}) {
+          candidates.push_back(common);
+        }
         throw InputError("unknown " + name() + " option '" + key + "' (value '" + value +
-                         "'; known options: " + Join(keys) + ")" + SimilarNames(key, keys));
+                         "'; known options: " + Join(keys) + ")" +
+                         SimilarNames(key, candidates));
       }
       const std::string prefix = name() + " option '" + key + "' = '" + value + "': ";
       if (key == "inner") {

@@ -68,6 +68,8 @@ TEST(NloptMethods, UnknownOptionNamesItAndSuggestsSimilarOnes) {
   }
   const std::string far = ValidationError("nlopt-mma", {{"zzz", "1"}});
   EXPECT_FALSE(Contains(far, "similar options")) << far;
+  const std::string common = ValidationError("nlopt-slsqp", {{"max_iteration", "10"}});
+  EXPECT_TRUE(Contains(common, "similar options: max_iterations")) << common;
   const std::string inner = ValidationError("nlopt-auglag", {{"iner", "mma"}});
   EXPECT_TRUE(Contains(inner, "similar options: inner")) << inner;
 }
