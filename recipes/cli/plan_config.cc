@@ -88,6 +88,14 @@ double PositiveDouble(const Config& cfg, const std::string& key, double fallback
   return v;
 }
 
+// A positive scalar limit, or none (+inf) when absent or `none`.
+double ScalarBound(const Config& cfg, const std::string& key) {
+  if (!cfg.Has(key) || cfg.IsNone(key)) return kInf;
+  const double v = cfg.GetDouble(key, kInf);
+  if (!(v > 0)) throw InputError(key + ": must be positive (or none), got " + FormatNumber(v));
+  return v;
+}
+
 void LoadModel(const Config& cfg, const fs::path& base_dir, PlanSetup* s) {
   if (!cfg.Has("model")) {
     throw InputError("model: required key is missing (a name such as rocr6, a .urdf/.yaml file, "
@@ -246,11 +254,16 @@ void LoadTrajectoryPlanning(const Config& cfg, PlanSetup* s) {
       drop_all ? none : Bound(cfg, "tp.limits.velocity", n, s->model->velocity_limit());
   o.limits.acceleration =
       drop_all ? none : Bound(cfg, "tp.limits.acceleration", n, s->model->acceleration_limit());
+  o.limits.jerk = drop_all ? none : Bound(cfg, "tp.limits.jerk", n, none);
+  o.limits.tool_speed_mm_s = drop_all ? kInf : ScalarBound(cfg, "tp.limits.tool_speed_mm_s");
+  o.limits.tool_acceleration_mm_s2 =
+      drop_all ? kInf : ScalarBound(cfg, "tp.limits.tool_acceleration_mm_s2");
+  if (cfg.Has("tp.cruise_speed_mm_s") && !cfg.IsNone("tp.cruise_speed_mm_s")) {
+    o.cruise_speed_mm_s = PositiveDouble(cfg, "tp.cruise_speed_mm_s", 0.0);
+  }
   o.limits.position_lower = s->execution_limits.position_lower;
   o.limits.position_upper = s->execution_limits.position_upper;
-  s->execution_limits.torque = o.limits.torque;
-  s->execution_limits.velocity = o.limits.velocity;
-  s->execution_limits.acceleration = o.limits.acceleration;
+  s->execution_limits = o.limits;
   if (const std::string e = o.Validate(n); !e.empty()) {
     throw InputError(e.rfind("tp.", 0) == 0 ? e : "solver.options: " + e);
   }
@@ -306,7 +319,8 @@ const std::vector<std::string>& PlanKnownKeys() {
       "tp", "tp.formulation", "tp.objective", "tp.energy_weight", "tp.speed_profile",
       "tp.ramp_length_mm", "tp.intervals_per_phase", "tp.grid_per_phase", "tp.limit_points_between",
       "tp.limit_rounds", "tp.check_period_s", "tp.limits", "tp.limits.torque",
-      "tp.limits.velocity", "tp.limits.acceleration",
+      "tp.limits.velocity", "tp.limits.acceleration", "tp.limits.jerk",
+      "tp.limits.tool_speed_mm_s", "tp.limits.tool_acceleration_mm_s2", "tp.cruise_speed_mm_s",
       "execution", "execution.servo_period_s", "execution.simulate",
       "execution.simulation_rate_hz", "execution.controller", "execution.torque_update",
       "execution.natural_frequency_rad_s", "execution.damping_ratio", "execution.mass_scale",
@@ -349,6 +363,13 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
 
   s.baseline = cfg.GetBool("baseline", false);
   s.compare_formulations = cfg.GetBool("compare_formulations", false);
+  if (s.compare_formulations &&
+      (s.tp.cruise_speed_mm_s > 0 || std::isfinite(s.tp.limits.tool_speed_mm_s) ||
+       std::isfinite(s.tp.limits.tool_acceleration_mm_s2))) {
+    throw InputError(
+        "compare_formulations: the other TP formulations do not support tp.cruise_speed_mm_s "
+        "and the tool limits set here; turn one of them off");
+  }
   s.paper_case = rocr6 && IsPaperCircle(s);
   return s;
 }

@@ -109,7 +109,7 @@ std::string ServoCsv(const models::RobotModel& model, const recipes::ExecutionRe
   const int n = model.dof();
   std::ostringstream os;
   os << Header({"t"}, n, {"q", "qd", "qdd", "tau"},
-               {"deviation_mm", "s_mm", "x_mm", "y_mm", "z_mm"});
+               {"deviation_mm", "s_mm", "x_mm", "y_mm", "z_mm", "tool_speed_mm_s"});
   const auto& sv = r.servo;
   for (Eigen::Index k = 0; k < sv.t.size(); ++k) {
     Row(os, {sv.t[k]});
@@ -120,7 +120,7 @@ std::string ServoCsv(const models::RobotModel& model, const recipes::ExecutionRe
     const Eigen::Vector3d p = models::tool_position_mm(model, sv.q.row(k).transpose());
     os << "," << FormatNumber(r.servo_deviation_mm[k]) << "," << FormatNumber(r.servo_s_mm[k])
        << "," << FormatNumber(p.x()) << "," << FormatNumber(p.y()) << "," << FormatNumber(p.z())
-       << "\n";
+       << "," << FormatNumber(r.servo_tool_speed_mm_s[k]) << "\n";
   }
   return os.str();
 }
@@ -195,7 +195,10 @@ json TpJson(const PlanSetup& s, const std::optional<recipes::TrajectoryPlanningR
             {"limits",
              {{"torque", LimitList(s.tp.limits.torque)},
               {"velocity", LimitList(s.tp.limits.velocity)},
-              {"acceleration", LimitList(s.tp.limits.acceleration)}}}};
+              {"acceleration", LimitList(s.tp.limits.acceleration)},
+              {"jerk", LimitList(s.tp.limits.jerk)},
+              {"tool_speed_mm_s", Number(s.tp.limits.tool_speed_mm_s)},
+              {"tool_acceleration_mm_s2", Number(s.tp.limits.tool_acceleration_mm_s2)}}}};
   if (s.paper_case) j["paper_duration_s"] = kPaperDurationS;
   if (!tp) {
     j["status"] = "not-run";
@@ -255,6 +258,20 @@ json ExecutionJson(const PlanRun& run) {
   j["max_mean_acceleration_ratio"] = Number(r.max_mean_acceleration_ratio);
   j["mean_acceleration_ratio_joint"] = r.mean_acceleration_ratio_joint + 1;
   j["acceleration_within_limit"] = r.max_mean_acceleration_ratio <= 1 + kRatioSlack;
+  j["max_jerk_rad_s3"] = Number(r.max_jerk);
+  j["jerk_joint"] = r.jerk_joint + 1;
+  j["jerk_time_s"] = Number(r.jerk_time_s);
+  j["max_jerk_ratio"] = Number(r.max_jerk_ratio);
+  j["jerk_ratio_joint"] = r.jerk_ratio_joint + 1;
+  j["max_acceleration_step_rad_s2"] = Number(r.max_acceleration_step);
+  j["acceleration_step_joint"] = r.acceleration_step_joint + 1;
+  j["acceleration_step_time_s"] = Number(r.acceleration_step_time_s);
+  j["max_tool_speed_mm_s"] = Number(r.max_tool_speed_mm_s);
+  j["tool_speed_time_s"] = Number(r.tool_speed_time_s);
+  j["max_tool_speed_ratio"] = Number(r.max_tool_speed_ratio);
+  j["max_tool_acceleration_mm_s2"] = Number(r.max_tool_acceleration_mm_s2);
+  j["tool_acceleration_time_s"] = Number(r.tool_acceleration_time_s);
+  j["max_tool_acceleration_ratio"] = Number(r.max_tool_acceleration_ratio);
   j["simulated"] = r.simulated;
   if (r.simulated) {
     j["simulation"] = {{"ok", r.simulation_ok},

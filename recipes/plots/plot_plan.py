@@ -12,7 +12,9 @@ Reads from OUTDIR (every file optional; a plot whose data is missing is skipped 
   pp_error_per_interval.csv  iteration, s_start, s_end, joint_error
   pp_iterations.csv          iteration, nodes, max_joint_error_rad, max_cartesian_error_mm
                                                           -> pp_errors.png      (Fig. 5)
-  servo.csv                  t, q1..qn, qd1..qdn, deviation_mm [, s_mm, x_mm, y_mm, z_mm]
+  servo.csv                  t, q1..qn, qd1..qdn, deviation_mm [, s_mm, x_mm, y_mm, z_mm,
+                             tool_speed_mm_s] (tool speed along s; with tp.limits.jerk set, the
+                             servo-period jerk becomes a fourth panel of tp_trajectory.png)
   path.csv                   s, x, y, z (the ideal path, mm)
                                                           -> cartesian_path.png (Fig. 7)
 Columns are found by name, so extra columns are fine. PNGs are written to a temporary file and
@@ -166,7 +168,33 @@ def plot_trajectory(src, summary, dest):
     t = traj["t"]
     blocks = [("q", "position [rad]", None), ("qd", "velocity [rad/s]", "velocity"),
               ("tau", "torque [N m]", "torque")]
-    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    # With a jerk limit: a fourth panel, the jerk between the mean accelerations of consecutive
+    # servo periods (servo.csv), the measure of the execution check.
+    jerk_limits = nested(summary, "tp", "limits", "jerk")
+    servo = read_csv(os.path.join(src, "servo.csv"))
+    jerk = None
+    if (isinstance(jerk_limits, list) and any(isinstance(v, (int, float)) for v in jerk_limits)
+            and servo is not None and columns(servo, "qd") is not None):
+        ts, qd = servo["t"], columns(servo, "qd")
+        dt = np.diff(ts)
+        keep = dt > 0
+        mean_acc = np.diff(qd, axis=0)[keep] / dt[keep, None]
+        mid = 0.5 * (ts[:-1] + ts[1:])[keep]
+        if len(mid) > 1:
+            jerk = (mid[1:], np.diff(mean_acc, axis=0) / np.diff(mid)[:, None])
+    panels = 4 if jerk is not None else 3
+    fig, axes = plt.subplots(panels, 1, figsize=(8, 3 * panels), sharex=True)
+    if jerk is not None:
+        ax = axes[3]
+        for j in range(jerk[1].shape[1]):
+            ax.plot(jerk[0], jerk[1][:, j], color=f"C{j}", lw=1.0, label=f"jerk{j + 1}")
+            lim = jerk_limits[j] if j < len(jerk_limits) else None
+            if isinstance(lim, (int, float)):
+                ax.axhline(lim, color=f"C{j}", ls=":", lw=0.8)
+                ax.axhline(-lim, color=f"C{j}", ls=":", lw=0.8)
+        ax.set_ylabel("jerk per servo period [rad/s³]")
+        ax.grid(alpha=0.3)
+        ax.legend(ncol=min(6, jerk[1].shape[1]), fontsize=7, loc="upper right")
     for ax, (prefix, label, limit_key) in zip(axes, blocks):
         data = columns(traj, prefix)
         if data is None:
@@ -230,6 +258,15 @@ def plot_cartesian(src, summary, dest):
     ax.set_ylim(bottom=0.0)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="lower right")
+    if "tool_speed_mm_s" in servo:  # tool speed along s on a second axis
+        ax2 = ax.twinx()
+        ax2.plot(x, servo["tool_speed_mm_s"], "C2", lw=1.0, label="tool speed")
+        lim = nested(summary, "tp", "limits", "tool_speed_mm_s")
+        if isinstance(lim, (int, float)):
+            ax2.axhline(lim, color="C2", ls=":", lw=1, label=f"tool speed limit {lim:g} mm/s")
+        ax2.set_ylabel("tool speed [mm/s]", color="C2")
+        ax2.set_ylim(bottom=0.0)
+        ax2.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
     save(fig, dest)
     return None

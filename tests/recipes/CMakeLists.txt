@@ -45,7 +45,7 @@ if(TARGET sotp)
   sotp_target_defaults(plan_cli_test)
   gtest_discover_tests(plan_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "recipes;cli"
                        TIMEOUT 120)
-  foreach(example rocr6_circle rocr6_line rocr6_csv rocr6_helix rocr6_polyline)
+  foreach(example rocr6_circle rocr6_circle_smooth rocr6_line rocr6_csv rocr6_helix rocr6_polyline)
     add_test(NAME plan_example_${example}
       COMMAND sotp plan ${PROJECT_SOURCE_DIR}/examples/${example}.yaml --no-plots
               --out ${CMAKE_CURRENT_BINARY_DIR}/plan_examples/${example})

@@ -279,6 +279,71 @@ void ExpectInputError(const std::function<void()>& f, const std::string& field) 
   }
 }
 
+// q = c t^n / n! (n = 2: constant acceleration c from rest; n = 3: constant jerk c), sampled
+// every 4 ms (the servo grid, so the servo samples are the plan's: the controller's cubic
+// Hermite reproduces a cubic exactly).
+PlannedTrajectory PendulumPower(double c, int n, double T, int K) {
+  PlannedTrajectory plan;
+  plan.t = Eigen::VectorXd::LinSpaced(K, 0.0, T);
+  plan.q.resize(K, 1);
+  plan.qd.resize(K, 1);
+  for (int k = 0; k < K; ++k) {
+    const double t = plan.t[k];
+    plan.q(k, 0) = n == 2 ? c * t * t / 2 : c * t * t * t / 6;
+    plan.qd(k, 0) = n == 2 ? c * t : c * t * t / 2;
+  }
+  return plan;
+}
+
+// Issue 13, item 3: jerk over the servo periods, the acceleration step, tool speed and tool
+// acceleration against closed forms.
+TEST(Execution, JerkAndToolMeasuresMatchClosedForms) {
+  const models::RobotModel m = Pendulum();
+  const auto path = MakeArcPath(Eigen::Vector3d::Zero(), 500.0, Eigen::Vector3d::UnitY(), 0.0, 1.0);
+  ExecutionOptions options;
+  options.simulate = false;
+  const double j = 50.0, T = 0.4, period = 0.004;
+  const PlannedTrajectory cubic = PendulumPower(j, 3, T, 101);
+  JointLimits limits;
+  limits.jerk = Eigen::VectorXd::Constant(1, 2 * j);
+  limits.tool_speed_mm_s = 100.0;
+  limits.tool_acceleration_mm_s2 = 1000.0;
+  const ExecutionReport r = CheckExecution(m, *path, cubic, limits, options);
+  // Mean accelerations of consecutive periods differ by j * period exactly; from rest the first
+  // period's mean is j period / 2 above the 0 before the plan.
+  EXPECT_NEAR(r.max_jerk, j, 1e-9 * j);
+  EXPECT_NEAR(r.max_jerk_ratio, 0.5, 1e-9);
+  EXPECT_NEAR(r.max_acceleration_step, j * period, 1e-9);
+  // Tool on the 500 mm circle: |v| = 500 qd, largest at the end; the mean acceleration over a
+  // period from the exact velocities v = 500 qd (-sin q, -cos q).
+  const double v_end = 500.0 * j * T * T / 2;
+  EXPECT_NEAR(r.max_tool_speed_mm_s, v_end, 1e-9 * v_end);
+  EXPECT_NEAR(r.max_tool_speed_ratio, v_end / 100.0, 1e-9);
+  double acc = 0.0;
+  for (int k = 0; k + 1 < cubic.samples(); ++k) {
+    auto v = [&](int i) {
+      const double q = cubic.q(i, 0), w = cubic.qd(i, 0);
+      return Eigen::Vector2d(-500.0 * w * std::sin(q), -500.0 * w * std::cos(q));
+    };
+    acc = std::max(acc, (v(k + 1) - v(k)).norm() / period);
+  }
+  EXPECT_NEAR(r.max_tool_acceleration_mm_s2, acc, 1e-8 * acc);
+  EXPECT_NEAR(r.max_tool_acceleration_ratio, acc / 1000.0, 1e-9);
+  EXPECT_GT(r.max_tool_speed_ratio, 1.0);
+  EXPECT_FALSE(r.within_limits);  // the tool-speed ratio counts in the verdict
+
+  // Constant acceleration from rest: one step of c at t = 0 (the arm rested before), no jerk
+  // after it; without a jerk limit the ratio is 0.
+  const double c = 2.0;
+  const ExecutionReport s =
+      CheckExecution(m, *path, PendulumPower(c, 2, T, 101), NoLimits(), options);
+  EXPECT_NEAR(s.max_acceleration_step, c, 1e-9);
+  EXPECT_NEAR(s.acceleration_step_time_s, 0.0, 1e-12);
+  EXPECT_NEAR(s.max_jerk, c / period, 1e-6);
+  EXPECT_EQ(s.max_jerk_ratio, 0.0);
+  EXPECT_TRUE(s.within_limits);
+}
+
 TEST(Execution, BadInputsThrowNamingTheField) {
   const models::RobotModel m = Pendulum();
   const auto path = MakeArcPath(Eigen::Vector3d::Zero(), 500.0, Eigen::Vector3d::UnitY(), 0.0, 1.0);
@@ -307,6 +372,12 @@ TEST(Execution, BadInputsThrowNamingTheField) {
   l = {};
   l.velocity = Eigen::VectorXd::Zero(1);
   ExpectInputError(run(good, l, options), "limits.velocity[0]");
+  l = {};
+  l.jerk = Eigen::VectorXd::Constant(1, -1.0);
+  ExpectInputError(run(good, l, options), "limits.jerk[0]");
+  l = {};
+  l.tool_speed_mm_s = 0.0;
+  ExpectInputError(run(good, l, options), "limits.tool_speed_mm_s");
   ExecutionOptions o = options;
   o.servo_period_s = 0.0;
   ExpectInputError(run(good, {}, o), "servo_period_s");

@@ -277,6 +277,85 @@ TEST_F(PlanCli, TorqueLimitBelowGravityNamesJointAndS) {
   ExpectBadInput(kCircle, "joint 2", {"--set", "tp.limits.torque=0.001"});
 }
 
+// Issue 13: the Cartesian limits at the tool point and a fixed process speed (convex TP).
+// tp.limits.tool_speed_mm_s: 200 holds on the TP's 1 ms check and at the servo samples; the
+// execution check reports the new measures.
+TEST_F(PlanCli, ToolSpeedLimitHolds) {
+  const RunResult r = RunSotp({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--set",
+                               "execution.simulate=false", "--set",
+                               "tp.limits.tool_speed_mm_s=200"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = Summary();
+  EXPECT_EQ(j["tp"]["limits"]["tool_speed_mm_s"].get<double>(), 200.0);
+  EXPECT_LE(j["tp"]["limit_check"]["max_ratio"].get<double>(), 1 + 1e-6);
+  const auto& e = j["execution"];
+  EXPECT_LE(e["max_tool_speed_ratio"].get<double>(), 1 + 1e-6);
+  EXPECT_GE(e["max_tool_speed_ratio"].get<double>(), 1 - 1e-4);  // the limit binds
+  EXPECT_NEAR(e["max_tool_speed_mm_s"].get<double>(), 200.0 * e["max_tool_speed_ratio"].get<double>(),
+              1e-9);
+  for (const char* k : {"max_jerk_rad_s3", "max_jerk_ratio", "max_acceleration_step_rad_s2",
+                        "max_tool_acceleration_mm_s2", "max_tool_acceleration_ratio"}) {
+    EXPECT_TRUE(e.contains(k)) << k;
+  }
+  EXPECT_NE(FirstLine(fs::path(Out()) / "servo.csv").find(",tool_speed_mm_s"), std::string::npos);
+}
+
+// tp.cruise_speed_mm_s: 100: the arc speed of the cruise phases is 100 mm/s (the trajectory's s
+// advances 0.4 mm per 4 ms sample there), the ramps never exceed it.
+TEST_F(PlanCli, FixedCruiseSpeedIsHeld) {
+  const RunResult r = RunSotp({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--set",
+                               "execution.simulate=false", "--set", "tp.cruise_speed_mm_s=100"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = Summary();
+  EXPECT_NEAR(j["tp"]["cruise_speed_mm_s"].get<double>(), 100.0, 1e-6 * 100.0);
+  std::ifstream in(fs::path(Out()) / "trajectory.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::pair<double, double>> ts;
+  while (std::getline(in, line)) {
+    const double t = std::stod(line);
+    const double s = std::stod(line.substr(line.find(',') + 1));
+    ts.push_back({t, s});
+  }
+  const double L = 200 * M_PI;
+  int cruise = 0;
+  double top = 0.0;
+  for (size_t k = 1; k < ts.size(); ++k) {
+    const double dt = ts[k].first - ts[k - 1].first;
+    if (!(dt > 1e-9)) continue;
+    const double v = (ts[k].second - ts[k - 1].second) / dt;
+    top = std::max(top, v);
+    if (ts[k - 1].second > 0.15 * L && ts[k].second < 0.85 * L) {  // inside the cruise
+      EXPECT_NEAR(v, 100.0, 1e-6 * 100.0) << "t = " << ts[k].first;
+      ++cruise;
+    }
+  }
+  EXPECT_GT(cruise, 1000);
+  EXPECT_LE(top, 100.0 * (1 + 1e-6));
+  EXPECT_NEAR(j["execution"]["max_tool_speed_mm_s"].get<double>(), 100.0, 1e-3 * 100.0);
+}
+
+TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
+  ExpectBadInput(kCircle, "tp.limits.jerk[0]", {"--set", "tp.limits.jerk=-1"});
+  ExpectBadInput(kCircle, "tp.limits.jerk[2]", {"--set", "tp.limits.jerk=[500, 500, 0, 500, 500, 500]"});
+  ExpectBadInput(kCircle, "tp.limits.tool_speed_mm_s", {"--set", "tp.limits.tool_speed_mm_s=0"});
+  ExpectBadInput(kCircle, "tp.limits.tool_acceleration_mm_s2",
+                 {"--set", "tp.limits.tool_acceleration_mm_s2=-5"});
+  ExpectBadInput(kCircle, "tp.cruise_speed_mm_s", {"--set", "tp.cruise_speed_mm_s=-1"});
+  // A tool-speed limit below the fixed cruise speed: refused before any solve.
+  ExpectBadInput(kCircle, "tp.limits.tool_speed_mm_s",
+                 {"--set", "tp.cruise_speed_mm_s=100", "--set", "tp.limits.tool_speed_mm_s=90"});
+  // Above what the acceleration limit of joint 3 allows on the cruise (365 mm/s): names the
+  // key, the joint and s.
+  for (const char* needle : {"tp.cruise_speed_mm_s", "joint 3", "at s = "}) {
+    ExpectBadInput(kCircle, needle, {"--set", "tp.cruise_speed_mm_s=400"});
+  }
+  ExpectBadInput(kCircle, "tp.speed_profile: constant",
+                 {"--set", "tp.cruise_speed_mm_s=100", "--set", "tp.speed_profile=free"});
+  ExpectBadInput(kCircle, "convex only",
+                 {"--set", "tp.limits.tool_speed_mm_s=100", "--set", "tp.formulation=reduced"});
+}
+
 // One Ipopt iteration is too few for the PP's first solve (it needs 2 from the IK guess).
 TEST_F(PlanCli, SolverFailureWritesSummaryAndExitsOne) {
   const RunResult r =

@@ -28,10 +28,11 @@ w("trajectory.csv", ["t", "s"] + [f"q{j+1}" for j in range(n)] + [f"qd{j+1}" for
 servo = []
 for k in range(251):
     t = T * k / 250; s = L * (1 - math.cos(math.pi * t / T)) / 2; dev = 0.005 * (1 + math.sin(s / 30))
-    servo.append([t] + [q(s, j) for j in range(n)] + [0.0] * n
-                 + [dev, s, 250 + 100 * math.cos(s / 100), 350 + 100 * math.sin(s / 100), 300])
+    sd = L * math.pi / (2 * T) * math.sin(math.pi * t / T)
+    servo.append([t] + [q(s, j) for j in range(n)] + [0.001 * sd * math.cos(s / 100 + j) for j in range(n)]
+                 + [dev, s, 250 + 100 * math.cos(s / 100), 350 + 100 * math.sin(s / 100), 300, sd])
 w("servo.csv", ["t"] + [f"q{j+1}" for j in range(n)] + [f"qd{j+1}" for j in range(n)]
-  + ["deviation_mm", "s_mm", "x_mm", "y_mm", "z_mm"], servo)
+  + ["deviation_mm", "s_mm", "x_mm", "y_mm", "z_mm", "tool_speed_mm_s"], servo)
 w("path.csv", ["s", "x", "y", "z"],
   [[s, 250 + 100 * math.cos(s / 100), 350 + 100 * math.sin(s / 100), 300]
    for s in (L * i / 100 for i in range(101))])
@@ -44,7 +45,8 @@ for it, nodes in ((0, 20), (1, 28), (2, 39)):
                      10.0 ** (-1 - it) * (1.5 + math.sin(i))])
 w("pp_error_per_interval.csv", ["iteration", "s_start", "s_end", "joint_error"], rows)
 json.dump({"status": "ok", "pp": {"tol_joint_rad": 1e-3}, "tp": {"duration_s": T,
-           "limits": {"velocity": [0.2] * n, "torque": [3.0] * n}}}, open(f"{d}/summary.json", "w"))
+           "limits": {"velocity": [0.2] * n, "torque": [3.0] * n, "jerk": [500.0] * n,
+                                     "tool_speed_mm_s": 200.0}}}, open(f"{d}/summary.json", "w"))
 PYEOF
 
 "$PY" "$SCRIPT" "$WORK/full"

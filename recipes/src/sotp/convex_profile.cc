@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "execution_internal.h"
 #include "sotp/models/dynamics.h"
 
 namespace sotp::recipes::internal {
@@ -211,16 +212,27 @@ PlannedTrajectory Sampler::Sample(const Profile& p, double period) const {
 }
 
 LimitCertificate Certify(const PlannedTrajectory& d, const Eigen::VectorXd& limits,
-                         const std::vector<double>& key_s) {
+                         const std::vector<double>& key_s, const ToolLimitCheck& tool) {
   const int n = static_cast<int>(d.q.cols());
   LimitCertificate c;
   int worst_row = 0;
-  ForEachLimitRatio(d, limits, [&](int row, double ratio, int k, bool step) {
+  auto take = [&](int row, double ratio, int k, bool step) {
     if (ratio <= c.ratio) return;
     c.ratio = ratio;
     c.s = step ? 0.5 * (d.s[k] + d.s[k - 1]) : d.s[k];
     worst_row = row;
-  });
+  };
+  ForEachLimitRatio(d, limits, take);
+  if (tool.tool_row >= 0) {
+    const Eigen::MatrixXd v = ToolVelocitiesMmS(*tool.model, d.q, d.qd);
+    for (int k = 0; k < d.samples(); ++k) {
+      take(tool.tool_row, v.row(k).norm() / tool.speed_mm_s, k, false);
+      const double dt = k > 0 ? d.t[k] - d.t[k - 1] : 0.0;
+      if (!(dt > 1e-12)) continue;
+      take(tool.tool_row + 1, (v.row(k) - v.row(k - 1)).norm() / dt / tool.acceleration_mm_s2,
+           k, true);
+    }
+  }
   const auto it = std::upper_bound(key_s.begin(), key_s.end(), c.s);
   const int phase = std::clamp(static_cast<int>(it - key_s.begin()) - 1, 0,
                                static_cast<int>(key_s.size()) - 2);

@@ -83,7 +83,14 @@ struct LimitCertificate {
   int row = 0;  ///< of [tau, qd, qdd]
   std::string label;
 };
+/// With tool limits (tool_row >= 0: the convex form's row of the tool speed, the acceleration
+/// rows after it), also |v| = |J_p(q) qd| at the samples and the mean |dv/dt| over each step.
+struct ToolLimitCheck {
+  const models::RobotModel* model = nullptr;
+  int tool_row = -1;
+  double speed_mm_s = 0, acceleration_mm_s2 = 0;  // +inf: none
+};
 LimitCertificate Certify(const PlannedTrajectory& samples, const Eigen::VectorXd& limits,
-                         const std::vector<double>& key_s);
+                         const std::vector<double>& key_s, const ToolLimitCheck& tool = {});
 
 }  // namespace sotp::recipes::internal

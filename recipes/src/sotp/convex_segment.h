@@ -121,11 +121,13 @@ struct SegmentCost {
   }
 };
 
-/// [tau, qd^2, qdd] (3n) at fraction theta of a segment.
+/// [tau, qd^2, qdd] (3n) at fraction theta of a segment, then the tool rows when the point
+/// has them (JointTerms) and b itself at `arc_row` (>= 0: a fixed cruise speed).
 struct SegmentLimits {
   SegmentInputs in;
   double ds = 0, theta = 0;
   bool at_rest = false;  // b is identically zero at this point
+  int arc_row = -1;
   PathPoint point;
   const models::RobotModel* friction_model = nullptr;
   template <typename T>
@@ -140,6 +142,7 @@ struct SegmentLimits {
     } else {
       JointTerms<T>(nullptr, point, a, b, nullptr, out);
     }
+    if (arc_row >= 0) out[arc_row] = b;
     return true;
   }
 };

@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "../paths/internal/checks.h"
 #include "execution_internal.h"
@@ -109,7 +110,107 @@ double PositionRatio(double q, double lower, double upper) {
   return r > 0.0 ? std::abs(q - c) / r : (q == c ? 0.0 : kInf);
 }
 
+// The jerk between the mean accelerations of consecutive servo periods and the largest step
+// between them (ExecutionReport::max_jerk); at an end where the plan is at rest the arm's
+// acceleration outside the plan is 0.
+void MeasureJerk(const ServoTrajectory& servo, const Eigen::VectorXd& j_max,
+                 ExecutionReport* report) {
+  const Eigen::Index J = servo.t.size();
+  const int n = static_cast<int>(servo.qd.cols());
+  // Mean accelerations per period with their midpoint times, padded by 0 at an end at rest.
+  std::vector<double> mid;
+  std::vector<Eigen::VectorXd> mean;
+  std::vector<double> start;  // start time of each period
+  const bool rest0 = servo.qd.row(0).isZero(0.0), rest1 = servo.qd.row(J - 1).isZero(0.0);
+  const double period = J > 1 ? servo.t[1] - servo.t[0] : 0.0;
+  if (rest0) {
+    mid.push_back(servo.t[0] - 0.5 * period);
+    mean.push_back(Eigen::VectorXd::Zero(n));
+    start.push_back(servo.t[0] - period);
+  }
+  for (Eigen::Index j = 0; j + 1 < J; ++j) {
+    const double dt = servo.t[j + 1] - servo.t[j];
+    if (!(dt > 0)) continue;
+    mid.push_back(0.5 * (servo.t[j] + servo.t[j + 1]));
+    mean.push_back((servo.qd.row(j + 1) - servo.qd.row(j)).transpose() / dt);
+    start.push_back(servo.t[j]);
+  }
+  if (rest1) {
+    mid.push_back(servo.t[J - 1] + 0.5 * period);
+    mean.push_back(Eigen::VectorXd::Zero(n));
+    start.push_back(servo.t[J - 1]);
+  }
+  for (size_t k = 1; k < mean.size(); ++k) {
+    const double dt = mid[k] - mid[k - 1];
+    if (!(dt > 0)) continue;
+    for (int i = 0; i < n; ++i) {
+      const double step = std::abs(mean[k][i] - mean[k - 1][i]);
+      if (step > report->max_acceleration_step) {
+        report->max_acceleration_step = step;
+        report->acceleration_step_joint = i;
+        report->acceleration_step_time_s = start[k];
+      }
+      const double jerk = step / dt;
+      if (jerk > report->max_jerk) {
+        report->max_jerk = jerk;
+        report->jerk_joint = i;
+        report->jerk_time_s = start[k];
+      }
+      if (std::isfinite(j_max[i]) && jerk / j_max[i] > report->max_jerk_ratio) {
+        report->max_jerk_ratio = jerk / j_max[i];
+        report->jerk_ratio_joint = i;
+      }
+    }
+  }
+}
+
+// Tool-point speed |J_p(q) qd| at the servo samples and the mean tool acceleration over each
+// period, mm/s and mm/s^2, with their ratios to the Cartesian limits.
+void MeasureTool(const models::RobotModel& model, const ServoTrajectory& servo,
+                 const JointLimits& limits, ExecutionReport* report) {
+  const Eigen::Index J = servo.t.size();
+  const Eigen::MatrixXd v = internal::ToolVelocitiesMmS(model, servo.q, servo.qd);
+  report->servo_tool_speed_mm_s.resize(J);
+  for (Eigen::Index j = 0; j < J; ++j) {
+    const double speed = v.row(j).norm();
+    report->servo_tool_speed_mm_s[j] = speed;
+    if (speed > report->max_tool_speed_mm_s) {
+      report->max_tool_speed_mm_s = speed;
+      report->tool_speed_time_s = servo.t[j];
+    }
+  }
+  for (Eigen::Index j = 0; j + 1 < J; ++j) {
+    const double dt = servo.t[j + 1] - servo.t[j];
+    if (!(dt > 0)) continue;
+    const double acc = (v.row(j + 1) - v.row(j)).norm() / dt;
+    if (acc > report->max_tool_acceleration_mm_s2) {
+      report->max_tool_acceleration_mm_s2 = acc;
+      report->tool_acceleration_time_s = servo.t[j];
+    }
+  }
+  if (std::isfinite(limits.tool_speed_mm_s))
+    report->max_tool_speed_ratio = report->max_tool_speed_mm_s / limits.tool_speed_mm_s;
+  if (std::isfinite(limits.tool_acceleration_mm_s2))
+    report->max_tool_acceleration_ratio =
+        report->max_tool_acceleration_mm_s2 / limits.tool_acceleration_mm_s2;
+}
+
 }  // namespace
+
+namespace internal {
+Eigen::MatrixXd ToolVelocitiesMmS(const models::RobotModel& model, const Eigen::MatrixXd& q,
+                                  const Eigen::MatrixXd& qd) {
+  models::RobotData<double> data(model);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jac;
+  Eigen::MatrixXd v(q.rows(), 3);
+  for (Eigen::Index k = 0; k < q.rows(); ++k) {
+    const Eigen::VectorXd qk = q.row(k).transpose();
+    models::tool_jacobian(model, data, qk, jac);
+    v.row(k) = 1000.0 * (jac.topRows<3>() * qd.row(k).transpose()).transpose();
+  }
+  return v;
+}
+}  // namespace internal
 
 std::string ExecutionOptions::Validate() const {
   auto positive = [](const char* name, double v) -> std::string {
@@ -155,6 +256,12 @@ std::string ExecutionReport::OneLine() const {
      << "), velocity " << max_velocity_ratio << " (joint " << velocity_ratio_joint + 1
      << "), acceleration " << max_mean_acceleration_ratio << " per servo period ("
      << max_acceleration_ratio << " Hermite peak), position " << max_position_ratio;
+  os << "; jerk " << max_jerk << " rad/s^3 (joint " << jerk_joint + 1 << ")";
+  if (max_jerk_ratio > 0) os << ", ratio " << max_jerk_ratio;
+  os << "; tool speed " << max_tool_speed_mm_s << " mm/s";
+  if (max_tool_speed_ratio > 0) os << " (ratio " << max_tool_speed_ratio << ")";
+  os << ", tool acceleration " << max_tool_acceleration_mm_s2 << " mm/s^2";
+  if (max_tool_acceleration_ratio > 0) os << " (ratio " << max_tool_acceleration_ratio << ")";
   if (simulated) {
     os << "; simulation: ";
     if (!simulation_ok) os << "FAILED (" << simulation_message << "), ";
@@ -179,6 +286,12 @@ ExecutionReport CheckExecution(const models::RobotModel& model, const Path& path
   const Eigen::VectorXd a_max =
       CheckLimit("limits.acceleration", limits.acceleration, n, kInf, true);
   const Eigen::VectorXd tau_max = CheckLimit("limits.torque", limits.torque, n, kInf, true);
+  const Eigen::VectorXd j_max = CheckLimit("limits.jerk", limits.jerk, n, kInf, true);
+  if (!(limits.tool_speed_mm_s > 0.0))
+    internal::Fail("limits.tool_speed_mm_s", Num(limits.tool_speed_mm_s), "must be > 0 (or +inf)");
+  if (!(limits.tool_acceleration_mm_s2 > 0.0))
+    internal::Fail("limits.tool_acceleration_mm_s2", Num(limits.tool_acceleration_mm_s2),
+                   "must be > 0 (or +inf)");
   for (int i = 0; i < n; ++i)
     if (lo[i] > up[i])
       internal::Fail("limits.position_lower[" + std::to_string(i) + "]", Num(lo[i]),
@@ -248,10 +361,14 @@ ExecutionReport CheckExecution(const models::RobotModel& model, const Path& path
         report.position_ratio_time_s = servo.t[j];
       }
     }
+  MeasureJerk(servo, j_max, &report);
+  MeasureTool(model, servo, limits, &report);
   constexpr double kSlack = 1.0 + kLimitRatioSlack;
   report.within_limits = report.max_torque_ratio <= kSlack && report.max_velocity_ratio <= kSlack &&
                          report.max_mean_acceleration_ratio <= kSlack &&
-                         report.max_position_ratio <= kSlack;
+                         report.max_position_ratio <= kSlack && report.max_jerk_ratio <= kSlack &&
+                         report.max_tool_speed_ratio <= kSlack &&
+                         report.max_tool_acceleration_ratio <= kSlack;
 
   if (options.simulate) internal::SimulateTracking(model, path, plan, tau_max, options, &report);
   return report;

@@ -41,6 +41,10 @@ class HermiteReference {
   const Eigen::MatrixXd& tau_;
 };
 
+/// Tool-point velocities J_p(q_k) q̇_k at the rows of q, q̇ (K × n), in mm/s (K × 3).
+Eigen::MatrixXd ToolVelocitiesMmS(const models::RobotModel& model, const Eigen::MatrixXd& q,
+                                  const Eigen::MatrixXd& qd);
+
 /// The plant of the simulation: `model` with every link's mass and rotational inertia multiplied
 /// by `mass_scale` (COM positions, armature and friction unchanged).
 models::RobotModel ScaledPlant(const models::RobotModel& model, double mass_scale);

@@ -9,7 +9,10 @@
 #include <cmath>
 #include <vector>
 
+#include <ceres/jet.h>
+
 #include "sotp/models/dynamics.h"
+#include "sotp/models/kinematics.h"
 #include "sotp/models/robot_data.h"
 #include "sotp/models/robot_model.h"
 #include "tp_common.h"
@@ -43,9 +46,26 @@ void PathTorqueCoefficients(const models::RobotModel& model, const DriveTerms& d
   }
 }
 
+/// The tool point's acceleration w = p' a + p'' b (p = fk(q~(s)) in mm) lies in the plane of
+/// p' and p''; in the orthonormal frame e1 = p'/|p'|, e2 along the part of p'' orthogonal to
+/// e1 its coordinates are w1 = |p'| a + c1 b and w2 = c2 b with c2 >= 0, so w2 >= 0 for b >= 0.
+/// The disc |w| <= a_max on that half plane is replaced by the inscribed polygon with vertices
+/// at angles k pi / K (k = 0..K, K = kToolDirections, even: the purely tangential and purely
+/// normal directions are vertices, exact), i.e. K linear rows
+///   cos(phi_j) w1 + sin(phi_j) w2 <= a_max cos(pi / (2K)),  phi_j = (j + 1/2) pi / K,
+/// conservative by at most 1 - cos(pi / 64) = 0.12 % in mixed directions.
+constexpr int kToolDirections = 32;
+inline double ToolDirectionCos(int j) { return std::cos((j + 0.5) * M_PI / kToolDirections); }
+inline double ToolDirectionSin(int j) { return std::sin((j + 0.5) * M_PI / kToolDirections); }
+/// The polygon's edge distance as a fraction of a_max.
+inline double ToolPolygonFactor() { return std::cos(M_PI / (2 * kToolDirections)); }
+
 struct PathPoint {
   double s = 0;
   Eigen::VectorXd dq, ddq, A, B, g;  // q~', q~'' and the torque coefficients (n each)
+  /// Tool terms (only when the evaluator computes them): |p'| (mm/mm) and c1, c2 (1/mm) above.
+  bool tool = false;
+  double tool_t = 0, tool_c1 = 0, tool_c2 = 0;
 };
 
 /// Evaluates PathPoints on the PP cubics (three RNEA passes each). Holds a workspace: one
@@ -57,6 +77,8 @@ class PathPointEvaluator {
   bool friction() const { return drive_.friction; }
   /// The point at arc length s on the cubic of key-node interval `phase`.
   PathPoint At(int phase, double s);
+  /// Also compute the tool terms of every point (PathPoint::tool); off by default.
+  void EnableTool() { tool_ = true; }
 
  private:
   const models::RobotModel& model_;
@@ -64,9 +86,12 @@ class PathPointEvaluator {
   DriveTerms drive_;
   models::RobotData<double> data_;
   Eigen::VectorXd q_, dq_, ddq_, zero_;
+  bool tool_ = false;
+  models::RobotData<ceres::Jet<double, 1>> jet_data_;
 };
 
-/// [tau (n), qd^2 (n), qdd (n)] at a path point for given a and b; `speed` = sqrt(b) is read
+/// [tau (n), qd^2 (n), qdd (n)] at a path point for given a and b and, for a point with tool
+/// terms, [|v|^2, the K tool-acceleration polygon rows] after them; `speed` = sqrt(b) is read
 /// only with friction (null: b is identically zero, so is the friction).
 template <typename T>
 void JointTerms(const models::RobotModel* friction_model, const PathPoint& p, const T& a,
@@ -78,6 +103,12 @@ void JointTerms(const models::RobotModel* friction_model, const PathPoint& p, co
     out[i] = tau;
     out[n + i] = b * (p.dq[i] * p.dq[i]);
     out[2 * n + i] = b * p.ddq[i] + a * p.dq[i];
+  }
+  if (!p.tool) return;
+  out[3 * n] = b * (p.tool_t * p.tool_t);
+  for (int j = 0; j < kToolDirections; ++j) {
+    const double c = ToolDirectionCos(j), si = ToolDirectionSin(j);
+    out[3 * n + 1 + j] = a * (c * p.tool_t) + b * (c * p.tool_c1 + si * p.tool_c2);
   }
 }
 

@@ -53,8 +53,12 @@ struct LimitPoint {
 struct ConvexSetup {
   const TpContext* c = nullptr;
   int n = 0;
+  // Rows per point: [tau, qd^2, qdd] (3n); with a tool limit the tool speed^2 (row tool_row)
+  // and the kToolDirections tool-acceleration polygon rows after it; with a fixed cruise speed
+  // the arc speed^2 (row arc_row: the ramps do not overshoot the process speed).
+  int R = 0, tool_row = -1, arc_row = -1;
   Grid grid;
-  Eigen::VectorXd limits;  // [tau, qd, qdd]
+  Eigen::VectorXd limits;  // [tau, qd, qdd] (and [tool speed, tool acceleration x K])
   double b_ref = 1, a_ref = 1;
   const models::RobotModel* friction_model = nullptr;
   std::vector<std::vector<QuadraturePoint>> quad;  // per segment
@@ -62,10 +66,34 @@ struct ConvexSetup {
   // The pointwise check's samples: kChecks + 1 equally spaced fractions of every segment.
   static constexpr int kChecks = 16;
   std::vector<std::vector<PathPoint>> check_points;
-  // Row r of [tau, qd^2, qdd] as bounds with the limit times `f` (qd^2 <= (f qd_max)^2).
-  double Lower(int r, double f) const { return r >= n && r < 2 * n ? -kInf : -f * limits[r]; }
+  // tp.cruise_speed_mm_s squared (mm^2/s^2), or <= 0: the cruise speed is optimized.
+  double fixed_cruise_b = -1;
+  // Rows in squared speed (qd^2, |v|^2): bounded above only, depend on b alone.
+  bool SpeedRow(int r) const {
+    return (r >= n && r < 2 * n) || (r >= 0 && (r == tool_row || r == arc_row));
+  }
+  bool PolygonRow(int r) const {
+    return tool_row >= 0 && r > tool_row && r <= tool_row + kToolDirections;
+  }
+  // [tau, qd^2, qdd, tool rows, arc speed^2] at a path point (R entries).
+  void Terms(const PathPoint& p, double a, double b, double sd, double* out) const {
+    JointTerms(friction_model, p, a, b, &sd, out);
+    if (arc_row >= 0) out[arc_row] = b;
+  }
+  // "qdd3", "tool_speed", "tool_acceleration/7", "arc_speed".
+  std::string RowName(int r) const {
+    if (r == arc_row) return "arc_speed";
+    if (PolygonRow(r)) return "tool_acceleration/" + std::to_string(r - tool_row);
+    return LimitRowName(r, n);
+  }
+  // One-sided rows: the speeds and the tool-acceleration polygon.
+  bool OneSided(int r) const { return SpeedRow(r) || PolygonRow(r); }
+  // Row r of [tau, qd^2, qdd, |v|^2, tool polygon] as bounds with the limit times `f`
+  // (qd^2 <= (f qd_max)^2; a polygon row <= f a_max cos(pi / 2K)).
+  double Lower(int r, double f) const { return OneSided(r) ? -kInf : -f * limits[r]; }
   double Upper(int r, double f) const {
-    return r >= n && r < 2 * n ? f * f * limits[r] * limits[r] : f * limits[r];
+    if (SpeedRow(r)) return f * f * limits[r] * limits[r];
+    return PolygonRow(r) ? f * limits[r] * ToolPolygonFactor() : f * limits[r];
   }
   bool Limited(int r) const { return std::isfinite(limits[r]); }
   // The time and energy function of segment i.
@@ -88,7 +116,12 @@ LimitRow RowAt(const ConvexSetup& cs, const LimitPoint& lp, int r) {
   const double lo = cs.Lower(r, lp.scale[r]), hi = cs.Upper(r, lp.scale[r]);
   if (r < n) return {p.A[r], p.B[r], p.g[r], lo, hi};
   if (r < 2 * n) return {0.0, p.dq[r - n] * p.dq[r - n], 0.0, lo, hi};
-  return {p.dq[r - 2 * n], p.ddq[r - 2 * n], 0.0, lo, hi};
+  if (r < 3 * n) return {p.dq[r - 2 * n], p.ddq[r - 2 * n], 0.0, lo, hi};
+  if (r == cs.arc_row) return {0.0, 1.0, 0.0, lo, hi};
+  if (r == cs.tool_row) return {0.0, p.tool_t * p.tool_t, 0.0, lo, hi};
+  const int j = r - cs.tool_row - 1;
+  const double cj = ToolDirectionCos(j), sj = ToolDirectionSin(j);
+  return {cj * p.tool_t, cj * p.tool_c1 + sj * p.tool_c2, 0.0, lo, hi};
 }
 
 // The interval lower <= coef x + gamma <= upper of one variable x: lb <= x <= ub.
@@ -105,11 +138,15 @@ void IntervalOf(double coef, double gamma, double lower, double upper, double* l
 }
 
 // Keeps, of rows that bound one variable x (= coef(row) x + gamma), the sides that give the
-// tightest bounds within a relative 1e-7: the others are implied by them.
+// tightest bounds within a relative 1e-7: the others are implied by them. Of tied sides only
+// the first is kept (`*ub_taken`, `*lb_taken` say whether one was, across calls on the same
+// variable): tied rows on one variable are the same bound, and together they are degenerate
+// (on the circle's cruise, of constant curvature, the tool-acceleration rows of every point
+// tie).
 template <typename Coef>
 void KeepTightest1D(const std::vector<LimitRow>& rows, Coef coef, double lb_floor,
                     std::vector<char>* lo, std::vector<char>* hi, double tight_lb,
-                    double tight_ub) {
+                    double tight_ub, bool* ub_taken, bool* lb_taken) {
   for (size_t r = 0; r < rows.size(); ++r) {
     if (!std::isfinite(rows[r].upper) && !std::isfinite(rows[r].lower)) continue;
     const double k = coef(rows[r]);
@@ -119,7 +156,10 @@ void KeepTightest1D(const std::vector<LimitRow>& rows, Coef coef, double lb_floo
     auto near = [](double v, double ref) {
       return std::isfinite(v) && std::abs(v - ref) <= 1e-7 * std::max(std::abs(ref), 1e-300);
     };
-    const bool t_ub = near(ub, tight_ub), t_lb = lb > lb_floor && near(lb, tight_lb);
+    const bool t_ub = !*ub_taken && near(ub, tight_ub);
+    const bool t_lb = !*lb_taken && lb > lb_floor && near(lb, tight_lb);
+    *ub_taken = *ub_taken || t_ub;
+    *lb_taken = *lb_taken || t_lb;
     // Which side of the row bounds x from above depends on the sign of its coefficient.
     if (k > 0) {
       (*hi)[r] = t_ub;
@@ -139,7 +179,7 @@ struct RowSelection {
 
 RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>& pts) {
   const Grid& g = cs.grid;
-  const int M = g.segments(), R = 3 * cs.n, n = cs.n;
+  const int M = g.segments(), R = cs.R, n = cs.n;
   RowSelection sel;
   sel.lower.resize(M);
   sel.upper.resize(M);
@@ -160,11 +200,12 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
       }
     }
   }
-  if (cruise_lb > cruise_ub * (1 + 1e-9)) {
+  if (cs.fixed_cruise_b <= 0 && cruise_lb > cruise_ub * (1 + 1e-9)) {
     throw InputError(
         "tp.limits: no constant cruise speed respects the limits along the path (a lower bound "
         "on the squared speed exceeds an upper one); use tp.speed_profile: free or relax them");
   }
+  bool cruise_ub_taken = false, cruise_lb_taken = false;
   for (int i = 0; i < M; ++i) {
     const double ds = g.Length(i);
     sel.lower[i].resize(pts[i].size());
@@ -185,8 +226,11 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
       }
       auto beta = [](const LimitRow& row) { return row.beta; };
       auto alpha = [](const LimitRow& row) { return row.alpha; };
-      if (g.Cruise(i)) {
-        KeepTightest1D(rows, beta, 0.0, &lo, &hi, cruise_lb, cruise_ub);
+      if (g.Cruise(i) && cs.fixed_cruise_b > 0) {
+        // A fixed cruise speed: every row there is a constant, checked by CheckFixedCruise.
+      } else if (g.Cruise(i)) {
+        KeepTightest1D(rows, beta, 0.0, &lo, &hi, cruise_lb, cruise_ub, &cruise_ub_taken,
+                       &cruise_lb_taken);
       } else if (rest) {
         // b = 0: every row bounds a alone; keep the tightest sides.
         double a_lb = -kInf, a_ub = kInf;
@@ -203,7 +247,8 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
                         lp.point.s);
           throw InputError(msg);
         }
-        KeepTightest1D(rows, alpha, -kInf, &lo, &hi, a_lb, a_ub);
+        bool ub_taken = false, lb_taken = false;
+        KeepTightest1D(rows, alpha, -kInf, &lo, &hi, a_lb, a_ub, &ub_taken, &lb_taken);
       } else {
         const double a_box = 1e4 * std::max(cs.b_ref / ds, cs.a_ref);
         const double b_box = 1e4 * cs.b_ref;
@@ -226,18 +271,68 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
         if (cs.Limited(r)) lo[r] = hi[r] = 1;
       }
       const bool skip_velocity = (node_start && i > 0) || rest;
-      for (int r = n; r < 2 * n; ++r) {
-        lo[r] = 0;  // qd^2 >= -inf
-        if (skip_velocity) hi[r] = 0;
+      for (int r = n; r < R; ++r) {
+        if (!cs.OneSided(r)) continue;
+        lo[r] = 0;  // qd^2, |v|^2, the tool polygon: no lower side
+        if (skip_velocity && cs.SpeedRow(r)) hi[r] = 0;
       }
       for (int r = 0; r < R; ++r) {
-        if (!cs.Limited(r) || (r >= n && r < 2 * n && skip_velocity)) continue;
-        sel.candidates += (r >= n && r < 2 * n) ? 1 : 2;
+        if (!cs.Limited(r) || (cs.SpeedRow(r) && skip_velocity)) continue;
+        sel.candidates += cs.OneSided(r) ? 1 : 2;
         sel.kept += lo[r] + hi[r];
       }
     }
   }
   return sel;
+}
+
+// tp.cruise_speed_mm_s against every limit row on the cruise, at its check points (17 per
+// segment): each row bounds the one b there; the tightest bound and where it is.
+void CheckFixedCruise(const ConvexSetup& cs) {
+  const Grid& g = cs.grid;
+  double ub = kInf, lb = 0;
+  int ub_row = 0, lb_row = 0;
+  double ub_s = 0, lb_s = 0;
+  for (int i = 0; i < g.segments(); ++i) {
+    if (!g.Cruise(i)) continue;
+    for (const PathPoint& p : cs.check_points[i]) {
+      const LimitPoint lp{0.0, p, std::vector<double>(cs.R, 1.0)};
+      for (int r = 0; r < cs.R; ++r) {
+        if (!cs.Limited(r)) continue;
+        double row_lb, row_ub;
+        if (cs.friction_model && r < cs.n) {
+          // With friction: the torque at the fixed speed itself against its limit.
+          const double sd = std::sqrt(cs.fixed_cruise_b);
+          std::vector<double> out(cs.R);
+          cs.Terms(p, 0.0, cs.fixed_cruise_b, sd, out.data());
+          if (std::abs(out[r]) <= cs.limits[r] * (1 + kLimitRatioSlack)) continue;
+          row_lb = row_ub = -1;  // infeasible at this point
+        } else {
+          const LimitRow row = RowAt(cs, lp, r);
+          IntervalOf(row.beta, row.gamma, row.lower, row.upper, &row_lb, &row_ub);
+        }
+        if (row_ub < ub) ub = row_ub, ub_row = r, ub_s = p.s;
+        if (row_lb > lb) lb = row_lb, lb_row = r, lb_s = p.s;
+      }
+    }
+  }
+  const double b = cs.fixed_cruise_b;
+  auto fail = [&](int r, double s, double bound, const char* side) {
+    const std::string what =
+        r < 3 * cs.n ? LimitRowName(r, cs.n) + " (joint " + std::to_string(r % cs.n + 1) + ")"
+                     : (r == cs.tool_row ? std::string("tp.limits.tool_speed_mm_s")
+                                         : std::string("tp.limits.tool_acceleration_mm_s2"));
+    char msg[400];
+    std::snprintf(msg, sizeof(msg),
+                  "tp.cruise_speed_mm_s: %.6g mm/s is %s what the limits allow on the "
+                  "constant-speed phases: %s limits it at s = %.4f mm%s%.6g mm/s)",
+                  std::sqrt(b), side, what.c_str(), s,
+                  bound >= 0 ? " (to " : " (no constant speed there; asked ",
+                  bound >= 0 ? std::sqrt(bound) : std::sqrt(b));
+    throw InputError(msg);
+  };
+  if (b > ub * (1 + 1e-9)) fail(ub_row, ub_s, ub, "above");
+  if (b < lb * (1 - 1e-9)) fail(lb_row, lb_s, lb, "below");
 }
 
 // The NLP of one round: variables b / b_ref (nodes off rest) and a / a_ref (non-cruise phase
@@ -246,7 +341,7 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
               const RowSelection& sel, const Eigen::VectorXd& x0, Nlp* nlp) {
   const Grid& g = cs.grid;
   const TpContext& c = *cs.c;
-  const int M = g.segments(), R = 3 * cs.n;
+  const int M = g.segments(), R = cs.R;
   const int nv = g.num_b + g.num_a;
   Eigen::VectorXd lower = Eigen::VectorXd::Constant(nv, -kInf);
   Eigen::VectorXd upper = Eigen::VectorXd::Constant(nv, kInf);
@@ -267,6 +362,16 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
     if (g.ar[i] >= 0) {
       std::snprintf(buf, sizeof(buf), "a(s=%.6g mm-)", g.s[i + 1]);
       names[g.num_b + g.ar[i]] = buf;
+    }
+  }
+  if (cs.fixed_cruise_b > 0) {
+    // tp.cruise_speed_mm_s: the cruise nodes' one b is fixed, and the ramps do not overshoot
+    // the process speed at their nodes.
+    for (int i = 0; i <= M; ++i) {
+      if (g.bvar[i] >= 0) upper[g.bvar[i]] = cs.fixed_cruise_b / cs.b_ref;
+    }
+    for (int i = 0; i < M; ++i) {
+      if (g.Cruise(i)) lower[g.bvar[i]] = cs.fixed_cruise_b / cs.b_ref;
     }
   }
   // From rest the arm can only accelerate, into rest only decelerate.
@@ -304,6 +409,7 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
       f.at_rest = g.AtRest(i, f.theta);
       f.point = pts[i][k].point;
       f.friction_model = cs.friction_model;
+      f.arc_row = cs.arc_row;
       char where[96];
       std::snprintf(where, sizeof(where), "phase %d / s = %.6g mm / ", g.phase[i], f.point.s);
       // Without friction the rows are linear in the variables.
@@ -314,7 +420,7 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
         const double f = pts[i][k].scale[r];
         const int row = nlp->AddConstraint(lo[r] ? cs.Lower(r, f) : -kInf,
                                            hi[r] ? cs.Upper(r, f) : kInf,
-                                           where + LimitRowName(r, cs.n));
+                                           where + cs.RowName(r));
         nlp->AddTerm(row, lid, r, 1.0);
       }
     }
@@ -370,8 +476,8 @@ void BackOff(const ConvexSetup& cs, int i, int r, double ratio, double theta,
   }
   if (!present) {
     LimitPoint lp{theta, ev.At(g.phase[i], g.At(i, theta)),
-                  std::vector<double>(3 * cs.n, 1.0)};
-    for (int k = 0; k < 3 * cs.n; ++k) {
+                  std::vector<double>(cs.R, 1.0)};
+    for (int k = 0; k < cs.R; ++k) {
       for (const LimitPoint& o : seg) lp.scale[k] = std::min(lp.scale[k], o.scale[k]);
     }
     lp.scale[r] = f;
@@ -390,7 +496,7 @@ struct PointwiseCheck {
 PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPointEvaluator& ev,
                               bool add, std::vector<std::vector<LimitPoint>>* pts) {
   const Grid& g = cs.grid;
-  const int M = g.segments(), R = 3 * cs.n;
+  const int M = g.segments(), R = cs.R;
   constexpr int kChecks = ConvexSetup::kChecks;
   PointwiseCheck out;
   std::vector<double> ratio(R), best(R), best_th(R);
@@ -401,11 +507,12 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
       if (!cached) fresh = ev.At(g.phase[i], g.At(i, th));
       const PathPoint& pt = cached ? *cached : fresh;
       const double sd = prof.Speed(i, th), a = v.A(th), b = sd * sd;
-      double out3[3 * 16];
-      JointTerms(cs.friction_model, pt, a, b, &sd, out3);
+      double out3[3 * 16 + 2 + kToolDirections];
+      cs.Terms(pt, a, b, sd, out3);
       for (int r = 0; r < R; ++r) {
-        const double val = r >= cs.n && r < 2 * cs.n ? std::sqrt(std::max(out3[r], 0.0))
-                                                      : std::abs(out3[r]);
+        const double val = cs.SpeedRow(r) ? std::sqrt(std::max(out3[r], 0.0))
+                           : cs.OneSided(r) ? std::max(out3[r], 0.0) / ToolPolygonFactor()
+                                            : std::abs(out3[r]);
         ratio[r] = cs.Limited(r) ? val / cs.limits[r] : 0.0;
       }
     };
@@ -431,7 +538,8 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
         }
         ratios_at(0.5 * (lo + hi));
         if (ratio[r] > val) val = ratio[r], th = 0.5 * (lo + hi);
-        if (add) {
+        // A fixed cruise speed has nothing to back off (CheckFixedCruise vetted it).
+        if (add && !(g.Cruise(i) && cs.fixed_cruise_b > 0)) {
           BackOff(cs, i, r, val, th, ev, pts);
           ++out.added;
         }
@@ -456,10 +564,28 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   cs.n = model.dof();
   if (cs.n > 16) throw InputError("tp.formulation: convex supports up to 16 joints");
   cs.grid = MakeGrid(c, c.options.grid_per_phase);
-  cs.limits = c.Limits();
+  const JointLimits& lim = c.options.limits;
+  const bool tool = std::isfinite(lim.tool_speed_mm_s) || std::isfinite(lim.tool_acceleration_mm_s2);
+  cs.R = 3 * cs.n;
+  if (tool) cs.tool_row = cs.R, cs.R += 1 + kToolDirections;
+  if (c.options.cruise_speed_mm_s > 0) cs.arc_row = cs.R++;
+  cs.limits = Eigen::VectorXd::Constant(cs.R, lim.tool_acceleration_mm_s2);
+  cs.limits.head(3 * cs.n) = c.Limits();
+  if (tool) cs.limits[cs.tool_row] = lim.tool_speed_mm_s;
+  if (cs.arc_row >= 0) cs.limits[cs.arc_row] = c.options.cruise_speed_mm_s;
   const Grid& g = cs.grid;
   const int M = g.segments(), phases = static_cast<int>(c.key_s.size()) - 1;
   PathPointEvaluator ev(model, c.cubics);
+  if (tool) ev.EnableTool();
+  cs.fixed_cruise_b = c.options.cruise_speed_mm_s > 0
+                          ? c.options.cruise_speed_mm_s * c.options.cruise_speed_mm_s
+                          : -1.0;
+  if (cs.fixed_cruise_b > 0 &&
+      std::none_of(g.al.begin(), g.al.end(), [](int v) { return v < 0; })) {
+    throw InputError(
+        "tp.cruise_speed_mm_s: the path has no constant-speed phase (the ramps of "
+        "tp.ramp_length_mm cover it all); shorten the ramps or drop the fixed speed");
+  }
   cs.friction_model = ev.friction() ? &model : nullptr;
   cs.b_ref = c.law.v * c.law.v;
   cs.a_ref = cs.b_ref / (2 * std::max(c.law.ramp_a, 1e-3 * c.law.length));
@@ -485,9 +611,10 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     for (int q : {0, ConvexSetup::kChecks / 2, ConvexSetup::kChecks}) {
       if (q == 0 && !phase_start) continue;
       pts[i].push_back({static_cast<double>(q) / ConvexSetup::kChecks, cs.check_points[i][q],
-                        std::vector<double>(3 * cs.n, 1.0)});
+                        std::vector<double>(cs.R, 1.0)});
     }
   }
+  if (cs.fixed_cruise_b > 0) CheckFixedCruise(cs);
 
   TrajectoryPlanningResult r;
   r.formulation = TpFormulation::kConvex;
@@ -501,6 +628,10 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   TrajectoryPlanningOptions options = c.options;
   AddIpoptDefaults(&options, {{"mumps_pivot_order", "0"}});
   const Sampler sampler(model, g, c.cubics);
+  ToolLimitCheck tool_check;
+  if (cs.tool_row >= 0) {
+    tool_check = {&model, cs.tool_row, lim.tool_speed_mm_s, lim.tool_acceleration_mm_s2};
+  }
   Eigen::VectorXd x = InitialPoint(cs);
   Profile prof;
   bool solved = false;
@@ -566,12 +697,17 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     // plan sampled every check_period_s, as the other forms' check and the controller see it).
     const bool may_add = round < c.options.limit_rounds;
     PointwiseCheck pw = CheckPointwise(cs, prof, ev, may_add, &pts);
-    const LimitCertificate cert =
-        Certify(sampler.Sample(prof, c.options.check_period_s), cs.limits, c.key_s);
-    if (cert.ratio > 1 + kLimitRatioSlack && may_add && pw.added == 0) {
-      const int i = g.SegmentOf(cert.s);
+    const LimitCertificate cert = Certify(sampler.Sample(prof, c.options.check_period_s),
+                                          cs.limits, c.key_s, tool_check);
+    if (const int i = g.SegmentOf(cert.s); cert.ratio > 1 + kLimitRatioSlack && may_add &&
+                                           pw.added == 0 &&
+                                           !(g.Cruise(i) && cs.fixed_cruise_b > 0)) {
       const double th = std::clamp((cert.s - g.s[i]) / g.Length(i), 0.0, 1.0);
-      BackOff(cs, i, cert.row, cert.ratio, th, ev, &pts);
+      // The certificate's tool acceleration is the norm: back off every polygon row.
+      const int last = cs.PolygonRow(cert.row) ? cs.tool_row + kToolDirections : cert.row;
+      for (int r = cert.row; r <= last; ++r) {
+        BackOff(cs, i, r, cert.ratio, th, ev, &pts);
+      }
       ++pw.added;
     }
     r.max_limit_ratio = cert.ratio;
@@ -582,7 +718,7 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
                     "TP (convex) solve %d: %s in %d iterations, %.4f s; duration %.6f s; limits: "
                     "pointwise %.7f (%s at s = %.4f mm), every %.4g s %.7f (%s)%s\n",
                     round + 1, r.status.c_str(), sr.iterations, sr.wall_time_s, prof.t.back(),
-                    pw.max_ratio, LimitRowName(pw.worst_row, cs.n).c_str(), pw.worst_s,
+                    pw.max_ratio, cs.RowName(pw.worst_row).c_str(), pw.worst_s,
                     c.options.check_period_s, cert.ratio, cert.label.c_str(),
                     pw.added ? (", adding " + std::to_string(pw.added) + " limit points").c_str()
                              : "");

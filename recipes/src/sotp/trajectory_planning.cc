@@ -60,6 +60,40 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
            ToString(formulation);
   }
   if (limit_rounds < 0) return "tp.limit_rounds must be >= 0";
+  if (!std::isfinite(cruise_speed_mm_s) || cruise_speed_mm_s < 0) {
+    return "tp.cruise_speed_mm_s must be a finite speed > 0 (or 0: optimized), got " +
+           std::to_string(cruise_speed_mm_s);
+  }
+  const bool convex = formulation == TpFormulation::kConvex;
+  if (cruise_speed_mm_s > 0 && speed_profile != SpeedProfile::kConstant) {
+    return "tp.cruise_speed_mm_s needs tp.speed_profile: constant (the fixed speed is that of "
+           "the constant-speed phases)";
+  }
+  if (cruise_speed_mm_s > 0 && !convex) {
+    return "tp.cruise_speed_mm_s is supported by tp.formulation: convex only, got " +
+           ToString(formulation);
+  }
+  for (const auto& [name, v] : {std::pair<const char*, double>{"tool_speed_mm_s",
+                                                               limits.tool_speed_mm_s},
+                                {"tool_acceleration_mm_s2", limits.tool_acceleration_mm_s2}}) {
+    if (!(v > 0)) {
+      return std::string("tp.limits.") + name + " must be positive (or none), got " +
+             std::to_string(v);
+    }
+    if (std::isfinite(v) && !convex) {
+      return std::string("tp.limits.") + name +
+             " is supported by tp.formulation: convex only, got " + ToString(formulation);
+    }
+  }
+  if (cruise_speed_mm_s > 0 && cruise_speed_mm_s > limits.tool_speed_mm_s) {
+    return "tp.limits.tool_speed_mm_s (" + std::to_string(limits.tool_speed_mm_s) +
+           " mm/s) is below the fixed tp.cruise_speed_mm_s (" +
+           std::to_string(cruise_speed_mm_s) + " mm/s)";
+  }
+  if (limits.jerk.size() > 0 && limits.jerk.array().isFinite().any()) {
+    return "tp.limits.jerk is not supported by the TP formulations yet (their joint paths are "
+           "only C1 at the key nodes and their time laws have no jerk variable); use none";
+  }
   if (!(check_period_s > 0)) return "tp.check_period_s must be > 0";
   if (!(energy_weight >= 0)) return "tp.energy_weight must be >= 0";
   if (objective == TpObjective::kTimeEnergy && energy_weight == 0) {
@@ -304,6 +338,7 @@ void AddIpoptDefaults(TrajectoryPlanningOptions* options,
 
 std::string LimitRowName(int row, int n) {
   static const char* kinds[] = {"tau", "qd", "qdd"};
+  if (row >= 3 * n) return row == 3 * n ? "tool_speed" : "tool_acceleration";
   return kinds[row / n] + std::to_string(row % n + 1);
 }
 
@@ -524,6 +559,7 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
   const double ramp_a = pp.key_s[c.ramps.start];
   const double ramp_d = L - pp.key_s[phases - c.ramps.end];
   c.law = internal::MakeTimeLawGuess(c.cubics, options.limits, L, ramp_a, ramp_d);
+  if (options.cruise_speed_mm_s > 0) c.law.v = options.cruise_speed_mm_s;
   c.minimize_time = options.objective != TpObjective::kEnergy;
   c.energy_weight = options.objective == TpObjective::kTime     ? 0.0
                     : options.objective == TpObjective::kEnergy ? 1.0

@@ -125,8 +125,34 @@ struct ExecutionReport {
   double max_position_ratio = 0.0;
   int position_ratio_joint = 0;
   double position_ratio_time_s = 0.0;
-  /// The verdict: torque, velocity, mean-per-period acceleration and position ratios all
-  /// ≤ 1 + kLimitRatioSlack. The Hermite peak acceleration (max_acceleration_ratio) is set by the
+  /// Jerk over the servo periods: with ā_k = (q̇(t_k+1) − q̇(t_k)) / (t_k+1 − t_k) the mean
+  /// acceleration of period k, the jerk between consecutive periods is (ā_k+1 − ā_k) divided by
+  /// the distance of their midpoints (the period). If |q⃛| ≤ j_max everywhere, |ā_k+1 − ā_k| ≤
+  /// j_max · period, so the ratio below is ≤ 1 for a motion that respects a jerk limit.
+  double max_jerk = 0.0;                     ///< max over joints and periods, rad/s³
+  int jerk_joint = 0;
+  double jerk_time_s = 0.0;                  ///< start of the later period of that maximum, s
+  double max_jerk_ratio = 0.0;               ///< max jerk / j_max (0 without a jerk limit)
+  int jerk_ratio_joint = 0;
+  /// The largest acceleration step |ā_k+1 − ā_k| between consecutive servo periods, rad/s²
+  /// (a step of the command at t = 0 counts: ā_-1 = 0, the arm is at rest before the plan).
+  double max_acceleration_step = 0.0;
+  int acceleration_step_joint = 0;
+  double acceleration_step_time_s = 0.0;
+  /// Tool-point speed |J_p(q) q̇| at the servo samples (mm/s), its maximum, the time of the
+  /// maximum and its ratio to JointLimits::tool_speed_mm_s (0 without that limit).
+  Eigen::VectorXd servo_tool_speed_mm_s;
+  double max_tool_speed_mm_s = 0.0;
+  double tool_speed_time_s = 0.0;
+  double max_tool_speed_ratio = 0.0;
+  /// Tool-point acceleration as the mean over each servo period, |v(t_k+1) − v(t_k)| / period
+  /// (mm/s², the Cartesian counterpart of max_mean_acceleration_ratio), its maximum, time and
+  /// ratio to JointLimits::tool_acceleration_mm_s2.
+  double max_tool_acceleration_mm_s2 = 0.0;
+  double tool_acceleration_time_s = 0.0;
+  double max_tool_acceleration_ratio = 0.0;
+  /// The verdict: torque, velocity, mean-per-period acceleration and position ratios, and the
+  /// jerk and tool ratios where those limits are set, all ≤ 1 + kLimitRatioSlack. The Hermite peak acceleration (max_acceleration_ratio) is set by the
   /// controller's interpolant rather than the plan and is reported only.
   bool within_limits = true;
 

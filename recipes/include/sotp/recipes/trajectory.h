@@ -26,12 +26,20 @@ struct PlannedTrajectory {
 /// the execution check and the `sotp plan` verdict all use this).
 constexpr double kLimitRatioSlack = 1e-6;
 
-/// Joint limits the plan must respect (n each; +inf where there is none).
+/// Limits the plan must respect: per joint (n each, or empty; +inf where there is none) and, at
+/// the tool point, Cartesian ones (+inf: none).
 struct JointLimits {
   Eigen::VectorXd position_lower, position_upper;  ///< rad
   Eigen::VectorXd velocity;                        ///< rad/s, |qd| <= velocity
   Eigen::VectorXd acceleration;                    ///< rad/s^2, |qdd| <= acceleration
   Eigen::VectorXd torque;                          ///< N·m, |tau| <= torque
+  /// rad/s^3, |d3q/dt3| <= jerk. The TP formulations do not impose it yet (the CLI refuses
+  /// tp.limits.jerk); the execution check measures against it (docs/execution.md).
+  Eigen::VectorXd jerk;
+  /// Tool-point speed |v| = |J_p(q) qd|, mm/s.
+  double tool_speed_mm_s = std::numeric_limits<double>::infinity();
+  /// Tool-point acceleration |dv/dt|, mm/s^2.
+  double tool_acceleration_mm_s2 = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace sotp::recipes

@@ -89,7 +89,14 @@ struct TrajectoryPlanningOptions {
   /// Sample step of that check, s (> 0). Default 1 ms: the mean acceleration over any coarser
   /// servo period is then bounded by the checked one.
   double check_period_s = 0.001;
-  /// Limits the trajectory must respect (n each; +inf for none).
+  /// Fixed process speed, mm/s: the constant-speed phases run at exactly this arc speed
+  /// (speed_profile constant; convex formulation), the ramps reach it from rest and return.
+  /// <= 0 (default): the cruise speed is optimized. A speed some limit forbids on the cruise is
+  /// an InputError naming the limit (joint) and s.
+  double cruise_speed_mm_s = 0.0;
+  /// Limits the trajectory must respect (n each; +inf for none). The tool-point limits
+  /// (JointLimits::tool_speed_mm_s, tool_acceleration_mm_s2) need the convex formulation; the
+  /// jerk limit is not imposed by any formulation yet (Validate refuses it).
   JointLimits limits;
   std::string solver = "ipopt";
   SolverOptions solver_options;
