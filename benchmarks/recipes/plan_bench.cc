@@ -1,5 +1,5 @@
 // The whole `sotp plan` pipeline (PP with refinement, TP, execution check; no plots, no files)
-// on every example config, on the ROCR6 circle with forced key-node counts, and with the full
+// on every example config, on the circle with each process limit of issue 13, on the ROCR6 circle with forced key-node counts, and with the full
 // TP formulation on the circle, in one process, as the tool runs them (the same config loader).
 // Prints one table and the fitted growth exponent of the TP time in the number of key nodes.
 //
@@ -44,6 +44,7 @@ struct Row {
   int key_nodes = 0, variables = 0, constraints = 0, solves = 0, iterations = 0;
   double pp_s = 0, tp_s = 0, exec_s = 0, total_s = 0;
   double duration_s = 0, max_ratio = 0, deviation_mm = 0;
+  double jerk = 0, tool_speed = 0, tool_acceleration = 0;  // servo-rate measures (issue 13)
   std::string formulation;
 };
 
@@ -80,6 +81,9 @@ Row RunOnce(const Case& c) {
                                                 s.execution_limits, s.execution);
   r.exec_s = Since(t_ex);
   r.deviation_mm = ex.max_cartesian_deviation_mm;
+  r.jerk = ex.max_jerk;
+  r.tool_speed = ex.max_tool_speed_mm_s;
+  r.tool_acceleration = ex.max_tool_acceleration_mm_s2;
   r.total_s = Since(t0);
   r.ok = true;
   return r;
@@ -134,9 +138,16 @@ int main(int argc, char** argv) {
   }
   const std::string ex = std::string(SOTP_SOURCE_DIR) + "/examples/";
   std::vector<Case> cases;
-  for (const char* name : {"rocr6_circle", "rocr6_line", "rocr6_csv", "rocr6_helix",
-                           "rocr6_polyline"}) {
+  for (const char* name : {"rocr6_circle", "rocr6_circle_smooth", "rocr6_line", "rocr6_csv",
+                           "rocr6_helix", "rocr6_polyline"}) {
     cases.push_back({name, ex + name + ".yaml", extra, reps, false});
+  }
+  // The process limits of issue 13 on the circle, one at a time (convex TP).
+  for (const char* set : {"tp.limits.tool_speed_mm_s=200", "tp.limits.tool_acceleration_mm_s2=2000",
+                          "tp.cruise_speed_mm_s=100", "tp.cruise_speed_mm_s=300"}) {
+    std::vector<std::string> sets = extra;
+    sets.push_back(set);
+    cases.push_back({std::string("circle, ") + set, ex + "rocr6_circle.yaml", sets, reps, false});
   }
   // Forced key-node counts: a uniform PP mesh with tolerances that hold at once.
   for (int k : nodes) {
@@ -156,8 +167,9 @@ int main(int argc, char** argv) {
   std::printf("# sotp_plan_bench: whole plan (PP + TP + execution check), min of %d run(s)\n\n",
               reps);
   std::printf("| case | TP form | key nodes | TP NLP vars / rows | PP s | TP s | total s | TP "
-              "solves / iterations | duration s | max limit ratio (1 ms) | servo dev. mm |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "solves / iterations | duration s | max limit ratio (1 ms) | servo dev. mm | servo "
+              "jerk rad/s^3 | tool speed mm/s | tool acc. mm/s^2 |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> lx, ly;
   bool all_ok = true;
   for (const Case& c : cases) {
@@ -169,10 +181,11 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       continue;
     }
-    std::printf("| %s | %s | %d | %d / %d | %.3f | %.3f | %.3f | %d / %d | %.6f | %.7f | %.4f |\n",
+    std::printf("| %s | %s | %d | %d / %d | %.3f | %.3f | %.3f | %d / %d | %.6f | %.7f | %.4f | "
+                "%.0f | %.2f | %.0f |\n",
                 r.name.c_str(), r.formulation.c_str(), r.key_nodes, r.variables, r.constraints,
                 r.pp_s, r.tp_s, r.total_s, r.solves, r.iterations, r.duration_s, r.max_ratio,
-                r.deviation_mm);
+                r.deviation_mm, r.jerk, r.tool_speed, r.tool_acceleration);
     std::fflush(stdout);
     if (c.scaling && r.tp_s > 0) {
       lx.push_back(std::log(static_cast<double>(r.key_nodes)));
