@@ -1,9 +1,9 @@
 # The paper's circle as a process would run it (issue 13): a fixed process speed on the
-# constant-speed phases, reached from rest and returned to rest along the path, and Cartesian
-# limits at the tool point. The joint limits are the ROCR6 defaults.
+# constant-speed phases, reached from rest and returned to rest along the path, a jerk limit
+# (the joint accelerations are continuous, 0 at rest), and Cartesian limits at the tool point.
+# The other joint limits are the ROCR6 defaults.
 # Run: build/recipes/sotp plan examples/rocr6_circle_smooth.yaml --out out/rocr6_circle_smooth
-# Keys and defaults: docs/plan.md. Not here: tp.limits.jerk, which no TP formulation imposes yet
-# (the CLI refuses it; docs/sotp.md, "Process limits").
+# Keys and defaults: docs/plan.md; the construction: docs/sotp.md, "Process limits".
 model: rocr6
 path:
   type: circle
@@ -18,11 +18,12 @@ pp:
   tol_joint_rad: 1.0e-3
   tol_cartesian_mm: 2.0e-3
 tp:
-  formulation: convex        # the tool limits and the fixed speed need the convex form
+  formulation: convex        # the jerk and tool limits and the fixed speed need the convex form
   speed_profile: constant
   cruise_speed_mm_s: 200     # the process speed, exactly, on the constant-speed phases
   ramp_length_mm: 40         # per end, rounded out to whole key-node intervals
   limits:
+    jerk: 500                        # rad/s^3, every joint
     tool_speed_mm_s: 210             # |v| at the tool point, mm/s
     tool_acceleration_mm_s2: 2000    # |dv/dt| at the tool point, mm/s^2
 execution:

@@ -144,7 +144,8 @@ int main(int argc, char** argv) {
   }
   // The process limits of issue 13 on the circle, one at a time (convex TP).
   for (const char* set : {"tp.limits.tool_speed_mm_s=200", "tp.limits.tool_acceleration_mm_s2=2000",
-                          "tp.cruise_speed_mm_s=100", "tp.cruise_speed_mm_s=300"}) {
+                          "tp.cruise_speed_mm_s=100", "tp.cruise_speed_mm_s=300",
+                          "tp.limits.jerk=500"}) {
     std::vector<std::string> sets = extra;
     sets.push_back(set);
     cases.push_back({std::string("circle, ") + set, ex + "rocr6_circle.yaml", sets, reps, false});

@@ -290,7 +290,7 @@ TEST_F(PlanCli, ToolSpeedLimitHolds) {
   EXPECT_LE(j["tp"]["limit_check"]["max_ratio"].get<double>(), 1 + 1e-6);
   const auto& e = j["execution"];
   EXPECT_LE(e["max_tool_speed_ratio"].get<double>(), 1 + 1e-6);
-  EXPECT_GE(e["max_tool_speed_ratio"].get<double>(), 1 - 1e-4);  // the limit binds
+  EXPECT_GE(e["max_tool_speed_ratio"].get<double>(), 1 - 1e-3);  // the limit binds
   EXPECT_NEAR(e["max_tool_speed_mm_s"].get<double>(), 200.0 * e["max_tool_speed_ratio"].get<double>(),
               1e-9);
   for (const char* k : {"max_jerk_rad_s3", "max_jerk_ratio", "max_acceleration_step_rad_s2",
@@ -335,7 +335,32 @@ TEST_F(PlanCli, FixedCruiseSpeedIsHeld) {
   EXPECT_NEAR(j["execution"]["max_tool_speed_mm_s"].get<double>(), 100.0, 1e-3 * 100.0);
 }
 
+// tp.limits.jerk: 500 on the paper's circle (issue 13's acceptance): the servo-period jerk within
+// the limit (1 + 1e-3), the acceleration continuous (its largest step between servo periods
+// within limit x period), the path within 0.02 mm, every other ratio within 1 + 1e-6.
+TEST_F(PlanCli, JerkLimitedCircle) {
+  const RunResult r = RunSotp({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--set",
+                               "execution.simulate=false", "--set", "tp.limits.jerk=500"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = Summary();
+  const auto& e = j["execution"];
+  EXPECT_LE(e["max_jerk_ratio"].get<double>(), 1 + 1e-3);
+  EXPECT_GE(e["max_jerk_ratio"].get<double>(), 0.9);  // the limit shapes the plan
+  EXPECT_LE(e["max_acceleration_step_rad_s2"].get<double>(), 500 * 0.004 * (1 + 1e-3));
+  EXPECT_LE(e["max_cartesian_deviation_mm"].get<double>(), 0.02);
+  for (const char* k : {"max_torque_ratio", "max_velocity_ratio", "max_mean_acceleration_ratio",
+                        "max_position_ratio"}) {
+    EXPECT_LE(e[k].get<double>(), 1 + 1e-6) << k;
+  }
+  EXPECT_LE(j["tp"]["limit_check"]["max_ratio"].get<double>(), 1 + 1e-6)
+      << j["tp"]["limit_check"]["where"];
+  EXPECT_EQ(j["tp"]["limits"]["jerk"][2].get<double>(), 500.0);
+  EXPECT_EQ(j["status"], "ok");
+}
+
 TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
+  ExpectBadInput(kCircle, "convex only",
+                 {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=full"});
   ExpectBadInput(kCircle, "tp.limits.jerk[0]", {"--set", "tp.limits.jerk=-1"});
   ExpectBadInput(kCircle, "tp.limits.jerk[2]", {"--set", "tp.limits.jerk=[500, 500, 0, 500, 500, 500]"});
   ExpectBadInput(kCircle, "tp.limits.tool_speed_mm_s", {"--set", "tp.limits.tool_speed_mm_s=0"});

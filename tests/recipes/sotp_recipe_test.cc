@@ -824,6 +824,84 @@ TEST(SotpRecipe, ConvexMinimumTimeMatchesClosedFormWithoutCruise) {
   ExpectConvexClosedForm(10.0, "convex_10mm");
 }
 
+// --- Jerk limits (issue 13): the double-S profile. -------------------------------------------
+
+// Duration of the minimum-time rest-to-rest double-S (seven-segment) profile over a distance h
+// with limits v, a, j (Biagiotti & Melchiorri, Trajectory Planning for Automatic Machines and
+// Robots, 2008, §3.4, eqs. 3.19–3.27 with v0 = v1 = 0, so the profile is symmetric):
+//   a reached iff v j >= a^2: Tj = a/j, Ta = Tj + v/a; else Tj = sqrt(v/j), Ta = 2 Tj;
+//   Tv = h/v - Ta; if Tv >= 0 the cruise is at v and T = 2 Ta + Tv;
+//   otherwise v is not reached: Tj = a/j, Ta = (a^2/j + sqrt(a^4/j^2 + 4 h a)) / (2a), T = 2 Ta
+//   if Ta >= 2 Tj, and without a reached either T = 4 (h / (2j))^(1/3).
+double DoubleSTime(double h, double v, double a, double j) {
+  double Tj = v * j >= a * a ? a / j : std::sqrt(v / j);
+  double Ta = v * j >= a * a ? Tj + v / a : 2 * Tj;
+  const double Tv = h / v - Ta;
+  if (Tv >= 0) return 2 * Ta + Tv;
+  Tj = a / j;
+  Ta = (a * a / j + std::sqrt(std::pow(a, 4) / (j * j) + 4 * h * a)) / (2 * a);
+  if (Ta >= 2 * Tj) return 2 * Ta;
+  return 4 * std::cbrt(h / (2 * j));
+}
+
+// The reference itself: the profile's distance and duration in the three regimes by direct
+// integration of its piecewise-constant jerk.
+TEST(SotpRecipe, DoubleSClosedFormIsConsistent) {
+  // v, a, j reached (v j = 0.5 >= a^2 = 0.25): 2 (0.1 + 0.2) + (2 - 0.3) = 2.3 s.
+  EXPECT_NEAR(DoubleSTime(0.2, 0.1, 0.5, 5.0), 2.3, 1e-12);
+  // a not reached (v j = 0.2 < 0.25): Tj = sqrt(0.05), T = 4 Tj + (2 - 2 Tj).
+  EXPECT_NEAR(DoubleSTime(0.2, 0.1, 0.5, 2.0), 2.0 + 2 * std::sqrt(0.05), 1e-12);
+  // Neither v nor a: pure jerk +j, -j, -j, +j for Tj each: h = 2 j Tj^3, T = 4 Tj.
+  const double Tj = 0.05, j = 5.0;
+  EXPECT_NEAR(DoubleSTime(2 * j * std::pow(Tj, 3), 10.0, 10.0, j), 4 * Tj, 1e-12);
+}
+
+struct JerkRun {
+  TrajectoryPlanningResult tp;
+  double T_star = 0;
+};
+
+// The one-joint line with velocity, acceleration and jerk limits, minimum time, convex form.
+JerkRun RunOneJointJerk(double L_mm, double v, double a, double j, int grid) {
+  const ModelPtr model = OneJointModel(v, a);
+  const PathPtr path = OneJointLine(*model, L_mm);
+  TrajectoryPlanningOptions o;
+  o.formulation = TpFormulation::kConvex;
+  o.objective = TpObjective::kTime;
+  o.speed_profile = SpeedProfile::kFree;
+  o.grid_per_phase = grid;
+  o.limits = OneJointLimits(v, a);
+  o.limits.jerk = Eigen::VectorXd::Constant(1, j);
+  JerkRun run;
+  run.tp = PlanTrajectory(model, path, std::nullopt, OneJointExactPp(L_mm, 19), o);
+  run.T_star = DoubleSTime(L_mm / 1000.0, v, a, j);
+  return run;
+}
+
+void ExpectDoubleS(const JerkRun& run, const char* tag) {
+  ASSERT_TRUE(run.tp.solved) << run.tp.status << ": " << run.tp.message;
+  const double rel = (run.tp.duration_s - run.T_star) / run.T_star;
+  std::cout << tag << ": T = " << run.tp.duration_s << " s, double-S T* = " << run.T_star
+            << " s, rel. " << rel << ", " << run.tp.solves << " solves, limit ratio "
+            << run.tp.max_limit_ratio << " (" << run.tp.max_limit_label << ")\n";
+  ::testing::Test::RecordProperty(std::string(tag) + "_T", Num(run.tp.duration_s));
+  ::testing::Test::RecordProperty(std::string(tag) + "_T_star", Num(run.T_star));
+  EXPECT_LE(std::abs(rel), 0.005);
+  // A plan within the limits everywhere cannot beat the minimum time.
+  EXPECT_GE(run.tp.duration_s, run.T_star * (1 - 1e-6));
+  EXPECT_LE(run.tp.max_limit_ratio, 1 + kRatioSlack) << run.tp.max_limit_label;
+}
+
+TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithAllLimitsActive) {
+  // v j = 0.5 >= a^2 = 0.25: jerk, acceleration and velocity limits all reached; T* = 2.3 s.
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 5.0, 8), "double_s_vaj");
+}
+
+TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithoutReachingTheAcceleration) {
+  // v j = 0.2 < a^2 = 0.25: the acceleration peaks at sqrt(v j) = 0.447 < a; T* = 2.4472 s.
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 2.0, 8), "double_s_vj");
+}
+
 // One key-node interval: both ramps are that one phase, and the guess's accelerations do not
 // fit (it never decelerates); the time law still starts inside its domain and plans the
 // bang-bang motion (a std::bad_alloc from an infinite sample loop before the fix). Within a

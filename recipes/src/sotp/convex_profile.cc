@@ -19,6 +19,8 @@ SegmentInputs Grid::Inputs(int i, double b_ref, double a_ref) const {
   SegmentInputs in;
   in.b_ref = b_ref;
   in.a_ref = a_ref;
+  in.shape = Kind(i);
+  in.ds = Length(i);
   const int v[4] = {bvar[i], bvar[i + 1], al[i] >= 0 ? num_b + al[i] : -1,
                     ar[i] >= 0 ? num_b + ar[i] : -1};
   for (int k = 0; k < 4; ++k) {
@@ -59,6 +61,22 @@ Grid MakeGrid(const TpContext& c, int per_phase) {
   }
   g.al.assign(M, -1);
   g.ar.assign(M, -1);
+  g.cruise.assign(M, 0);
+  for (int i = 0; i < M; ++i) g.cruise[i] = cruise_phase(g.phase[i]);
+  g.jerk = c.jerk;
+  if (g.jerk) {
+    // One a per node between two non-cruise segments; 0 at both ends and at a cruise's ends.
+    std::vector<int> node(M + 1, -1);
+    for (int i = 1; i < M; ++i) {
+      if (!g.cruise[i - 1] && !g.cruise[i]) node[i] = g.num_a++;
+    }
+    for (int i = 0; i < M; ++i) {
+      if (g.cruise[i]) continue;
+      g.al[i] = node[i];
+      g.ar[i] = node[i + 1];
+    }
+    return g;
+  }
   for (int j = 0; j < phases; ++j) {
     if (cruise_phase(j)) continue;
     const int base = g.num_a;
@@ -107,6 +125,8 @@ double Profile::Speed(int i, double th) const {
   const double ds = grid->Length(i);
   switch (grid->Kind(i)) {
     case SegmentKind::kRegular:
+    case SegmentKind::kJerkRestLeft:
+    case SegmentKind::kJerkRestRight:
       return std::sqrt(std::max(v.B(ds, th), 0.0));
     case SegmentKind::kRestLeft: {
       const double u = std::sqrt(std::max(th, 0.0));
@@ -138,6 +158,11 @@ double Profile::TimeTo(int i, double th) const {
       return rest(std::sqrt(std::max(th, 0.0)));
     case SegmentKind::kRestRight:
       return rest(1.0) - rest(std::sqrt(std::max(1.0 - th, 0.0)));
+    case SegmentKind::kJerkRestLeft:  // ds ∫ dθ / (sqrt(b_r) θ^(2/3)) = 3 ds θ^(1/3) / sqrt(b_r)
+      return 3.0 * ds * std::cbrt(std::max(th, 0.0)) / std::sqrt(std::max(v.br, kTiny));
+    case SegmentKind::kJerkRestRight:
+      return 3.0 * ds * (1.0 - std::cbrt(std::max(1.0 - th, 0.0))) /
+             std::sqrt(std::max(v.bl, kTiny));
   }
   return 0.0;
 }
@@ -149,6 +174,14 @@ void Profile::At(int i, double tau, double* theta, double* sd, double* sdd) cons
   const SegmentKind kind = grid->Kind(i);
   const double ds = grid->Length(i), T = t[i + 1] - t[i];
   const SegmentState<double> v = State(i);
+  if (kind == SegmentKind::kJerkRestLeft || kind == SegmentKind::kJerkRestRight) {
+    // The closed form of TimeTo inverted: θ^(1/3) = τ / T (left), (1 - θ)^(1/3) = 1 - τ / T.
+    const double x = T > 0 ? std::clamp(tau / T, 0.0, 1.0) : 0.0;
+    *theta = kind == SegmentKind::kJerkRestLeft ? x * x * x : 1.0 - (1 - x) * (1 - x) * (1 - x);
+    *sd = Speed(i, *theta);
+    *sdd = v.A(*theta);
+    return;
+  }
   auto th_of = [&](double x) {
     return kind == SegmentKind::kRegular ? x : kind == SegmentKind::kRestLeft ? x * x : 1 - x * x;
   };
@@ -233,12 +266,33 @@ LimitCertificate Certify(const PlannedTrajectory& d, const Eigen::VectorXd& limi
            k, true);
     }
   }
+  if (tool.jerk_row >= 0) {
+    Eigen::VectorXd prev_mean;
+    double prev_mid = 0;
+    for (int k = 1; k < d.samples(); ++k) {
+      const double dt = d.t[k] - d.t[k - 1];
+      if (!(dt > 1e-5)) continue;
+      const Eigen::VectorXd mean = (d.qd.row(k) - d.qd.row(k - 1)).transpose() / dt;
+      const double mid = 0.5 * (d.t[k] + d.t[k - 1]);
+      if (prev_mean.size() > 0) {
+        for (int i = 0; i < n; ++i) {
+          if (!std::isfinite(tool.jerk[i])) continue;
+          take(tool.jerk_row + i, std::abs(mean[i] - prev_mean[i]) / (mid - prev_mid) / tool.jerk[i],
+               k, true);
+        }
+      }
+      prev_mean = mean;
+      prev_mid = mid;
+    }
+  }
   const auto it = std::upper_bound(key_s.begin(), key_s.end(), c.s);
   const int phase = std::clamp(static_cast<int>(it - key_s.begin()) - 1, 0,
                                static_cast<int>(key_s.size()) - 2);
   char buf[96];
-  std::snprintf(buf, sizeof(buf), "%s in phase %d at s = %.4f mm",
-                LimitRowName(worst_row, n).c_str(), phase, c.s);
+  const std::string name = tool.jerk_row >= 0 && worst_row >= tool.jerk_row
+                               ? "qddd" + std::to_string(worst_row - tool.jerk_row + 1)
+                               : LimitRowName(worst_row, n);
+  std::snprintf(buf, sizeof(buf), "%s in phase %d at s = %.4f mm", name.c_str(), phase, c.s);
   c.label = buf;
   c.row = worst_row;
   return c;

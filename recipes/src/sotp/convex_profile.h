@@ -23,9 +23,13 @@ struct Grid {
   std::vector<int> key_node;   ///< per key node: its grid node
   std::vector<int> bvar;       ///< per node: b variable, -1 at rest
   std::vector<int> al, ar;     ///< per segment: a variable at its left / right end, -1: a = 0
+  std::vector<char> cruise;    ///< per segment: on a constant-speed phase (a = 0)
+  /// With a jerk limit: a is continuous (one variable per node, 0 at rest and where a ramp
+  /// meets the cruise) and the segments at rest have the kJerkRest* shapes.
+  bool jerk = false;
   int num_b = 0, num_a = 0;    ///< variables: b first, then a
   int segments() const { return static_cast<int>(phase.size()); }
-  bool Cruise(int i) const { return al[i] < 0; }
+  bool Cruise(int i) const { return cruise[i]; }
   double Length(int i) const { return s[i + 1] - s[i]; }
   /// Arc length at fraction theta of segment i.
   double At(int i, double theta) const { return s[i] + theta * Length(i); }
@@ -34,8 +38,9 @@ struct Grid {
     return (theta == 0.0 && bvar[i] < 0) || (theta == 1.0 && bvar[i + 1] < 0);
   }
   SegmentKind Kind(int i) const {
-    return bvar[i] < 0 ? SegmentKind::kRestLeft
-                       : bvar[i + 1] < 0 ? SegmentKind::kRestRight : SegmentKind::kRegular;
+    if (bvar[i] < 0) return jerk ? SegmentKind::kJerkRestLeft : SegmentKind::kRestLeft;
+    if (bvar[i + 1] < 0) return jerk ? SegmentKind::kJerkRestRight : SegmentKind::kRestRight;
+    return SegmentKind::kRegular;
   }
   /// The segment holding arc length s.
   int SegmentOf(double s) const;
@@ -48,7 +53,9 @@ Grid MakeGrid(const TpContext& c, int per_phase);
 struct Profile {
   const Grid* grid = nullptr;
   std::vector<double> b, al, ar, t;
-  SegmentState<double> State(int i) const { return {b[i], b[i + 1], al[i], ar[i]}; }
+  SegmentState<double> State(int i) const {
+    return {b[i], b[i + 1], al[i], ar[i], grid->Kind(i), grid->Length(i)};
+  }
   /// Time from the start of segment i to fraction theta of it (8-point Gauss–Legendre, in u
   /// on a segment with an end at rest).
   double TimeTo(int i, double theta) const;
@@ -85,10 +92,15 @@ struct LimitCertificate {
 };
 /// With tool limits (tool_row >= 0: the convex form's row of the tool speed, the acceleration
 /// rows after it), also |v| = |J_p(q) qd| at the samples and the mean |dv/dt| over each step.
+/// With a jerk limit (jerk_row >= 0: the row of joint 1's jerk), also the jerk between the mean
+/// accelerations of consecutive steps (longer than 1e-5 s), divided by the distance of their
+/// midpoints: if |d3q/dt3| <= J, that is <= J.
 struct ToolLimitCheck {
   const models::RobotModel* model = nullptr;
   int tool_row = -1;
   double speed_mm_s = 0, acceleration_mm_s2 = 0;  // +inf: none
+  int jerk_row = -1;
+  Eigen::VectorXd jerk;  // n
 };
 LimitCertificate Certify(const PlannedTrajectory& samples, const Eigen::VectorXd& limits,
                          const std::vector<double>& key_s, const ToolLimitCheck& tool = {});

@@ -22,13 +22,40 @@
 
 namespace sotp::recipes::internal {
 
-enum class SegmentKind { kRegular, kRestLeft, kRestRight };
+// With a jerk limit (tp.limits.jerk) the acceleration is 0 at rest, and a linear a from 0 would
+// never leave rest (b = k s^2, so the time integral of 1/sqrt(b) diverges). A segment with an end
+// at rest then follows the jerk-limited start s ∝ t^3 exactly:
+//   rest at the left:  b = b_r theta^(4/3),       a = (2/3) b_r theta^(1/3) / ds
+//   rest at the right: b = b_l (1 - theta)^(4/3), a = -(2/3) b_l (1 - theta)^(1/3) / ds
+// so that b' = 2a, a_r = (2/3) b_r / ds (resp. a_l = -(2/3) b_l / ds) is its linear continuity
+// row, and sqrt(b) a' = (2/9) b_r^(3/2) / ds^2 is constant on it (the jerk of s).
+enum class SegmentKind { kRegular, kRestLeft, kRestRight, kJerkRestLeft, kJerkRestRight };
 
 template <typename T>
 struct SegmentState {
   T bl, br, al, ar;
-  T A(double th) const { return al + (ar - al) * th; }
-  T B(double ds, double th) const { return bl + (al * (2.0 * th) + (ar - al) * (th * th)) * ds; }
+  SegmentKind shape = SegmentKind::kRegular;
+  double ds = 0;  // the segment's length (read by the jerk-rest kinds only)
+  bool JerkRest() const {
+    return shape == SegmentKind::kJerkRestLeft || shape == SegmentKind::kJerkRestRight;
+  }
+  T A(double th) const {
+    if (shape == SegmentKind::kJerkRestLeft) return br * (2.0 / 3.0 * std::cbrt(th) / ds);
+    if (shape == SegmentKind::kJerkRestRight) return bl * (-2.0 / 3.0 * std::cbrt(1.0 - th) / ds);
+    return al + (ar - al) * th;
+  }
+  T B(double ds_, double th) const {
+    if (shape == SegmentKind::kJerkRestLeft) return br * std::pow(th, 4.0 / 3.0);
+    if (shape == SegmentKind::kJerkRestRight) return bl * std::pow(1.0 - th, 4.0 / 3.0);
+    return bl + (al * (2.0 * th) + (ar - al) * (th * th)) * ds_;
+  }
+  /// d3s/dt3 = sqrt(b) da/ds at fraction th, given sqrt(b) there (`speed`).
+  T SJerk(double ds_, const T& speed) const {
+    using std::sqrt;
+    if (shape == SegmentKind::kJerkRestLeft) return br * sqrt(br) * (2.0 / 9.0 / (ds_ * ds_));
+    if (shape == SegmentKind::kJerkRestRight) return bl * sqrt(bl) * (2.0 / 9.0 / (ds_ * ds_));
+    return speed * (ar - al) * (1.0 / ds_);
+  }
   /// c(u)^2 of a segment with an end at rest (see the file comment).
   T RestC2(SegmentKind kind, double ds, double u) const {
     return kind == SegmentKind::kRestLeft ? (al * 2.0 + (ar - al) * (u * u)) * ds
@@ -41,12 +68,14 @@ struct SegmentState {
 struct SegmentInputs {
   int slot[4] = {-1, -1, -1, -1};
   double b_ref = 1, a_ref = 1;
+  SegmentKind shape = SegmentKind::kRegular;
+  double ds = 0;
   std::vector<int> vars;  ///< the NLP variables, in input order
   template <typename T>
   SegmentState<T> Get(const T* z) const {
     const T zero = z[0] * 0.0;
     auto at = [&](int k, double scale) { return slot[k] >= 0 ? z[slot[k]] * scale : zero; };
-    return {at(0, b_ref), at(1, b_ref), at(2, a_ref), at(3, a_ref)};
+    return {at(0, b_ref), at(1, b_ref), at(2, a_ref), at(3, a_ref), shape, ds};
   }
 };
 
@@ -60,9 +89,11 @@ inline std::vector<QuadraturePoint> SegmentQuadrature(SegmentKind kind) {
   std::vector<QuadraturePoint> q;
   for (int k = 0; k < G::kPoints; ++k) {
     const double x = 0.5 * (1.0 + G::kNodes[k]), w = 0.5 * G::kWeights[k];
-    const double th = kind == SegmentKind::kRegular    ? x
-                      : kind == SegmentKind::kRestLeft ? x * x
-                                                       : 1.0 - x * x;
+    const double th = kind == SegmentKind::kRegular         ? x
+                      : kind == SegmentKind::kRestLeft      ? x * x
+                      : kind == SegmentKind::kRestRight     ? 1.0 - x * x
+                      : kind == SegmentKind::kJerkRestLeft  ? x * x * x
+                                                            : 1.0 - x * x * x;
     q.push_back({th, x, w});
   }
   return q;
@@ -79,6 +110,13 @@ bool TimeDensity(const SegmentState<T>& v, SegmentKind kind, double ds, const Qu
     if (!(models::ValueOf(b) > 0)) return false;
     *speed = sqrt(b);
     *density = 1.0 / *speed;
+  } else if (kind == SegmentKind::kJerkRestLeft || kind == SegmentKind::kJerkRestRight) {
+    // theta = u^3 (or 1 - u^3): b = b_end u^4, dt = ds 3 u^2 du / (sqrt(b_end) u^2).
+    const T b_end = kind == SegmentKind::kJerkRestLeft ? v.br : v.bl;
+    if (!(models::ValueOf(b_end) > 0)) return false;
+    const T root = sqrt(b_end);
+    *speed = root * (q.u * q.u);
+    *density = 3.0 / root;
   } else {
     const T c2 = v.RestC2(kind, ds, q.u);
     if (!(models::ValueOf(c2) > 0)) return false;
@@ -128,6 +166,7 @@ struct SegmentLimits {
   double ds = 0, theta = 0;
   bool at_rest = false;  // b is identically zero at this point
   int arc_row = -1;
+  int jerk_row = -1;  // >= 0: the n joint jerks from this row on (JerkTerms)
   PathPoint point;
   const models::RobotModel* friction_model = nullptr;
   template <typename T>
@@ -135,6 +174,10 @@ struct SegmentLimits {
     using std::sqrt;
     const SegmentState<T> v = in.Get(z);
     const T a = v.A(theta), b = v.B(ds, theta);
+    if (jerk_row >= 0) {
+      const T speed = at_rest ? b * 0.0 : sqrt(b);
+      JerkTerms(point, a, b, speed, v.SJerk(ds, speed), out + jerk_row);
+    }
     if (friction_model && !at_rest) {
       if (!(models::ValueOf(b) > 0)) return false;
       const T speed = sqrt(b);

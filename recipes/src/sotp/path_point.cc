@@ -22,6 +22,7 @@ PathPoint PathPointEvaluator::At(int phase, double s) {
   EvalCubic(cubics_[phase], s, q_.data(), dq_.data(), ddq_.data());
   p.dq = dq_;
   p.ddq = ddq_;
+  p.dddq = 6.0 * cubics_[phase].c.col(3);
   PathTorqueCoefficients(model_, drive_, data_, q_, dq_, ddq_, zero_, &p.A, &p.B, &p.g);
   if (tool_) {
     // p' = J_p q~' and p'' = J_p q~'' + (dJ_p/ds) q~' (mm), dJ_p/ds by a Jet along q~'.

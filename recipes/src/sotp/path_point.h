@@ -63,6 +63,7 @@ inline double ToolPolygonFactor() { return std::cos(M_PI / (2 * kToolDirections)
 struct PathPoint {
   double s = 0;
   Eigen::VectorXd dq, ddq, A, B, g;  // q~', q~'' and the torque coefficients (n each)
+  Eigen::VectorXd dddq;              // q~''' (n; constant on a cubic piece)
   /// Tool terms (only when the evaluator computes them): |p'| (mm/mm) and c1, c2 (1/mm) above.
   bool tool = false;
   double tool_t = 0, tool_c1 = 0, tool_c2 = 0;
@@ -109,6 +110,16 @@ void JointTerms(const models::RobotModel* friction_model, const PathPoint& p, co
   for (int j = 0; j < kToolDirections; ++j) {
     const double c = ToolDirectionCos(j), si = ToolDirectionSin(j);
     out[3 * n + 1 + j] = a * (c * p.tool_t) + b * (c * p.tool_c1 + si * p.tool_c2);
+  }
+}
+
+/// The joint jerks d3q/dt3 = q~''' sd^3 + 3 q~'' sd sdd + q~' d3s/dt3 (n) at a path point, for
+/// b = sd^2, a = sdd, speed = sd and sjerk = d3s/dt3.
+template <typename T>
+void JerkTerms(const PathPoint& p, const T& a, const T& b, const T& speed, const T& sjerk,
+               T* out) {
+  for (int i = 0; i < static_cast<int>(p.dq.size()); ++i) {
+    out[i] = speed * (b * p.dddq[i] + a * (3.0 * p.ddq[i])) + sjerk * p.dq[i];
   }
 }
 

@@ -82,6 +82,62 @@ double TimeLawGuess::ArcLength(double t) const {
   return length - ramp_d * r * r;
 }
 
+std::vector<PpCubic> C2JointPath(const std::vector<PpCubic>& pp, std::vector<double>* knots) {
+  const int n = static_cast<int>(pp.front().c.rows());
+  std::vector<double> s;
+  std::vector<Eigen::VectorXd> y;
+  Eigen::VectorXd q(n), dq(n), ddq(n), d0(n), d1(n);
+  for (size_t j = 0; j < pp.size(); ++j) {
+    for (double f : {0.0, 0.5}) {
+      const double x = pp[j].s0 + f * (pp[j].s1 - pp[j].s0);
+      EvalCubic(pp[j], x, q.data(), dq.data(), ddq.data());
+      if (j == 0 && f == 0.0) d0 = dq;
+      s.push_back(x);
+      y.push_back(q);
+    }
+  }
+  EvalCubic(pp.back(), pp.back().s1, q.data(), d1.data(), ddq.data());
+  s.push_back(pp.back().s1);
+  y.push_back(q);
+  const int N = static_cast<int>(s.size()) - 1;
+  std::vector<double> h(N);
+  for (int k = 0; k < N; ++k) h[k] = s[k + 1] - s[k];
+  // Second derivatives m_k of the clamped spline: a tridiagonal system per joint (Thomas).
+  std::vector<Eigen::VectorXd> m(N + 1, Eigen::VectorXd::Zero(n));
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> lo(N + 1, 0), di(N + 1, 0), up(N + 1, 0), rhs(N + 1, 0);
+    di[0] = 2 * h[0], up[0] = h[0];
+    rhs[0] = 6 * ((y[1][i] - y[0][i]) / h[0] - d0[i]);
+    for (int k = 1; k < N; ++k) {
+      lo[k] = h[k - 1], di[k] = 2 * (h[k - 1] + h[k]), up[k] = h[k];
+      rhs[k] = 6 * ((y[k + 1][i] - y[k][i]) / h[k] - (y[k][i] - y[k - 1][i]) / h[k - 1]);
+    }
+    lo[N] = h[N - 1], di[N] = 2 * h[N - 1];
+    rhs[N] = 6 * (d1[i] - (y[N][i] - y[N - 1][i]) / h[N - 1]);
+    for (int k = 1; k <= N; ++k) {
+      const double w = lo[k] / di[k - 1];
+      di[k] -= w * up[k - 1];
+      rhs[k] -= w * rhs[k - 1];
+    }
+    m[N][i] = rhs[N] / di[N];
+    for (int k = N - 1; k >= 0; --k) m[k][i] = (rhs[k] - up[k] * m[k + 1][i]) / di[k];
+  }
+  std::vector<PpCubic> out(N);
+  for (int k = 0; k < N; ++k) {
+    out[k].s0 = s[k];
+    out[k].s1 = s[k + 1];
+    out[k].c.resize(n, 4);
+    for (int i = 0; i < n; ++i) {
+      out[k].c(i, 0) = y[k][i];
+      out[k].c(i, 1) = (y[k + 1][i] - y[k][i]) / h[k] - h[k] * (2 * m[k][i] + m[k + 1][i]) / 6;
+      out[k].c(i, 2) = m[k][i] / 2;
+      out[k].c(i, 3) = (m[k + 1][i] - m[k][i]) / (6 * h[k]);
+    }
+  }
+  *knots = s;
+  return out;
+}
+
 TimeLawGuess MakeTimeLawGuess(const std::vector<PpCubic>& cubics, const JointLimits& limits,
                               double length, double ramp_start_mm, double ramp_end_mm) {
   double v = INFINITY;

@@ -18,6 +18,13 @@ struct PpCubic {
 };
 std::vector<PpCubic> PpCubics(const PhaseSolution& pp);
 
+/// A C2 joint path for a jerk limit (issue 13): the clamped cubic spline through the PP path's
+/// key nodes and its values at the interval midpoints (2 pieces per key-node interval), with the
+/// PP slopes at both ends. The PP's Hermite cubics are only C1 (q~'' jumps at key nodes, and so
+/// would q'' = q~'' sd^2 + q~' sdd whenever sd != 0). Returns the pieces; `knots` receives their
+/// 2K - 1 arc lengths.
+std::vector<PpCubic> C2JointPath(const std::vector<PpCubic>& pp, std::vector<double>* knots);
+
 /// q, dq/ds, d2q/ds2 of a cubic at s, for any scalar type T (n entries each).
 template <typename T>
 void EvalCubic(const PpCubic& cu, const T& s, T* q, T* dq, T* ddq) {

@@ -50,6 +50,9 @@ struct TpContext {
   std::vector<PpCubic> cubics;
   TrajectoryPlanningOptions options;
   bool constant_speed = true;
+  /// tp.limits.jerk is set: the convex form keeps a continuous and bounds the joint jerk (the
+  /// cubics are then a C2 spline, see C2JointPath).
+  bool jerk = false;
   RampSplit ramps;
   TimeLawGuess law;
   /// Guess of the time and arc speed at every key node (K each). From `law` by default; the

@@ -57,6 +57,7 @@ struct ConvexSetup {
   // and the kToolDirections tool-acceleration polygon rows after it; with a fixed cruise speed
   // the arc speed^2 (row arc_row: the ramps do not overshoot the process speed).
   int R = 0, tool_row = -1, arc_row = -1;
+  int jerk_row = -1;  // with a jerk limit: the n joint jerks (nonlinear rows) from here on
   Grid grid;
   Eigen::VectorXd limits;  // [tau, qd, qdd] (and [tool speed, tool acceleration x K])
   double b_ref = 1, a_ref = 1;
@@ -75,14 +76,18 @@ struct ConvexSetup {
   bool PolygonRow(int r) const {
     return tool_row >= 0 && r > tool_row && r <= tool_row + kToolDirections;
   }
-  // [tau, qd^2, qdd, tool rows, arc speed^2] at a path point (R entries).
-  void Terms(const PathPoint& p, double a, double b, double sd, double* out) const {
+  bool JerkRow(int r) const { return jerk_row >= 0 && r >= jerk_row && r < jerk_row + n; }
+  // [tau, qd^2, qdd, tool rows, arc speed^2, jerks] at a path point (R entries); `sjerk` is
+  // d3s/dt3 there.
+  void Terms(const PathPoint& p, double a, double b, double sd, double sjerk, double* out) const {
     JointTerms(friction_model, p, a, b, &sd, out);
     if (arc_row >= 0) out[arc_row] = b;
+    if (jerk_row >= 0) JerkTerms(p, a, b, sd, sjerk, out + jerk_row);
   }
   // "qdd3", "tool_speed", "tool_acceleration/7", "arc_speed".
   std::string RowName(int r) const {
     if (r == arc_row) return "arc_speed";
+    if (JerkRow(r)) return "qddd" + std::to_string(r - jerk_row + 1);
     if (PolygonRow(r)) return "tool_acceleration/" + std::to_string(r - tool_row);
     return LimitRowName(r, n);
   }
@@ -113,6 +118,7 @@ struct ConvexSetup {
 LimitRow RowAt(const ConvexSetup& cs, const LimitPoint& lp, int r) {
   const int n = cs.n;
   const PathPoint& p = lp.point;
+  if (cs.JerkRow(r)) return {0.0, 0.0, 0.0, -kInf, kInf};  // nonlinear: not a polygon edge
   const double lo = cs.Lower(r, lp.scale[r]), hi = cs.Upper(r, lp.scale[r]);
   if (r < n) return {p.A[r], p.B[r], p.g[r], lo, hi};
   if (r < 2 * n) return {0.0, p.dq[r - n] * p.dq[r - n], 0.0, lo, hi};
@@ -200,6 +206,23 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
       }
     }
   }
+  // The jerk on the cruise is q~''' b^(3/2) (a = 0): a bound b <= (J / |q~'''|)^(2/3) per row;
+  // only the tightest row over the whole cruise is kept.
+  int jerk_i = -1, jerk_k = -1, jerk_r = -1;
+  for (int i = 0; i < M && cs.jerk_row >= 0; ++i) {
+    if (!g.Cruise(i)) continue;
+    for (size_t k = 0; k < pts[i].size(); ++k) {
+      for (int r = cs.jerk_row; r < cs.jerk_row + n; ++r) {
+        const double d3 = std::abs(pts[i][k].point.dddq[r - cs.jerk_row]);
+        if (!cs.Limited(r) || d3 == 0) continue;
+        const double ub = std::pow(cs.Upper(r, pts[i][k].scale[r]) / d3, 2.0 / 3.0);
+        if (ub < cruise_ub * (1 + 1e-12) || jerk_i < 0) {
+          cruise_ub = std::min(cruise_ub, ub);
+          jerk_i = i, jerk_k = static_cast<int>(k), jerk_r = r;
+        }
+      }
+    }
+  }
   if (cs.fixed_cruise_b <= 0 && cruise_lb > cruise_ub * (1 + 1e-9)) {
     throw InputError(
         "tp.limits: no constant cruise speed respects the limits along the path (a lower bound "
@@ -231,6 +254,8 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
       } else if (g.Cruise(i)) {
         KeepTightest1D(rows, beta, 0.0, &lo, &hi, cruise_lb, cruise_ub, &cruise_ub_taken,
                        &cruise_lb_taken);
+      } else if (rest && g.jerk) {
+        // a = b = 0 at rest with a jerk limit: every row but the jerk is a constant.
       } else if (rest) {
         // b = 0: every row bounds a alone; keep the tightest sides.
         double a_lb = -kInf, a_ub = kInf;
@@ -266,8 +291,19 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
           hi[r] = sr.upper[r];
         }
       }
+      if (g.jerk && node_start && i > 0) {  // the previous segment's end has these rows
+        std::fill(lo.begin(), lo.end(), 0);
+        std::fill(hi.begin(), hi.end(), 0);
+      }
+      for (int r = cs.jerk_row; r >= 0 && r < cs.jerk_row + n; ++r) {
+        const bool keep = cs.Limited(r) && (!g.Cruise(i) || (i == jerk_i &&
+                                                              static_cast<int>(k) == jerk_k &&
+                                                              r == jerk_r));
+        lo[r] = hi[r] = keep;
+      }
       // With friction the torque is not linear in b (off rest): keep every torque row.
-      for (int r = 0; r < n && cs.friction_model && !rest; ++r) {
+      for (int r = 0; r < n && cs.friction_model && !rest && !(g.jerk && node_start && i > 0);
+           ++r) {
         if (cs.Limited(r)) lo[r] = hi[r] = 1;
       }
       const bool skip_velocity = (node_start && i > 0) || rest;
@@ -304,7 +340,7 @@ void CheckFixedCruise(const ConvexSetup& cs) {
           // With friction: the torque at the fixed speed itself against its limit.
           const double sd = std::sqrt(cs.fixed_cruise_b);
           std::vector<double> out(cs.R);
-          cs.Terms(p, 0.0, cs.fixed_cruise_b, sd, out.data());
+          cs.Terms(p, 0.0, cs.fixed_cruise_b, sd, 0.0, out.data());
           if (std::abs(out[r]) <= cs.limits[r] * (1 + kLimitRatioSlack)) continue;
           row_lb = row_ub = -1;  // infeasible at this point
         } else {
@@ -375,8 +411,8 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
     }
   }
   // From rest the arm can only accelerate, into rest only decelerate.
-  lower[g.num_b + g.al[0]] = 0.0;
-  upper[g.num_b + g.ar[M - 1]] = 0.0;
+  if (g.al[0] >= 0) lower[g.num_b + g.al[0]] = 0.0;
+  if (g.ar[M - 1] >= 0) upper[g.num_b + g.ar[M - 1]] = 0.0;
   nlp->AddVariables("convex", nv, lower, upper, x0, names);
   const double w_time = c.minimize_time ? 1.0 : 0.0, w_energy = c.energy_weight;
   for (int i = 0; i < M; ++i) {
@@ -384,13 +420,23 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
     const int ni = static_cast<int>(in.vars.size());
     const std::string seg = "phase " + std::to_string(g.phase[i]) + " / segment " +
                             std::to_string(i);
-    if (!g.Cruise(i)) {  // b_r - b_l - ds (a_l + a_r) = 0, in units of b_ref
+    const SegmentKind kind = g.Kind(i);
+    const double k = g.Length(i) * cs.a_ref / cs.b_ref;
+    if (kind == SegmentKind::kJerkRestLeft || kind == SegmentKind::kJerkRestRight) {
+      // a at the inner end is (2/3) b there / ds (with the sign of the motion), in units of b_ref.
+      const bool left = kind == SegmentKind::kJerkRestLeft;
+      const int av = left ? g.ar[i] : g.al[i], bv = left ? g.bvar[i + 1] : g.bvar[i];
+      if (av >= 0 && bv >= 0) {
+        const int row = nlp->AddConstraint(0.0, 0.0, seg + " / continuity");
+        nlp->AddLinearTerm(row, g.num_b + av, k);
+        nlp->AddLinearTerm(row, bv, left ? -2.0 / 3.0 : 2.0 / 3.0);
+      }
+    } else if (!g.Cruise(i)) {  // b_r - b_l - ds (a_l + a_r) = 0, in units of b_ref
       const int row = nlp->AddConstraint(0.0, 0.0, seg + " / continuity");
       if (g.bvar[i + 1] >= 0) nlp->AddLinearTerm(row, g.bvar[i + 1], 1.0);
       if (g.bvar[i] >= 0) nlp->AddLinearTerm(row, g.bvar[i], -1.0);
-      const double k = g.Length(i) * cs.a_ref / cs.b_ref;
-      nlp->AddLinearTerm(row, g.num_b + g.al[i], -k);
-      nlp->AddLinearTerm(row, g.num_b + g.ar[i], -k);
+      if (g.al[i] >= 0) nlp->AddLinearTerm(row, g.num_b + g.al[i], -k);
+      if (g.ar[i] >= 0) nlp->AddLinearTerm(row, g.num_b + g.ar[i], -k);
     }
     const int fid = nlp->AddFunction(Differentiate(cs.Cost(i), ni, 2), in.vars, seg + " / cost");
     if (w_time > 0) nlp->AddObjectiveTerm(fid, 0, w_time);
@@ -410,10 +456,11 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
       f.point = pts[i][k].point;
       f.friction_model = cs.friction_model;
       f.arc_row = cs.arc_row;
+      f.jerk_row = cs.jerk_row;
       char where[96];
       std::snprintf(where, sizeof(where), "phase %d / s = %.6g mm / ", g.phase[i], f.point.s);
       // Without friction the rows are linear in the variables.
-      const int lid = nlp->AddFunction(Differentiate(f, ni, R, !cs.friction_model), in.vars,
+      const int lid = nlp->AddFunction(Differentiate(f, ni, R, !cs.friction_model && cs.jerk_row < 0), in.vars,
                                        where);
       for (int r = 0; r < R; ++r) {
         if (!lo[r] && !hi[r]) continue;
@@ -469,11 +516,15 @@ void BackOff(const ConvexSetup& cs, int i, int r, double ratio, double theta,
   std::vector<LimitPoint>& seg = (*pts)[i];
   double f = 1.0;
   bool present = false;
+  // The arc-speed row of a fixed process speed is only added at the peak, never scaled: the
+  // cruise's b equals its bound, and a scaled bound next to it would be infeasible.
+  const bool exchange_only = r == cs.arc_row;
   for (LimitPoint& lp : seg) {
-    lp.scale[r] /= ratio * (1 + kBackOffMargin);
+    if (!exchange_only) lp.scale[r] /= ratio * (1 + kBackOffMargin);
     f = std::min(f, lp.scale[r]);
     present = present || std::abs(lp.theta - theta) < 1e-12;
   }
+  if (exchange_only) f = 1.0;
   if (!present) {
     LimitPoint lp{theta, ev.At(g.phase[i], g.At(i, theta)),
                   std::vector<double>(cs.R, 1.0)};
@@ -500,6 +551,8 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
   constexpr int kChecks = ConvexSetup::kChecks;
   PointwiseCheck out;
   std::vector<double> ratio(R), best(R), best_th(R);
+  // Per segment, the speed rows' largest ratio within 1e-3 below the limit and where.
+  std::vector<std::vector<std::pair<double, double>>> near(M);
   for (int i = 0; i < M; ++i) {
     const SegmentState<double> v = prof.State(i);
     PathPoint fresh;
@@ -507,8 +560,8 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
       if (!cached) fresh = ev.At(g.phase[i], g.At(i, th));
       const PathPoint& pt = cached ? *cached : fresh;
       const double sd = prof.Speed(i, th), a = v.A(th), b = sd * sd;
-      double out3[3 * 16 + 2 + kToolDirections];
-      cs.Terms(pt, a, b, sd, out3);
+      double out3[4 * 16 + 2 + kToolDirections];
+      cs.Terms(pt, a, b, sd, v.SJerk(g.Length(i), sd), out3);
       for (int r = 0; r < R; ++r) {
         const double val = cs.SpeedRow(r) ? std::sqrt(std::max(out3[r], 0.0))
                            : cs.OneSided(r) ? std::max(out3[r], 0.0) / ToolPolygonFactor()
@@ -524,8 +577,10 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
         if (ratio[r] > best[r]) best[r] = ratio[r], best_th[r] = th;
       }
     }
+    near[i].assign(R, {0.0, 0.0});
     for (int r = 0; r < R; ++r) {
       double th = best_th[r], val = best[r];
+      if (cs.SpeedRow(r) && val > 1 - 1e-3 && val <= 1 + kLimitRatioSlack) near[i][r] = {val, th};
       if (val > 1 + kLimitRatioSlack) {
         double lo = std::max(0.0, th - 1.0 / kChecks), hi = std::min(1.0, th + 1.0 / kChecks);
         constexpr double kG = 0.6180339887498949;
@@ -551,6 +606,18 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
       }
     }
   }
+  // A speed row at its limit along a stretch (a cruise at the velocity limit of a free profile)
+  // bulges a few 1e-6 above it between the points of one segment after another: once a re-solve
+  // is due, back off every segment that comes within 1e-3 of such a limit by the margin too
+  // (one-joint double-S: 4 re-solves chasing 3e-6 -> 1).
+  if (add && out.added > 0) {
+    for (int i = 0; i < M; ++i) {
+      if (g.Cruise(i) && cs.fixed_cruise_b > 0) continue;
+      for (int r = 0; r < R; ++r) {
+        if (near[i][r].first > 0) BackOff(cs, i, r, 1.0, near[i][r].second, ev, pts);
+      }
+    }
+  }
   return out;
 }
 
@@ -569,8 +636,10 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   cs.R = 3 * cs.n;
   if (tool) cs.tool_row = cs.R, cs.R += 1 + kToolDirections;
   if (c.options.cruise_speed_mm_s > 0) cs.arc_row = cs.R++;
+  if (c.jerk) cs.jerk_row = cs.R, cs.R += cs.n;
   cs.limits = Eigen::VectorXd::Constant(cs.R, lim.tool_acceleration_mm_s2);
   cs.limits.head(3 * cs.n) = c.Limits();
+  if (c.jerk) cs.limits.segment(cs.jerk_row, cs.n) = lim.jerk;
   if (tool) cs.limits[cs.tool_row] = lim.tool_speed_mm_s;
   if (cs.arc_row >= 0) cs.limits[cs.arc_row] = c.options.cruise_speed_mm_s;
   const Grid& g = cs.grid;
@@ -609,7 +678,9 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     // The limit points are check points too (fractions 0, 1/2, 1): reuse them.
     const bool phase_start = i == g.key_node[g.phase[i]];
     for (int q : {0, ConvexSetup::kChecks / 2, ConvexSetup::kChecks}) {
-      if (q == 0 && !phase_start) continue;
+      // With a jerk limit the jerk jumps at every node (da/ds does), so every segment's start
+      // is a limit point (for the jerk rows only: a, b and q~'' are continuous there).
+      if (q == 0 && !phase_start && !c.jerk) continue;
       pts[i].push_back({static_cast<double>(q) / ConvexSetup::kChecks, cs.check_points[i][q],
                         std::vector<double>(cs.R, 1.0)});
     }
@@ -631,6 +702,10 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   ToolLimitCheck tool_check;
   if (cs.tool_row >= 0) {
     tool_check = {&model, cs.tool_row, lim.tool_speed_mm_s, lim.tool_acceleration_mm_s2};
+  }
+  if (cs.jerk_row >= 0) {
+    tool_check.jerk_row = cs.jerk_row;
+    tool_check.jerk = lim.jerk;
   }
   Eigen::VectorXd x = InitialPoint(cs);
   Profile prof;

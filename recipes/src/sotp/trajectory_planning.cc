@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "sotp/core/errors.h"
+#include "sotp/models/kinematics.h"
 #include "sotp/core/sparse/derivative_check.h"
 #include "sotp/core/sparse/rank.h"
 #include "sotp/models/dynamics.h"
@@ -90,9 +91,20 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
            " mm/s) is below the fixed tp.cruise_speed_mm_s (" +
            std::to_string(cruise_speed_mm_s) + " mm/s)";
   }
-  if (limits.jerk.size() > 0 && limits.jerk.array().isFinite().any()) {
-    return "tp.limits.jerk is not supported by the TP formulations yet (their joint paths are "
-           "only C1 at the key nodes and their time laws have no jerk variable); use none";
+  if (limits.jerk.size() > 0) {
+    if (limits.jerk.size() != dof) {
+      return "tp.limits.jerk must have " + std::to_string(dof) + " values";
+    }
+    for (int i = 0; i < dof; ++i) {
+      if (!(limits.jerk[i] > 0)) {
+        return "tp.limits.jerk[" + std::to_string(i) + "] must be positive (or none), got " +
+               std::to_string(limits.jerk[i]);
+      }
+    }
+    if (limits.jerk.array().isFinite().any() && !convex) {
+      return "tp.limits.jerk is supported by tp.formulation: convex only (the reduced and full "
+             "forms have no jerk variable), got " + ToString(formulation);
+    }
   }
   if (!(check_period_s > 0)) return "tp.check_period_s must be > 0";
   if (!(energy_weight >= 0)) return "tp.energy_weight must be >= 0";
@@ -552,19 +564,55 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
   c.options = options;
   c.progress = progress;
   c.constant_speed = options.speed_profile == SpeedProfile::kConstant;
-  const double L = pp.key_s.back();
+  c.jerk = options.limits.jerk.size() > 0 && options.limits.jerk.array().isFinite().any();
+  if (c.jerk) {
+    // A C2 joint path through the key nodes and the PP path's midpoints; how far its tool
+    // point strays from the PP path's (8 points per piece).
+    std::vector<double> knots;
+    std::vector<internal::PpCubic> spline = internal::C2JointPath(c.cubics, &knots);
+    double dev = 0;
+    const int n = c.model->dof();
+    Eigen::VectorXd q1(n), q2(n), d(n), dd(n);
+    for (size_t k = 0; k < spline.size(); ++k) {
+      const size_t j = k / 2;  // two pieces per key-node interval
+      for (int m = 1; m < 8; ++m) {
+        const double x = spline[k].s0 + (spline[k].s1 - spline[k].s0) * m / 8.0;
+        internal::EvalCubic(spline[k], x, q1.data(), d.data(), dd.data());
+        internal::EvalCubic(c.cubics[j], x, q2.data(), d.data(), dd.data());
+        dev = std::max(dev, (models::tool_position_mm(*c.model, q1) -
+                             models::tool_position_mm(*c.model, q2)).norm());
+      }
+    }
+    c.cubics = std::move(spline);
+    c.key_s = knots;
+    c.key_q.resize(static_cast<int>(knots.size()), n);
+    for (size_t k = 0; k < knots.size(); ++k) {
+      const internal::PpCubic& cu = c.cubics[std::min(k, c.cubics.size() - 1)];
+      internal::EvalCubic(cu, knots[k], q1.data(), d.data(), dd.data());
+      c.key_q.row(static_cast<int>(k)) = q1.transpose();
+    }
+    if (progress) {
+      char line[200];
+      std::snprintf(line, sizeof(line),
+                    "TP: jerk limit: C2 spline through the %zu key nodes and midpoints, tool "
+                    "within %.3g mm of the PP path\n",
+                    knots.size(), dev);
+      *progress << line;
+    }
+  }
+  const double L = c.key_s.back();
   const double ramp = options.ramp_length_mm > 0 ? options.ramp_length_mm : 0.1 * L;
-  c.ramps = internal::SplitRamps(pp.key_s, ramp);
-  const int phases = static_cast<int>(pp.key_s.size()) - 1;
-  const double ramp_a = pp.key_s[c.ramps.start];
-  const double ramp_d = L - pp.key_s[phases - c.ramps.end];
+  c.ramps = internal::SplitRamps(c.key_s, ramp);
+  const int phases = static_cast<int>(c.key_s.size()) - 1;
+  const double ramp_a = c.key_s[c.ramps.start];
+  const double ramp_d = L - c.key_s[phases - c.ramps.end];
   c.law = internal::MakeTimeLawGuess(c.cubics, options.limits, L, ramp_a, ramp_d);
   if (options.cruise_speed_mm_s > 0) c.law.v = options.cruise_speed_mm_s;
   c.minimize_time = options.objective != TpObjective::kEnergy;
   c.energy_weight = options.objective == TpObjective::kTime     ? 0.0
                     : options.objective == TpObjective::kEnergy ? 1.0
                                                                 : options.energy_weight;
-  for (double s : pp.key_s) {
+  for (double s : c.key_s) {
     c.guess_key_t.push_back(c.law.Time(s));
     c.guess_key_v.push_back(c.law.Speed(s));
   }
