@@ -365,10 +365,11 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
   s.compare_formulations = cfg.GetBool("compare_formulations", false);
   if (s.compare_formulations &&
       (s.tp.cruise_speed_mm_s > 0 || std::isfinite(s.tp.limits.tool_speed_mm_s) ||
-       std::isfinite(s.tp.limits.tool_acceleration_mm_s2))) {
+       std::isfinite(s.tp.limits.tool_acceleration_mm_s2) ||
+       s.tp.limits.jerk.array().isFinite().any())) {
     throw InputError(
-        "compare_formulations: the other TP formulations do not support tp.cruise_speed_mm_s "
-        "and the tool limits set here; turn one of them off");
+        "compare_formulations: the other TP formulations do not support tp.cruise_speed_mm_s, "
+        "tp.limits.jerk and the tool limits set here; turn one of them off");
   }
   s.paper_case = rocr6 && IsPaperCircle(s);
   return s;

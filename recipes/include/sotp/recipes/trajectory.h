@@ -33,8 +33,8 @@ struct JointLimits {
   Eigen::VectorXd velocity;                        ///< rad/s, |qd| <= velocity
   Eigen::VectorXd acceleration;                    ///< rad/s^2, |qdd| <= acceleration
   Eigen::VectorXd torque;                          ///< N·m, |tau| <= torque
-  /// rad/s^3, |d3q/dt3| <= jerk. The TP formulations do not impose it yet (the CLI refuses
-  /// tp.limits.jerk); the execution check measures against it (docs/execution.md).
+  /// rad/s^3, |d3q/dt3| <= jerk (empty or +inf: none). Imposed by the convex TP formulation
+  /// (docs/sotp.md, "Jerk limits"); the execution check measures against it.
   Eigen::VectorXd jerk;
   /// Tool-point speed |v| = |J_p(q) qd|, mm/s.
   double tool_speed_mm_s = std::numeric_limits<double>::infinity();

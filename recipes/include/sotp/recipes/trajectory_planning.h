@@ -94,9 +94,11 @@ struct TrajectoryPlanningOptions {
   /// <= 0 (default): the cruise speed is optimized. A speed some limit forbids on the cruise is
   /// an InputError naming the limit (joint) and s.
   double cruise_speed_mm_s = 0.0;
-  /// Limits the trajectory must respect (n each; +inf for none). The tool-point limits
-  /// (JointLimits::tool_speed_mm_s, tool_acceleration_mm_s2) need the convex formulation; the
-  /// jerk limit is not imposed by any formulation yet (Validate refuses it).
+  /// Limits the trajectory must respect (n each; +inf for none). The jerk limit and the
+  /// tool-point limits (JointLimits::jerk, tool_speed_mm_s, tool_acceleration_mm_s2) need the
+  /// convex formulation (Validate refuses them with the others). With a jerk limit the TP
+  /// follows a C2 spline through the PP key nodes and midpoints instead of the PP cubics, and
+  /// the result's phases and key times are those of its pieces.
   JointLimits limits;
   std::string solver = "ipopt";
   SolverOptions solver_options;
