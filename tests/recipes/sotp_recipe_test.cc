@@ -894,12 +894,12 @@ void ExpectDoubleS(const JerkRun& run, const char* tag) {
 
 TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithAllLimitsActive) {
   // v j = 0.5 >= a^2 = 0.25: jerk, acceleration and velocity limits all reached; T* = 2.3 s.
-  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 5.0, 8), "double_s_vaj");
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 5.0, 16), "double_s_vaj");
 }
 
 TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithoutReachingTheAcceleration) {
   // v j = 0.2 < a^2 = 0.25: the acceleration peaks at sqrt(v j) = 0.447 < a; T* = 2.4472 s.
-  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 2.0, 8), "double_s_vj");
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 2.0, 16), "double_s_vj");
 }
 
 // One key-node interval: both ramps are that one phase, and the guess's accelerations do not

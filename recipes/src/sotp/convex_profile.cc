@@ -35,12 +35,53 @@ SegmentInputs Grid::Inputs(int i, double b_ref, double a_ref) const {
 Grid MakeGrid(const TpContext& c, int per_phase) {
   Grid g;
   const int phases = static_cast<int>(c.key_s.size()) - 1;
+  // With a jerk limit the phases are the C2 spline's pieces, two per key-node interval:
+  // grid_per_phase still counts segments per key-node interval (rounded up to even).
+  if (c.jerk) per_phase = std::max(1, (per_phase + 1) / 2);
   if (phases == 1) per_phase = std::max(per_phase, 2);  // a node off rest, so the arm can move
+  // With a jerk limit the segments at rest carry the jerk-limited start s ∝ t^3 over their
+  // whole length, exact only while the jerk limit is what limits the motion. Its length there
+  // is estimated from the limits: joint i's jerk phase from rest lasts
+  // t_i = min(qdd_max / j_max, sqrt(qd_max / j_max)) and covers (j_max / |q~_i'|) t_i^3 / 6 of
+  // path; the shortest over the joints, at either end, is s_j. Where s_j is shorter than the
+  // first (last) segment, that segment is split at s_j, 4 s_j, 16 s_j, ... (circle: the rest
+  // segment's shape over 1.1 mm made the plan 2.7 % slower than over the graded ends).
+  auto jerk_phase = [&](const PpCubic& cu, double at) {
+    const JointLimits& lim = c.options.limits;
+    const int n = static_cast<int>(cu.c.rows());
+    std::vector<double> q(n), dq(n), ddq(n);
+    EvalCubic(cu, at, q.data(), dq.data(), ddq.data());
+    double sj = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n && c.jerk; ++i) {
+      const double j = lim.jerk[i], d = std::abs(dq[i]);
+      if (!std::isfinite(j) || d < 1e-12) continue;
+      double t = std::numeric_limits<double>::infinity();
+      if (lim.acceleration.size() == n) t = std::min(t, lim.acceleration[i] / j);
+      if (lim.velocity.size() == n) t = std::min(t, std::sqrt(lim.velocity[i] / j));
+      if (std::isfinite(t)) sj = std::min(sj, j / d * t * t * t / 6);
+    }
+    return sj;
+  };
+  const double sj0 = jerk_phase(c.cubics.front(), c.key_s.front());
+  const double sj1 = jerk_phase(c.cubics.back(), c.key_s.back());
   for (int j = 0; j < phases; ++j) {
     g.key_node.push_back(static_cast<int>(g.s.size()));
+    const double h = (c.key_s[j + 1] - c.key_s[j]) / per_phase;
     for (int k = 0; k < per_phase; ++k) {
-      g.s.push_back(c.key_s[j] + (c.key_s[j + 1] - c.key_s[j]) * k / per_phase);
+      g.s.push_back(c.key_s[j] + h * k);
       g.phase.push_back(j);
+      if (j == 0 && k == 0) {
+        std::vector<double> cuts;
+        for (double x = sj0; x < 0.75 * h; x *= 4) cuts.push_back(x);
+        for (double x : cuts) g.s.push_back(c.key_s[j] + x), g.phase.push_back(j);
+      }
+      if (j == phases - 1 && k == per_phase - 1) {
+        std::vector<double> cuts;
+        for (double x = sj1; x < 0.75 * h; x *= 4) cuts.push_back(x);
+        for (auto it = cuts.rbegin(); it != cuts.rend(); ++it) {
+          g.s.push_back(c.key_s[j + 1] - *it), g.phase.push_back(j);
+        }
+      }
     }
   }
   g.key_node.push_back(static_cast<int>(g.s.size()));
