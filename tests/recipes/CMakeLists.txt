@@ -84,6 +84,16 @@ if(TARGET sotp_recipes)
   gtest_discover_tests(limit_polygon_test PROPERTIES LABELS recipes)
 endif()
 
+# The jerk limit's C2 joint path and rest-segment shape (internal headers tp_common.h,
+# convex_segment.h) against closed forms.
+if(TARGET sotp_recipes)
+  add_executable(jerk_path_test jerk_path_test.cc)
+  target_link_libraries(jerk_path_test PRIVATE sotp_recipes GTest::gtest_main)
+  target_include_directories(jerk_path_test PRIVATE ${PROJECT_SOURCE_DIR}/recipes/src/sotp)
+  sotp_target_defaults(jerk_path_test)
+  gtest_discover_tests(jerk_path_test PROPERTIES LABELS recipes)
+endif()
+
 # Path planning: closed-form pose derivatives against AD, the PP error estimate and refinement,
 # and the baseline's error at the PP's points (internal headers of recipes/src/sotp).
 if(TARGET sotp_recipes AND TARGET sotp::models)
