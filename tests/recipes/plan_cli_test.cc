@@ -375,6 +375,9 @@ TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
   for (const char* needle : {"tp.cruise_speed_mm_s", "joint 3", "at s = "}) {
     ExpectBadInput(kCircle, needle, {"--set", "tp.cruise_speed_mm_s=400"});
   }
+  // Allowed on the cruise but not reachable from rest within 3 mm ramps (one key-node interval).
+  ExpectBadInput(kCircle, "cannot be reached from rest within the ramps",
+                 {"--set", "tp.cruise_speed_mm_s=360", "--set", "tp.ramp_length_mm=3"});
   ExpectBadInput(kCircle, "tp.speed_profile: constant",
                  {"--set", "tp.cruise_speed_mm_s=100", "--set", "tp.speed_profile=free"});
   ExpectBadInput(kCircle, "convex only",

@@ -336,7 +336,11 @@ void CheckFixedCruise(const ConvexSetup& cs) {
       for (int r = 0; r < cs.R; ++r) {
         if (!cs.Limited(r)) continue;
         double row_lb, row_ub;
-        if (cs.friction_model && r < cs.n) {
+        if (cs.JerkRow(r)) {  // a = 0: |q~'''| b^(3/2) <= j_max
+          const double d3 = std::abs(p.dddq[r - cs.jerk_row]);
+          row_lb = 0;
+          row_ub = d3 > 0 ? std::pow(cs.limits[r] / d3, 2.0 / 3.0) : kInf;
+        } else if (cs.friction_model && r < cs.n) {
           // With friction: the torque at the fixed speed itself against its limit.
           const double sd = std::sqrt(cs.fixed_cruise_b);
           std::vector<double> out(cs.R);
@@ -355,9 +359,10 @@ void CheckFixedCruise(const ConvexSetup& cs) {
   const double b = cs.fixed_cruise_b;
   auto fail = [&](int r, double s, double bound, const char* side) {
     const std::string what =
-        r < 3 * cs.n ? LimitRowName(r, cs.n) + " (joint " + std::to_string(r % cs.n + 1) + ")"
-                     : (r == cs.tool_row ? std::string("tp.limits.tool_speed_mm_s")
-                                         : std::string("tp.limits.tool_acceleration_mm_s2"));
+        r < 3 * cs.n   ? LimitRowName(r, cs.n) + " (joint " + std::to_string(r % cs.n + 1) + ")"
+        : cs.JerkRow(r) ? "tp.limits.jerk (joint " + std::to_string(r - cs.jerk_row + 1) + ")"
+        : r == cs.tool_row ? std::string("tp.limits.tool_speed_mm_s")
+                           : std::string("tp.limits.tool_acceleration_mm_s2");
     char msg[400];
     std::snprintf(msg, sizeof(msg),
                   "tp.cruise_speed_mm_s: %.6g mm/s is %s what the limits allow on the "
@@ -745,6 +750,13 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     r.max_violation_label = sr.max_violation_label;
     if (!sr.success()) {
       const std::string why = sr.message + " (worst constraint: " + sr.max_violation_label + ")";
+      if (!solved && cs.fixed_cruise_b > 0 && sr.status == SolveStatus::kInfeasible) {
+        // The cruise was vetted (CheckFixedCruise): the ramps cannot reach the fixed speed.
+        throw InputError("tp.cruise_speed_mm_s: " + std::to_string(c.options.cruise_speed_mm_s) +
+                         " mm/s cannot be reached from rest within the ramps (tp.ramp_length_mm, "
+                         "rounded out to whole key-node intervals) under the limits; the "
+                         "solver's worst constraint: " + sr.max_violation_label);
+      }
       if (!solved) {  // the first solve failed: report it
         r.status = ToString(sr.status);
         r.message = why;
