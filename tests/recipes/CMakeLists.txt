@@ -45,7 +45,7 @@ if(TARGET sotp)
   sotp_target_defaults(plan_cli_test)
   gtest_discover_tests(plan_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "recipes;cli"
                        TIMEOUT 120)
-  foreach(example rocr6_circle rocr6_line rocr6_csv rocr6_helix rocr6_polyline)
+  foreach(example rocr6_circle rocr6_circle_smooth rocr6_line rocr6_csv rocr6_helix rocr6_polyline)
     add_test(NAME plan_example_${example}
       COMMAND sotp plan ${PROJECT_SOURCE_DIR}/examples/${example}.yaml --no-plots
               --out ${CMAKE_CURRENT_BINARY_DIR}/plan_examples/${example})
@@ -82,6 +82,16 @@ if(TARGET sotp_recipes)
   target_include_directories(limit_polygon_test PRIVATE ${PROJECT_SOURCE_DIR}/recipes/src/sotp)
   sotp_target_defaults(limit_polygon_test)
   gtest_discover_tests(limit_polygon_test PROPERTIES LABELS recipes)
+endif()
+
+# The jerk limit's C2 joint path and rest-segment shape (internal headers tp_common.h,
+# convex_segment.h) against closed forms.
+if(TARGET sotp_recipes)
+  add_executable(jerk_path_test jerk_path_test.cc)
+  target_link_libraries(jerk_path_test PRIVATE sotp_recipes GTest::gtest_main)
+  target_include_directories(jerk_path_test PRIVATE ${PROJECT_SOURCE_DIR}/recipes/src/sotp)
+  sotp_target_defaults(jerk_path_test)
+  gtest_discover_tests(jerk_path_test PROPERTIES LABELS recipes)
 endif()
 
 # Path planning: closed-form pose derivatives against AD, the PP error estimate and refinement,
