@@ -63,7 +63,7 @@ int Nlp::AddVariables(const std::string& name, int n, const Eigen::VectorXd& low
 }
 
 int Nlp::AddFunction(std::shared_ptr<const NlpFunction> function, std::vector<int> inputs,
-                     const std::string& label) {
+                     const std::string& label, std::vector<std::string> output_names) {
   CheckBuilding("AddFunction");
   if (!function) throw InputError("Nlp::AddFunction('" + label + "'): null function");
   if (static_cast<int>(inputs.size()) != function->num_inputs()) {
@@ -82,6 +82,11 @@ int Nlp::AddFunction(std::shared_ptr<const NlpFunction> function, std::vector<in
     }
   }
   FunctionEntry e;
+  if (!output_names.empty() && static_cast<int>(output_names.size()) != function->num_outputs()) {
+    throw InputError("Nlp::AddFunction('" + label + "'): " + std::to_string(output_names.size()) +
+                     " output names for " + std::to_string(function->num_outputs()) + " outputs");
+  }
+  e.output_names = std::move(output_names);
   e.function = std::move(function);
   e.inputs = std::move(inputs);
   e.label = label;
@@ -298,6 +303,32 @@ void Nlp::Gather(int fi, const double* x) {
   for (size_t l = 0; l < f.inputs.size(); ++l) z_[l] = x[f.inputs[l]];
 }
 
+bool Nlp::NoteFailure(int fi, const double* out, int bad_output, const char* pass) {
+  if (!evaluation_failure_.empty()) return false;
+  const FunctionEntry& f = functions_[fi];
+  auto output_name = [&](int i) {
+    return i < static_cast<int>(f.output_names.size()) ? f.output_names[i]
+                                                         : "#" + std::to_string(i);
+  };
+  std::string m = "function '" + f.label + "'";
+  if (bad_output < 0) {
+    m += " returned false";
+  } else if (out == nullptr) {
+    m += " output " + output_name(bad_output) + " has a non-finite derivative";
+  } else {
+    m += " output " + output_name(bad_output) + " = " + MessageNumber(out[bad_output]);
+  }
+  m += std::string(" (") + pass + ") at";
+  const int n = f.function->num_inputs();
+  constexpr int kShown = 12;
+  for (int k = 0; k < n && k < kShown; ++k) {
+    m += (k ? ", " : " ") + x_labels_[f.inputs[k]] + " = " + MessageNumber(z_[k]);
+  }
+  if (n > kShown) m += ", ... (" + std::to_string(n) + " inputs)";
+  evaluation_failure_ = std::move(m);
+  return false;
+}
+
 bool Nlp::UpdateValues(const double* x) {
   const int n = num_variables();
   if (value_valid_ && SamePoint(value_x_, x, n)) return true;
@@ -306,9 +337,9 @@ bool Nlp::UpdateValues(const double* x) {
     Gather(fi, x);
     const FunctionEntry& f = functions_[fi];
     double* out = out_.data() + f.out_offset;
-    if (!f.function->Evaluate(z_.data(), out)) return false;
+    if (!f.function->Evaluate(z_.data(), out)) return NoteFailure(fi, nullptr, -1, "value pass");
     for (int i = 0; i < f.function->num_outputs(); ++i) {
-      if (!std::isfinite(out[i])) return false;
+      if (!std::isfinite(out[i])) return NoteFailure(fi, out, i, "value pass");
     }
   }
   value_x_.assign(x, x + n);
@@ -325,10 +356,14 @@ bool Nlp::UpdateJacobians(const double* x) {
     const FunctionEntry& f = functions_[fi];
     double* out = out_.data() + f.out_offset;
     double* jac = jac_.data() + f.jac_offset;
-    if (!f.function->EvaluateJacobian(z_.data(), out, jac)) return false;
+    if (!f.function->EvaluateJacobian(z_.data(), out, jac)) {
+      return NoteFailure(fi, nullptr, -1, "Jacobian pass");
+    }
     const int size = f.function->num_outputs() * f.function->num_inputs();
     for (int k = 0; k < size; ++k) {
-      if (!std::isfinite(jac[k])) return false;
+      if (!std::isfinite(jac[k])) {
+        return NoteFailure(fi, nullptr, k / f.function->num_inputs(), "Jacobian pass");
+      }
     }
   }
   jac_x_.assign(x, x + n);
@@ -436,7 +471,9 @@ bool Nlp::EvalHessian(const double* x, double obj_factor, const double* lambda, 
     for (int i = 0; i < m; ++i) any = any || w[i] != 0.0;
     if (!any || ni == 0) continue;
     Gather(fi, x);
-    if (!f.function->EvaluateHessian(z_.data(), w, local_hess_.data())) return false;
+    if (!f.function->EvaluateHessian(z_.data(), w, local_hess_.data())) {
+      return NoteFailure(fi, nullptr, -1, "Hessian pass");
+    }
     const int* slot = hess_slots_.data() + f.hess_slot_offset;
     for (int k = 0; k < ni * ni; ++k) {
       if (slot[k] < 0) continue;

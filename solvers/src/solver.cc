@@ -84,6 +84,7 @@ SolveResult NlpSolver::Solve(Nlp& nlp, const SolverOptions& options) const {
                      "): the Nlp is not finalized; call Nlp::Finalize() before solving");
   }
   nlp.stats().Reset();
+  nlp.clear_evaluation_failure();
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = CpuSeconds();
 
@@ -107,6 +108,10 @@ SolveResult NlpSolver::Solve(Nlp& nlp, const SolverOptions& options) const {
   result.solver_time_s = std::max(0.0, result.wall_time_s - result.eval_time_s);
   result.solver = name();
   result.maximized = nlp.maximization();
+  if (!result.success() && !nlp.evaluation_failure().empty()) {
+    result.message += (result.message.empty() ? "" : "; ") +
+                      std::string("first failed evaluation: ") + nlp.evaluation_failure();
+  }
 
   if (result.status == SolveStatus::kNotAvailable) return result;
   result.objective = std::numeric_limits<double>::quiet_NaN();

@@ -372,3 +372,45 @@ TEST(Messages, EndpointBoundsOutsideTheStateBoundsShowBothIntervals) {
 
 }  // namespace
 }  // namespace sotp
+
+namespace sotp {
+namespace {
+
+// Dynamics that are NaN for x < 0.5: the initial guess (x from 0 to 1) hits it at once.
+struct NanBelowHalf {
+  template <typename T>
+  bool operator()(const T* x, const T* u, const T*, const T&, T* xdot) const {
+    using std::sqrt;
+    xdot[0] = x[1];
+    xdot[1] = u[0] + sqrt(x[0] - 0.5);  // sqrt of a negative number: NaN
+    return true;
+  }
+};
+
+TEST(Messages, NanFromAUserFunctionNamesFunctionPointComponentAndValueOnEveryBackend) {
+  Problem p = TwoPhaseBlockMove(0.5);
+  p.phases.resize(1);
+  p.phases[0].tf = EndpointBounds::Fixed(1.0);
+  p.phases[0].xf_lower = p.phases[0].xf_upper = Eigen::Vector2d(1.0, 0.0);
+  p.phases[0].dynamics = MakePointFunction<2, 1, 0>(NanBelowHalf{}, 2);
+  for (const char* backend : {"ipopt", "ipopt-lbfgs", "nlopt-slsqp", "nlopt-auglag"}) {
+    auto cp = MakeTranscription(TranscriptionKind::kHermiteSimpson)->Build(p, {Mesh::Uniform(4)});
+    const SolveResult r = MakeSolver(backend)->Solve(cp->nlp(), SolverOptions{});
+    EXPECT_FALSE(r.success()) << backend;
+    // Ipopt meets it first in a Jacobian pass ("has a non-finite derivative"), SLSQP in a value
+    // pass ("= nan"); both name the function, the point, the component and the inputs.
+    EXPECT_NE(r.message.find("first failed evaluation: function 'first.dynamics at start' output "
+                             "x1 "),
+              std::string::npos)
+        << backend << ": " << r.message;
+    EXPECT_TRUE(r.message.find("x1 = nan (value pass)") != std::string::npos ||
+                r.message.find("x1 has a non-finite derivative") != std::string::npos)
+        << r.message;
+    EXPECT_NE(r.message.find("at first.x@start.x0 = 0, first.x@start.x1 = 0, first.u@start.u0 = 0"),
+              std::string::npos)
+        << r.message;
+  }
+}
+
+}  // namespace
+}  // namespace sotp

@@ -104,6 +104,15 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
       for (double a : interior) lay.sigma.push_back(mesh.tau[k] + a * mesh.width(k));
     }
     const int n_pts = static_cast<int>(lay.sigma.size());
+    // "start", "node 3", "mid 3" (interior point of interval 3), "end": in labels and messages.
+    auto point_name = [&](int pt) -> std::string {
+      if (pt == 0) return "start";
+      if (pt == n_pts - 1) return "end";
+      const int k = pt / per_interval, j = pt % per_interval;
+      if (j == 0) return "node " + std::to_string(k);
+      return (per_interval == 2 ? "mid " : "point " + std::to_string(j) + " of interval ") +
+             std::to_string(k);
+    };
     const auto x_names = Names(ph.nx, [&](int i) { return ph.state_name(i); });
     const auto u_names = Names(ph.nu, [&](int i) { return ph.control_name(i); });
     for (int pt = 0; pt < n_pts; ++pt) {
@@ -146,9 +155,7 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
                            (is_first && is_last ? " (or x0 and xf bounds do not meet)" : ""));
         }
       }
-      const std::string where = is_first ? "start" : is_last ? "end" :
-                                (pt % per_interval == 0 ? "node " + std::to_string(pt / per_interval)
-                                                        : "mid " + std::to_string(pt / per_interval));
+      const std::string where = point_name(pt);
       lay.point_start.push_back(nlp.AddVariables(pre + "x@" + where, ph.nx, xl, xu,
                                                  xg.cwiseMax(xl).cwiseMin(xu), x_names));
       nlp.AddVariables(pre + "u@" + where, ph.nu, ph.u_lower, ph.u_upper,
@@ -165,15 +172,18 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
       return in;
     };
     std::vector<int> dyn(n_pts), lag(n_pts, -1);
+    std::vector<std::string> state_names;
+    for (int i = 0; i < ph.nx; ++i) state_names.push_back(ph.state_name(i));
     for (int pt = 0; pt < n_pts; ++pt) {
       const auto in = inputs_of(pt);
+      const std::string at = " at " + point_name(pt);
       dyn[pt] = nlp.AddFunction(
           std::make_shared<internal::PhasePointFunction>(ph.dynamics, lay.sigma[pt], true), in,
-          pre + "dynamics@" + std::to_string(pt));
+          pre + "dynamics" + at, state_names);
       if (ph.lagrange) {
         lag[pt] = nlp.AddFunction(
             std::make_shared<internal::PhasePointFunction>(ph.lagrange, lay.sigma[pt], true), in,
-            pre + "lagrange@" + std::to_string(pt));
+            pre + "lagrange" + at);
       }
       lay.path_rows.emplace_back(ph.path.size(), -1);
       for (size_t ci = 0; ci < ph.path.size(); ++ci) {
@@ -182,7 +192,8 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
         lay.path_rows[pt][ci] = nlp.num_constraints();
         const int fid = nlp.AddFunction(
             std::make_shared<internal::PhasePointFunction>(c.function, lay.sigma[pt], false),
-            in, pre + c.name + "@" + std::to_string(pt));
+            in, pre + c.name + at,
+            c.component_names.empty() ? std::vector<std::string>{} : c.component_names);
         for (int i = 0; i < c.function->num_outputs(); ++i) {
           const std::string comp =
               i < static_cast<int>(c.component_names.size()) ? c.component_names[i]

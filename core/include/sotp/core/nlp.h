@@ -58,8 +58,9 @@ class Nlp {
 
   /// Registers a function evaluated on variables `inputs` (size f->num_inputs(), distinct).
   /// Returns its id; its outputs are referenced as (id, output index).
+  /// `output_names` (optional, one per output) name the outputs in evaluation-failure reports.
   int AddFunction(std::shared_ptr<const NlpFunction> function, std::vector<int> inputs,
-                  const std::string& label);
+                  const std::string& label, std::vector<std::string> output_names = {});
 
   /// Adds a constraint row lower <= (terms) <= upper; equality when lower == upper.
   int AddConstraint(double lower, double upper, const std::string& label);
@@ -150,11 +151,20 @@ class Nlp {
 
   NlpEvalStats& stats() { return stats_; }
 
+  /// The first evaluation that failed since the last clear: which function (its label), which
+  /// output and value (or "returned false") and its inputs by variable label, e.g.
+  /// "function 'phase 'p' / dynamics at node 3' output v = nan (value pass) at x = 1, v = 0.5,
+  /// ...". Empty if none failed. NlpSolver::Solve clears it and appends it to a failed result's
+  /// message.
+  const std::string& evaluation_failure() const { return evaluation_failure_; }
+  void clear_evaluation_failure() { evaluation_failure_.clear(); }
+
  private:
   struct FunctionEntry {
     std::shared_ptr<const NlpFunction> function;
     std::vector<int> inputs;
     std::string label;
+    std::vector<std::string> output_names;
     int out_offset = 0;   // into out_ buffer
     int jac_offset = 0;   // into jac_ buffer (m*n)
     int hess_slot_offset = 0;  // into hess_slots_ (n*n, -1 above diagonal handled)
@@ -175,6 +185,9 @@ class Nlp {
   bool UpdateValues(const double* x);
   bool UpdateJacobians(const double* x);
   void Gather(int f, const double* x);
+  /// Records the failure of function `f` (its outputs `out` with the bad one, or nullptr if it
+  /// returned false) in `pass` unless one is recorded already; returns false.
+  bool NoteFailure(int f, const double* out, int bad_output, const char* pass);
 
   bool finalized_ = false;
   bool has_hessian_ = true;
@@ -200,6 +213,7 @@ class Nlp {
   bool value_valid_ = false, jac_valid_ = false;
   JacobianOverride jacobian_override_;
   NlpEvalStats stats_;
+  std::string evaluation_failure_;
 };
 
 }  // namespace sotp
