@@ -19,7 +19,11 @@ include(GNUInstallDirs)
 include(SotpHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Ceres REQUIRED)
+# Only ceres/jet.h is used, and it is header-only: no libceres, glog or gflags is linked.
+find_path(SOTP_CERES_INCLUDE_DIR ceres/jet.h REQUIRED)
+add_library(sotp_ceres_jet INTERFACE)
+target_include_directories(sotp_ceres_jet SYSTEM INTERFACE ${SOTP_CERES_INCLUDE_DIR})
+set_target_properties(sotp_ceres_jet PROPERTIES EXPORT_NAME ceres_jet)
 find_package(PkgConfig REQUIRED)
 include(SotpSuiteSparse)
 

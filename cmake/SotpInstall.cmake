@@ -13,8 +13,8 @@ set(SOTP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/sotp CACHE STRING
 # Libraries this file installs (if they exist in this configuration), and the exported name of
 # each: sotp::core, sotp::transcription, ...
 set(_sotp_export_targets
-  sotp_core sotp_transcription sotp_solvers sotp_examples sotp_models sotp_recipes_geometry
-  sotp_recipes)
+  sotp_ceres_jet sotp_core sotp_transcription sotp_solvers sotp_solve sotp_examples sotp_models
+  sotp_recipes_geometry sotp_recipes)
 
 # True if the CMakeLists.txt that defines `target` installs it into sotpTargets itself.
 function(_sotp_installs_itself target out)

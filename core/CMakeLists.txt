@@ -13,7 +13,7 @@ target_include_directories(sotp_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sotp_core
-  PUBLIC Eigen3::Eigen Ceres::ceres
+  PUBLIC Eigen3::Eigen sotp_ceres_jet
   PRIVATE sotp_ss::spqr sotp_ss::cholmod sotp_ss::amd sotp_ss::colamd sotp_ss::suitesparseconfig
           sotp_ss::colpack)
 sotp_target_defaults(sotp_core)

@@ -30,7 +30,7 @@ else()
   target_include_directories(sotp_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>)
 endif()
 target_link_libraries(sotp_models
-  PUBLIC Eigen3::Eigen Ceres::ceres
+  PUBLIC Eigen3::Eigen sotp_ceres_jet
   PRIVATE yaml-cpp urdfdom::urdfdom_model PkgConfig::SOTP_TINYXML ${CMAKE_DL_LIBS})
 sotp_target_defaults(sotp_models)
 

@@ -1,5 +1,5 @@
-# recipes: orchestration on top of the framework (OCP solve driver, the SOTP two-stage recipe)
-# and the `sotp` command-line tool.
+# recipes: the SOTP two-stage recipe on top of the framework, and the `sotp` command-line tool.
+# (The one-call OCP driver SolveOcp is framework code: sotp::solve, in solvers/driver.)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
@@ -7,17 +7,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/paths/CMakeLists.txt)
   add_subdirectory(src/paths)
 endif()
 
-add_library(sotp_recipes
-  src/ocp_solve.cc
-)
 file(GLOB SOTP_RECIPE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sotp/*.cc)
-target_sources(sotp_recipes PRIVATE ${SOTP_RECIPE_SOURCES})
+add_library(sotp_recipes ${SOTP_RECIPE_SOURCES})
 add_library(sotp::recipes ALIAS sotp_recipes)
 set_target_properties(sotp_recipes PROPERTIES EXPORT_NAME recipes)
 target_include_directories(sotp_recipes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(sotp_recipes PUBLIC sotp::core sotp::transcription sotp::solvers)
+target_link_libraries(sotp_recipes PUBLIC sotp::core sotp::transcription sotp::solvers sotp::solve)
 if(TARGET sotp_models)
   target_link_libraries(sotp_recipes PUBLIC sotp::models)
 endif()

@@ -36,8 +36,16 @@ if(SOTP_WITH_NLOPT)
   target_compile_definitions(sotp_solvers PRIVATE SOTP_SOLVERS_HAVE_NLOPT)
 endif()
 
+# solve: the one-call driver on top of transcription and solvers (SolveOcp: transcribe, choose
+# the derivatives, solve with a named backend, refine, reconstruct, estimate the error).
+add_library(sotp_solve driver/ocp_solve.cc)
+add_library(sotp::solve ALIAS sotp_solve)
+set_target_properties(sotp_solve PROPERTIES EXPORT_NAME solve OUTPUT_NAME sotp_solve)
+target_link_libraries(sotp_solve PUBLIC sotp::solvers sotp::transcription sotp::core)
+sotp_target_defaults(sotp_solve)
+
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS sotp_solvers EXPORT sotpTargets
+install(TARGETS sotp_solvers sotp_solve EXPORT sotpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -21,7 +21,7 @@
 #include "cli/output.h"
 #include "cli/plot_runner.h"
 #include "sotp/core/errors.h"
-#include "sotp/recipes/ocp_solve.h"
+#include "sotp/solvers/ocp_solve.h"
 
 namespace sotp::cli {
 namespace {

@@ -17,7 +17,7 @@
 #include "sotp/core/sparse/derivative_check.h"
 #include "sotp/core/sparse/rank.h"
 #include "sotp/examples/problems.h"
-#include "sotp/recipes/ocp_solve.h"
+#include "sotp/solvers/ocp_solve.h"
 #include "sotp/solvers/registry.h"
 
 namespace sotp::cli {

@@ -29,7 +29,7 @@
 
 #include "sotp/core/errors.h"
 #include "sotp/examples/problems.h"
-#include "sotp/recipes/ocp_solve.h"
+#include "sotp/solvers/ocp_solve.h"
 
 namespace sotp {
 namespace {

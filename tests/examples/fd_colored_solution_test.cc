@@ -6,7 +6,7 @@
 #include <string>
 
 #include "sotp/examples/problems.h"
-#include "sotp/recipes/ocp_solve.h"
+#include "sotp/solvers/ocp_solve.h"
 
 namespace sotp {
 namespace {

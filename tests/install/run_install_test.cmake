@@ -35,6 +35,21 @@ if(NOT last_output MATCHES "consumer: OK")
   message(FATAL_ERROR "install test: the consumer did not report OK:\n${last_output}")
 endif()
 
+# A framework-only consumer on a view of the machine without the recipe's dependencies:
+# find_package(yaml-cpp / urdfdom) are disabled, so the package must not look them up.
+if(DEFINED CORE_CONSUMER_DIR)
+  run("configure core consumer" ${CMAKE_COMMAND} -S ${CORE_CONSUMER_DIR} -B ${WORK_DIR}/core
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
+      -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DCMAKE_DISABLE_FIND_PACKAGE_urdfdom=ON
+      -DCMAKE_DISABLE_FIND_PACKAGE_Ceres=ON ${compiler_args})
+  run("build core consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/core)
+  run("run core consumer" ${WORK_DIR}/core/sotp_core_consumer)
+  message(STATUS "${last_output}")
+  if(NOT last_output MATCHES "core consumer: OK")
+    message(FATAL_ERROR "install test: the core consumer did not report OK:\n${last_output}")
+  endif()
+endif()
+
 # A problem plugin built against the installed package, solved by the installed `sotp solve`.
 if(DEFINED PLUGIN_DIR)
   run("configure plugin" ${CMAKE_COMMAND} -S ${PLUGIN_DIR} -B ${WORK_DIR}/plugin

@@ -149,3 +149,24 @@ TEST(Accuracy, RefinementReachesTheToleranceOnASingularArc) {
 
 }  // namespace
 }  // namespace sotp
+
+namespace sotp {
+namespace {
+
+TEST(Accuracy, RefinementThatRunsOutOfIterationsSaysWhereItStands) {
+  const Case c = SingularArc();
+  const auto tr = MakeTranscription(TranscriptionKind::kHermiteSimpson);
+  MeshRefinementOptions o;
+  o.tolerance = 1e-9;
+  o.max_iterations = 2;
+  const MeshRefinementResult r =
+      RefineMesh(c.problem, *tr, {Mesh::Uniform(10)}, IpoptSolve(), o);
+  EXPECT_TRUE(r.solved);
+  EXPECT_FALSE(r.converged);
+  EXPECT_GT(r.estimated_error, o.tolerance);
+  EXPECT_NE(r.message.find("not converged after 2 iterations: largest error"), std::string::npos)
+      << r.message;
+}
+
+}  // namespace
+}  // namespace sotp

@@ -1,4 +1,4 @@
-#include "sotp/recipes/ocp_solve.h"
+#include "sotp/solvers/ocp_solve.h"
 
 #include <utility>
 
