@@ -123,11 +123,11 @@ void Phase::Validate() const {
   }
 }
 
-std::string MessageNumber(double value) {
+std::string MessageNumber(double value, int significant) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+  char buffer[40];
+  std::snprintf(buffer, sizeof(buffer), "%.*g", significant, value);
   return buffer;
 }
 

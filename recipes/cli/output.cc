@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "sotp/core/errors.h"
+
 namespace sotp::cli {
 
 void OutputDir::Create() const {
@@ -37,12 +39,6 @@ void OutputDir::Write(const std::string& name, const std::string& content) const
   }
 }
 
-std::string FormatNumber(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.12g", v);
-  return buf;
-}
+std::string FormatNumber(double v) { return MessageNumber(v, 12); }
 
 }  // namespace sotp::cli

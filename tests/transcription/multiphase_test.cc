@@ -235,16 +235,8 @@ TEST(Multiphase, ContinuityRowsThatTheBoundsFixAreNotAdded) {
   }
 }
 
-// Minimum time for the double integrator from rest at 0 to rest at 1 with |u| <= 1: bang-bang,
-// T* = 2 (switch at t = 1).
-struct UnitDynamics {
-  template <typename T>
-  bool operator()(const T* x, const T* u, const T*, const T&, T* xdot) const {
-    xdot[0] = x[1];
-    xdot[1] = u[0];
-    return true;
-  }
-};
+// Minimum time for the double integrator (Dynamics above) from rest at 0 to rest at 1 with
+// |u| <= 1: bang-bang, T* = 2 (switch at t = 1).
 
 TEST(Helpers, MakeFinalTimeGivesMinimumTime) {
   Phase ph("min-time", 2, 1);
@@ -255,7 +247,7 @@ TEST(Helpers, MakeFinalTimeGivesMinimumTime) {
   ph.x0_lower = ph.x0_upper = Eigen::Vector2d(0.0, 0.0);
   ph.xf_lower = ph.xf_upper = Eigen::Vector2d(1.0, 0.0);
   ph.xf_guess = Eigen::Vector2d(1.0, 0.0);
-  ph.dynamics = MakePointFunction<2, 1, 0>(UnitDynamics{}, 2);
+  ph.dynamics = MakePointFunction<2, 1, 0>(Dynamics{}, 2);
   ph.mayer = MakeFinalTime(ph);
   Problem p;
   p.phases.push_back(ph);
@@ -283,7 +275,7 @@ TEST(Helpers, MaximizationIsReportedAsTheMaximizedValue) {
   ph.u_upper[0] = 1.0;
   ph.x0_lower = ph.x0_upper = Eigen::Vector2d(0.0, 0.0);
   ph.xf_lower[1] = ph.xf_upper[1] = 0.0;
-  ph.dynamics = MakePointFunction<2, 1, 0>(UnitDynamics{}, 2);
+  ph.dynamics = MakePointFunction<2, 1, 0>(Dynamics{}, 2);
   ph.mayer = MakeEventFunction<2, 0>(FinalX{}, 1);
   Problem p;
   p.phases.push_back(ph);

@@ -22,7 +22,8 @@ class NumericalError : public std::runtime_error {
   explicit NumericalError(const std::string& what) : std::runtime_error(what) {}
 };
 
-/// A number for an error message: %.6g, and "inf" / "-inf" / "nan" spelled out.
-std::string MessageNumber(double value);
+/// A number for a message or a text file: `significant` digits (%g), and "inf" / "-inf" / "nan"
+/// spelled out.
+std::string MessageNumber(double value, int significant = 6);
 
 }  // namespace sotp
