@@ -1,10 +1,13 @@
-# transcription: direct collocation (trapezoidal, Hermite–Simpson), interpolation, error
+# transcription: direct collocation (trapezoidal, Hermite–Simpson separated and compressed,
+# Legendre–Gauss–Radau), interpolation, error
 # estimate and the mesh-refinement driver. Depends on core only.
 add_library(sotp_transcription
   src/error_estimate.cc
+  src/lagrange.cc
   src/mesh.cc
   src/mesh_refinement.cc
   src/methods.cc
+  src/midpoint_function.cc
   src/phase_point_function.cc
   src/solution.cc
   src/transcription.cc

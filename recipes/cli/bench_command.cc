@@ -83,12 +83,13 @@ Reference FindReference(const BenchConfig& cfg, const BenchProblem& p) {
     return ref;
   }
   OcpSolveOptions o;
-  o.transcription = cfg.reference_transcription;
+  o.transcription = cfg.reference_transcription.kind;
+  o.transcription_degree = cfg.reference_transcription.degree;
   o.intervals = cfg.reference_intervals;
   o.solver = cfg.reference_solver;
   o.solver_options.tolerance = 1e-10;
   o.solver_options.max_wall_time_s = cfg.cell_time_limit_s;
-  ref.source = "fine mesh: " + ToString(o.transcription) + " N=" + std::to_string(o.intervals) +
+  ref.source = "fine mesh: " + cfg.reference_transcription.Label() + " N=" + std::to_string(o.intervals) +
                ", " + o.solver;
   try {
     const OcpSolveReport rep = SolveOcp(p.problem.problem, o);
@@ -104,17 +105,18 @@ Reference FindReference(const BenchConfig& cfg, const BenchProblem& p) {
 }
 
 Row RunCell(const BenchConfig& cfg, const BenchProblem& p, const Reference& ref,
-            TranscriptionKind transcription, const BenchSolver& solver, int intervals,
+            const TranscriptionChoice& transcription, const BenchSolver& solver, int intervals,
             double tolerance) {
   Row row;
   row.problem = p.spec.Label();
-  row.transcription = ToString(transcription);
+  row.transcription = transcription.Label();
   row.solver = solver.label;
   row.tolerance = tolerance;
   row.reference = ref.objective;
   row.reference_source = ref.source;
   OcpSolveOptions o;
-  o.transcription = transcription;
+  o.transcription = transcription.kind;
+  o.transcription_degree = transcription.degree;
   o.solver = solver.name;
   o.solver_options = solver.options;
   if (std::isfinite(tolerance)) {
@@ -276,7 +278,7 @@ int Run() {
     const Reference& ref = refs[p.spec.Label()] = FindReference(bench, p);
     std::cout << p.spec.Label() << ": reference J = " << FormatNumber(ref.objective) << " ("
               << ref.source << ")\n";
-    for (TranscriptionKind t : bench.transcriptions) {
+    for (const TranscriptionChoice& t : bench.transcriptions) {
       for (const BenchSolver& s : bench.solvers) {
         const size_t mesh = bench.refinement_axis() ? bench.refinement_tolerances.size()
                                                     : bench.intervals.size();

@@ -20,6 +20,7 @@ const std::vector<std::string> kKnownKeys = {
     "mesh_refinement", "mesh_refinement.tolerances", "mesh_refinement.tolerances.*",
     "mesh_refinement.intervals", "mesh_refinement.max_iterations",
     "reference", "reference.source", "reference.intervals", "reference.transcription",
+    "reference.transcription.*",
     "reference.solver", "cell_time_limit_s"};
 
 // The items of a list-valued key ("all"-style words and single scalars become one item).
@@ -78,25 +79,20 @@ std::vector<BenchProblem> Problems(const Config& cfg, const std::filesystem::pat
   return out;
 }
 
-std::vector<TranscriptionKind> Transcriptions(const Config& cfg) {
-  std::vector<TranscriptionKind> out;
+std::vector<TranscriptionChoice> Transcriptions(const Config& cfg) {
+  std::vector<TranscriptionChoice> out;
   const std::vector<YAML::Node> items = Items(cfg, "transcriptions");
   if (items.empty() || (items.size() == 1 && items[0].IsScalar() && items[0].Scalar() == "all")) {
     for (const auto& [name, description] : TranscriptionList()) {
-      out.push_back(ParseTranscriptionKind(name));
+      out.push_back({ParseTranscriptionKind(name), 0});
     }
     return out;
   }
   for (size_t i = 0; i < items.size(); ++i) {
+    // A name, or {name: radau, degree: K}.
     const std::string key = ItemKey("transcriptions", i);
-    const std::string name = Scalar(key, items[i]);
-    try {
-      out.push_back(ParseTranscriptionKind(name));
-    } catch (const InputError& e) {
-      std::string msg = e.what();
-      if (msg.rfind("transcription: ", 0) == 0) msg = msg.substr(15);
-      throw InputError(key + ": " + msg);
-    }
+    if (!items[i].IsMap()) Scalar(key, items[i]);
+    out.push_back(ParseTranscriptionChoice(ItemConfig(key, items[i]), key, ""));
   }
   return out;
 }
@@ -252,14 +248,8 @@ BenchConfig LoadBenchConfig(const Config& cfg, const std::filesystem::path& base
                             : *std::max_element(b.intervals.begin(), b.intervals.end());
     b.reference_intervals = 8 * largest;
   }
-  try {
-    b.reference_transcription =
-        ParseTranscriptionKind(cfg.GetString("reference.transcription", "hermite-simpson"));
-  } catch (const InputError& e) {
-    std::string msg = e.what();
-    if (msg.rfind("transcription: ", 0) == 0) msg = msg.substr(15);
-    throw InputError("reference.transcription: " + msg);
-  }
+  b.reference_transcription =
+      ParseTranscriptionChoice(cfg, "reference.transcription", "hermite-simpson");
   b.reference_solver =
       CheckedSolverName("reference.solver", cfg.GetString("reference.solver", "ipopt"));
 

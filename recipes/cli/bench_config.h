@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/problem_source.h"
+#include "cli/transcription_choice.h"
 #include "sotp/examples/problems.h"
 #include "sotp/solvers/solver.h"
 #include "sotp/transcription/solution.h"
@@ -30,7 +31,7 @@ struct BenchProblem {
 
 struct BenchConfig {
   std::vector<BenchProblem> problems;
-  std::vector<TranscriptionKind> transcriptions;
+  std::vector<TranscriptionChoice> transcriptions;
   std::vector<BenchSolver> solvers;
   /// Mesh axis: uniform interval counts, or (when refinement_tolerances is not empty) the
   /// tolerances of mesh refinement started from refinement_intervals.
@@ -42,7 +43,7 @@ struct BenchConfig {
   /// solve otherwise; "fine-mesh" always solves on the fine mesh.
   std::string reference = "auto";
   int reference_intervals = 0;  ///< fine mesh; 0 = 8 x the largest mesh of the axis
-  TranscriptionKind reference_transcription = TranscriptionKind::kHermiteSimpson;
+  TranscriptionChoice reference_transcription;
   std::string reference_solver = "ipopt";
   double cell_time_limit_s = 60.0;  ///< per solve, unless a solver's options set their own
 

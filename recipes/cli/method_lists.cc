@@ -15,11 +15,20 @@ std::vector<std::pair<std::string, std::string>> TranscriptionList() {
        "trapezoidal collocation: quadratic state, linear control interpolant"},
       {TranscriptionKind::kHermiteSimpson,
        "separated Hermite-Simpson collocation (midpoints kept): cubic state, quadratic control"},
+      {TranscriptionKind::kHermiteSimpsonCompressed,
+       "compressed Hermite-Simpson (midpoint state eliminated, midpoint control kept): cubic "
+       "state, quadratic control"},
+      {TranscriptionKind::kRadau,
+       "Legendre-Gauss-Radau collocation of degree K per interval (degree:, default " +
+           std::to_string(kDefaultRadauDegree) + "): degree-K state polynomial"},
   };
   std::vector<std::pair<std::string, std::string>> list;
   for (const auto& [kind, description] : kinds) {
-    list.emplace_back(ToString(kind), description + ", order " +
-                                          std::to_string(MethodOrder(kind)));
+    list.emplace_back(ToString(kind),
+                      description + ", order " +
+                          (kind == TranscriptionKind::kRadau
+                               ? "2K-1 at the nodes"
+                               : std::to_string(MethodOrder(kind))));
   }
   return list;
 }

@@ -13,6 +13,7 @@
 #include "cli/method_lists.h"
 #include "cli/output.h"
 #include "cli/problem_source.h"
+#include "cli/transcription_choice.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/sparse/derivative_check.h"
 #include "sotp/core/sparse/rank.h"
@@ -37,7 +38,8 @@ struct SolveArgs {
 } args;
 
 const std::vector<std::string> kKnownKeys = {
-    "problem", "problem.plugin", "problem.name", "transcription", "intervals", "derivatives", "warm_start",
+    "problem", "problem.plugin", "problem.name", "transcription", "transcription.*", "intervals",
+    "derivatives", "warm_start",
     "solver", "solver.name", "solver.options.*",
     "mesh_refinement", "mesh_refinement.tolerance", "mesh_refinement.max_iterations",
     "mesh_refinement.max_intervals", "mesh_refinement.max_new_points_per_interval"};
@@ -63,7 +65,9 @@ SolveSetup Setup(const Config& cfg, const std::filesystem::path& base_dir) {
   SolveSetup s;
   s.builtin = MakeProblem(ProblemSpecFromConfig(cfg, "problem", base_dir), "problem");
   OcpSolveOptions& o = s.options;
-  o.transcription = ParseTranscriptionKind(cfg.GetString("transcription", "hermite-simpson"));
+  const TranscriptionChoice tc = ParseTranscriptionChoice(cfg, "transcription", "hermite-simpson");
+  o.transcription = tc.kind;
+  o.transcription_degree = tc.degree;
   o.intervals = cfg.GetInt("intervals", s.builtin.default_intervals);
   if (o.intervals < 1) {
     throw InputError("intervals: must be a positive integer, got " + std::to_string(o.intervals));
@@ -128,6 +132,11 @@ std::string SolutionCsv(const examples::BuiltinProblem& b, const Solution& sol) 
       if (k < ps.intervals() && ps.xm.cols() > 0) {
         row(0.5 * (ps.t[k] + ps.t[k + 1]), ps.xm.col(k), ps.um.col(k));
       }
+      const int m = static_cast<int>(ps.interior.size());  // Radau's interior points
+      for (int j = 0; k < ps.intervals() && j < m && ps.xc.cols() > 0; ++j) {
+        row(ps.t[k] + ps.interior[j] * (ps.t[k + 1] - ps.t[k]), ps.xc.col(k * m + j),
+            ps.uc.col(k * m + j));
+      }
     }
   }
   return csv.str();
@@ -153,7 +162,8 @@ int Run() {
   SolveSetup s = Setup(cfg, std::filesystem::path(args.config).parent_path());
   s.options.progress = &std::cout;
 
-  std::cout << "sotp solve: " << s.builtin.name << ", " << ToString(s.options.transcription)
+  const TranscriptionChoice tc{s.options.transcription, s.options.transcription_degree};
+  std::cout << "sotp solve: " << s.builtin.name << ", " << tc.Label()
             << ", " << s.options.intervals << " intervals, solver " << s.options.solver
             << ", derivatives " << ToString(s.options.derivatives) << "\n";
   OcpSolveReport rep;
@@ -214,6 +224,9 @@ int Run() {
   j["final_time"] = Number(final_time);
   j["intervals"] = rep.problem->total_intervals();
   j["transcription"] = ToString(s.options.transcription);
+  if (s.options.transcription == TranscriptionKind::kRadau) {
+    j["transcription_degree"] = rep.problem->points_per_interval();
+  }
   j["solver"] = s.options.solver;
   j["derivatives"] = ToString(s.options.derivatives);
   if (s.options.derivatives == DerivativeMode::kFdColored) j["colors"] = rep.colors;

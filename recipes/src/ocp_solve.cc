@@ -50,7 +50,8 @@ OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) 
   ValidateOcpSolveOptions(options);
   problem.Validate();
   const auto solver = MakeSolver(options.solver);
-  const auto transcription = MakeTranscription(options.transcription);
+  const auto transcription =
+      MakeTranscription(options.transcription, options.transcription_degree);
   std::vector<Mesh> meshes = options.meshes;
   if (meshes.empty()) meshes.assign(problem.phases.size(), Mesh::Uniform(options.intervals));
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "midpoint_function.h"
 #include "phase_point_function.h"
 #include "sotp/core/errors.h"
 
@@ -70,6 +71,9 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
   const bool warm = WarmStartMatches(problem, warm_start);
   const std::vector<double> interior = InteriorPoints();
   const int per_interval = 1 + static_cast<int>(interior.size());
+  const bool interior_states = InteriorStates();
+  cp->points_per_interval_ = per_interval;
+  cp->interior_ = interior;
   const double sign = problem.maximize ? -1.0 : 1.0;
   nlp.set_maximization(problem.maximize);
 
@@ -149,40 +153,81 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
       const std::string where = is_first ? "start" : is_last ? "end" :
                                 (pt % per_interval == 0 ? "node " + std::to_string(pt / per_interval)
                                                         : "mid " + std::to_string(pt / per_interval));
-      lay.point_start.push_back(nlp.AddVariables(pre + "x@" + where, ph.nx, xl, xu,
-                                                 xg.cwiseMax(xl).cwiseMin(xu), x_names));
-      nlp.AddVariables(pre + "u@" + where, ph.nu, ph.u_lower, ph.u_upper,
-                       ug.cwiseMax(ph.u_lower).cwiseMin(ph.u_upper), u_names);
+      const bool has_state = interior_states || pt % per_interval == 0;
+      lay.point_start.push_back(has_state ? nlp.AddVariables(pre + "x@" + where, ph.nx, xl, xu,
+                                                             xg.cwiseMax(xl).cwiseMin(xu), x_names)
+                                          : -1);
+      lay.control_start.push_back(
+          nlp.AddVariables(pre + "u@" + where, ph.nu, ph.u_lower, ph.u_upper,
+                           ug.cwiseMax(ph.u_lower).cwiseMin(ph.u_upper), u_names));
     }
 
     // Point functions: scaled dynamics and Lagrange integrand; path constraints.
+    // At a point without state variables (compressed midpoint) a function's inputs are
+    // [x_k, u_k, x_k+1, u_k+1, u_m, p, t0, tf] and the state is eq. 15's (midpoint_function.h).
+    auto append_xu = [&](std::vector<int>& in, int pt, bool with_state) {
+      if (with_state) {
+        for (int i = 0; i < ph.nx; ++i) in.push_back(lay.point_start[pt] + i);
+      }
+      for (int i = 0; i < ph.nu; ++i) in.push_back(lay.control_start[pt] + i);
+    };
     auto inputs_of = [&](int pt) {
       std::vector<int> in;
-      for (int i = 0; i < ph.nx + ph.nu; ++i) in.push_back(lay.point_start[pt] + i);
+      if (lay.point_start[pt] >= 0) {
+        append_xu(in, pt, true);
+      } else {
+        append_xu(in, pt - 1, true);
+        append_xu(in, pt + 1, true);
+        append_xu(in, pt, false);
+      }
       for (int i = 0; i < ph.np; ++i) in.push_back(lay.t0 + 2 + i);
       in.push_back(lay.t0);
       in.push_back(lay.t0 + 1);
       return in;
     };
+    // Function of point `pt` from a point function f(x, u, p, t) (scaled by the duration or not).
+    auto point_function = [&](const std::shared_ptr<const NlpFunction>& f, int pt,
+                              bool scale) -> std::shared_ptr<const NlpFunction> {
+      auto g = std::make_shared<internal::PhasePointFunction>(f, lay.sigma[pt], scale);
+      if (lay.point_start[pt] >= 0) return g;
+      const int k = pt / per_interval;
+      return std::make_shared<internal::MidpointFunction>(
+          g, std::make_shared<internal::PhasePointFunction>(ph.dynamics, lay.sigma[pt - 1], true),
+          std::make_shared<internal::PhasePointFunction>(ph.dynamics, lay.sigma[pt + 1], true),
+          mesh.width(k), ph.nx, ph.nu, ph.np);
+    };
     std::vector<int> dyn(n_pts), lag(n_pts, -1);
     for (int pt = 0; pt < n_pts; ++pt) {
       const auto in = inputs_of(pt);
-      dyn[pt] = nlp.AddFunction(
-          std::make_shared<internal::PhasePointFunction>(ph.dynamics, lay.sigma[pt], true), in,
-          pre + "dynamics@" + std::to_string(pt));
+      dyn[pt] = nlp.AddFunction(point_function(ph.dynamics, pt, true), in,
+                                pre + "dynamics@" + std::to_string(pt));
       if (ph.lagrange) {
-        lag[pt] = nlp.AddFunction(
-            std::make_shared<internal::PhasePointFunction>(ph.lagrange, lay.sigma[pt], true), in,
-            pre + "lagrange@" + std::to_string(pt));
+        lag[pt] = nlp.AddFunction(point_function(ph.lagrange, pt, true), in,
+                                  pre + "lagrange@" + std::to_string(pt));
+      }
+      if (lay.point_start[pt] < 0) {
+        // The state bounds, which a state variable would carry, as rows on eq. 15's state.
+        const int fid = nlp.AddFunction(
+            point_function(std::make_shared<internal::StateFunction>(
+                               ph.nx, ph.nx + ph.nu + ph.np + 1),
+                           pt, false),
+            in, pre + "x@" + std::to_string(pt));
+        for (int i = 0; i < ph.nx; ++i) {
+          if (!std::isfinite(ph.x_lower[i]) && !std::isfinite(ph.x_upper[i])) continue;
+          const int r = nlp.AddConstraint(ph.x_lower[i], ph.x_upper[i],
+                                          "phase '" + ph.name + "' / mid " +
+                                              std::to_string(pt / per_interval) +
+                                              " / state bound / " + ph.state_name(i));
+          nlp.AddTerm(r, fid, i, 1.0);
+        }
       }
       lay.path_rows.emplace_back(ph.path.size(), -1);
       for (size_t ci = 0; ci < ph.path.size(); ++ci) {
         const BoundedFunction& c = ph.path[ci];
         if ((c.skip_first_point && pt == 0) || (c.skip_last_point && pt == n_pts - 1)) continue;
         lay.path_rows[pt][ci] = nlp.num_constraints();
-        const int fid = nlp.AddFunction(
-            std::make_shared<internal::PhasePointFunction>(c.function, lay.sigma[pt], false),
-            in, pre + c.name + "@" + std::to_string(pt));
+        const int fid = nlp.AddFunction(point_function(c.function, pt, false), in,
+                                        pre + c.name + "@" + std::to_string(pt));
         for (int i = 0; i < c.function->num_outputs(); ++i) {
           const std::string comp =
               i < static_cast<int>(c.component_names.size()) ? c.component_names[i]
@@ -198,16 +243,19 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
 
     // Interval rows and Lagrange quadrature.
     for (int k = 0; k < n_int; ++k) {
-      const int pk = k * per_interval, p1 = (k + 1) * per_interval;
-      const int pm = per_interval > 1 ? pk + 1 : -1;
+      const int pk = k * per_interval;
       const double h = mesh.width(k);
-      AddIntervalRows(nlp, ph, k, h, lay.point_start[pk], pm >= 0 ? lay.point_start[pm] : -1,
-                      lay.point_start[p1], dyn[pk], pm >= 0 ? dyn[pm] : -1, dyn[p1],
-                      &cp->defect_rows_);
+      IntervalPoints points;
+      for (int q = 0; q <= per_interval; ++q) {
+        points.x.push_back(lay.point_start[pk + q]);
+        points.u.push_back(lay.control_start[pk + q]);
+        points.F.push_back(dyn[pk + q]);
+      }
+      AddIntervalRows(nlp, ph, k, h, points, k == n_int - 1, &cp->defect_rows_);
       if (ph.lagrange) {
         const std::vector<double> w = QuadratureWeights(h);
         for (int q = 0; q <= per_interval; ++q) {
-          nlp.AddObjectiveTerm(lag[pk + q], 0, sign * w[q]);
+          if (w[q] != 0.0) nlp.AddObjectiveTerm(lag[pk + q], 0, sign * w[q]);
         }
       }
     }
@@ -304,7 +352,8 @@ Solution CollocationProblem::Reconstruct(const Eigen::VectorXd& xv) const {
                      std::to_string(nlp_->num_variables()) + " variables");
   }
   Solution sol;
-  const bool hs = kind_ == TranscriptionKind::kHermiteSimpson;
+  const int per = points_per_interval_;
+  const bool radau = kind_ == TranscriptionKind::kRadau;
   for (size_t j = 0; j < problem_.phases.size(); ++j) {
     const Phase& ph = problem_.phases[j];
     const PhaseLayout& lay = layout_[j];
@@ -320,29 +369,48 @@ Solution CollocationProblem::Reconstruct(const Eigen::VectorXd& xv) const {
     ps.x.resize(ph.nx, n + 1);
     ps.u.resize(ph.nu, n + 1);
     ps.f.resize(ph.nx, n + 1);
-    if (hs) {
-      ps.xm.resize(ph.nx, n);
-      ps.um.resize(ph.nu, n);
-      ps.fm.resize(ph.nx, n);
+    Eigen::MatrixXd* xi = &ps.xm;  // interior points
+    Eigen::MatrixXd* ui = &ps.um;
+    Eigen::MatrixXd* fi = &ps.fm;
+    if (radau) {
+      ps.interior = interior_;
+      xi = &ps.xc;
+      ui = &ps.uc;
+      fi = &ps.fc;
     }
+    xi->resize(ph.nx, n * (per - 1));
+    ui->resize(ph.nu, n * (per - 1));
+    fi->resize(ph.nx, n * (per - 1));
     Eigen::VectorXd z(ph.nx + ph.nu + ph.np + 1), fv(ph.nx);
-    for (int pt = 0; pt < static_cast<int>(lay.sigma.size()); ++pt) {
-      const double t = ps.t0 + lay.sigma[pt] * (ps.tf - ps.t0);
-      z.head(ph.nx + ph.nu) = xv.segment(lay.point_start[pt], ph.nx + ph.nu);
+    auto eval = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u, double t) {
+      z.head(ph.nx) = x;
+      z.segment(ph.nx, ph.nu) = u;
       z.segment(ph.nx + ph.nu, ph.np) = ps.p;
       z[ph.nx + ph.nu + ph.np] = t;
       if (!ph.dynamics->Evaluate(z.data(), fv.data())) fv.setConstant(std::nan(""));
-      const bool mid = hs && pt % 2 == 1;
-      const int k = hs ? pt / 2 : pt;
-      if (mid) {
-        ps.xm.col(k) = z.head(ph.nx);
-        ps.um.col(k) = z.segment(ph.nx, ph.nu);
-        ps.fm.col(k) = fv;
-      } else {
-        ps.t[k] = t;
-        ps.x.col(k) = z.head(ph.nx);
-        ps.u.col(k) = z.segment(ph.nx, ph.nu);
-        ps.f.col(k) = fv;
+      return fv;
+    };
+    // Nodes first: a compressed midpoint's state comes from them (eq. 15).
+    for (int k = 0; k <= n; ++k) {
+      const int pt = k * per;
+      ps.t[k] = ps.t0 + lay.sigma[pt] * (ps.tf - ps.t0);
+      ps.x.col(k) = xv.segment(lay.point_start[pt], ph.nx);
+      ps.u.col(k) = xv.segment(lay.control_start[pt], ph.nu);
+      ps.f.col(k) = eval(ps.x.col(k), ps.u.col(k), ps.t[k]);
+    }
+    for (int k = 0; k < n; ++k) {
+      for (int q = 1; q < per; ++q) {
+        const int pt = k * per + q, c = k * (per - 1) + q - 1;
+        const double t = ps.t0 + lay.sigma[pt] * (ps.tf - ps.t0);
+        if (lay.point_start[pt] >= 0) {
+          xi->col(c) = xv.segment(lay.point_start[pt], ph.nx);
+        } else {
+          const double h = ps.t[k + 1] - ps.t[k];
+          xi->col(c) = 0.5 * (ps.x.col(k) + ps.x.col(k + 1)) + h / 8.0 * (ps.f.col(k) -
+                                                                          ps.f.col(k + 1));
+        }
+        ui->col(c) = xv.segment(lay.control_start[pt], ph.nu);
+        fi->col(c) = eval(xi->col(c), ui->col(c), t);
       }
     }
     sol.phases.push_back(std::move(ps));

@@ -31,6 +31,8 @@ WarmStartMode ParseWarmStartMode(const std::string& name);
 
 struct OcpSolveOptions {
   TranscriptionKind transcription = TranscriptionKind::kHermiteSimpson;
+  /// Radau's polynomial degree K (collocation points per interval); 0 for kDefaultRadauDegree.
+  int transcription_degree = 0;
   /// Uniform intervals per phase (used when `meshes` is empty), >= 1.
   int intervals = 20;
   /// Explicit meshes, one per phase; overrides `intervals`.

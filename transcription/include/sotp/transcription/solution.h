@@ -2,7 +2,9 @@
 /// @file solution.h
 /// Trajectories reconstructed from a collocation solution, with each method's own interpolants
 /// (Kelly, "An Introduction to Trajectory Optimization", SIAM Review 59(4), 2017, §3-4):
-/// trapezoidal: linear control, quadratic state; Hermite–Simpson: quadratic control, cubic state.
+/// trapezoidal: linear control, quadratic state; Hermite–Simpson (separated or compressed):
+/// quadratic control, cubic state; Radau of degree K: the Lagrange polynomials of degree K through
+/// the K Legendre–Gauss–Radau points of the interval and its end, for the state and the control.
 
 #include <Eigen/Core>
 
@@ -13,14 +15,20 @@
 
 namespace sotp {
 
-enum class TranscriptionKind { kTrapezoidal, kHermiteSimpson };
+enum class TranscriptionKind { kTrapezoidal, kHermiteSimpson, kHermiteSimpsonCompressed, kRadau };
 
-/// "trapezoidal" | "hermite-simpson".
+/// Collocation points per interval of `radau` unless configured.
+constexpr int kDefaultRadauDegree = 3;
+
+/// "trapezoidal" | "hermite-simpson" | "hermite-simpson-compressed" | "radau".
 std::string ToString(TranscriptionKind kind);
+/// Every kind, in the order the CLI lists them.
+std::vector<TranscriptionKind> TranscriptionKinds();
 /// @throws sotp::InputError naming the value and the accepted names.
 TranscriptionKind ParseTranscriptionKind(const std::string& name);
-/// Order of accuracy p of the method (the p of the paper's eq. 26-27): 2 or 4.
-int MethodOrder(TranscriptionKind kind);
+/// Order of accuracy p of the method (the p of the paper's eq. 26-27): 2 trapezoidal, 4
+/// Hermite–Simpson, 2K - 1 at the nodes for Radau of degree K (`degree`, ignored otherwise).
+int MethodOrder(TranscriptionKind kind, int degree = kDefaultRadauDegree);
 
 struct PhaseSolution {
   std::string name;
@@ -33,6 +41,12 @@ struct PhaseSolution {
   Eigen::MatrixXd u;   ///< controls at nodes, nu x (N+1)
   Eigen::MatrixXd f;   ///< dynamics dx/dt at nodes, nx x (N+1)
   Eigen::MatrixXd xm, um, fm;  ///< Hermite–Simpson midpoints, nx|nu x N (empty otherwise)
+  /// Radau: the K - 1 collocation points of each interval after its first node, at normalized
+  /// offsets `interior` in (0, 1); column k (K - 1) + j is point j of interval k (empty
+  /// otherwise). The state and control interpolants of interval k go through node k, these
+  /// points and node k+1.
+  std::vector<double> interior;
+  Eigen::MatrixXd xc, uc, fc;
 
   int intervals() const { return static_cast<int>(t.size()) - 1; }
   int nx() const { return static_cast<int>(x.rows()); }
@@ -43,7 +57,7 @@ struct PhaseSolution {
   Eigen::VectorXd State(double time) const;
   Eigen::VectorXd StateRate(double time) const;
   /// Second time derivative of the state interpolant (piecewise constant for trapezoidal,
-  /// piecewise linear for Hermite–Simpson; discontinuous at the nodes).
+  /// piecewise linear for Hermite–Simpson, degree K - 2 for Radau; discontinuous at the nodes).
   Eigen::VectorXd StateAcceleration(double time) const;
   Eigen::VectorXd Control(double time) const;
 };

@@ -4,13 +4,21 @@
 /// solution back into trajectories. It builds the NLP; it never solves it.
 ///
 /// Per phase the variables are [t0, tf, p, then for every collocation point (x, u)], the points
-/// being the mesh nodes and, for Hermite–Simpson in separated form, the interval midpoints. With
-/// F = (tf - t0) f(x, u, p, t) the dynamics in normalized time, the constraints per interval are
+/// being the mesh nodes and each interval's interior points (Hermite–Simpson: the midpoint;
+/// Radau of degree K: K - 1 Legendre–Gauss–Radau points). With F = (tf - t0) f(x, u, p, t) the
+/// dynamics in normalized time, the constraints per interval are
 ///  - trapezoidal:      x_{k+1} - x_k - h/2 (F_k + F_{k+1}) = 0
 ///  - Hermite–Simpson:  x_{k+1} - x_k - h/6 (F_k + 4 F_m + F_{k+1}) = 0                (eq. 14)
 ///                      x_m - (x_k + x_{k+1})/2 - h/8 (F_k - F_{k+1}) = 0              (eq. 15)
+///  - Hermite–Simpson compressed: eq. 14 only; the midpoint has a control but no state
+///    variable, x_m being eq. 15's expression of the node states and dynamics (Betts 2010 §4.6)
+///  - Radau (K points s_0 = 0 < ... < s_{K-1} < 1 of the interval, s_K = 1 the next node):
+///                      sum_j D_ij x_j - h F_i = 0,  i = 0..K-1,  D_ij = l_j'(s_i)
+///    with l_j the Lagrange polynomials of s_0..s_K; the control at the phase's last node (no
+///    collocation point) is the extrapolation of the last interval's controls.
 /// (h the normalized interval width), path constraints hold at every collocation point
-/// (eq. 16), and the Lagrange term uses the matching quadrature (trapezoid / Simpson).
+/// (eq. 16; for compressed Hermite–Simpson also the state bounds at the midpoints, as rows), and
+/// the Lagrange term uses the matching quadrature (trapezoid / Simpson / Radau).
 
 #include <Eigen/Core>
 
@@ -48,11 +56,11 @@ class CollocationProblem {
   double MaxDefect(const Eigen::VectorXd& x);
 
   /// NLP variable index of the state (x) / control (u) block at collocation point `point` of
-  /// `phase`. Points are numbered node 0, [mid 0], node 1, ... (midpoints for Hermite–Simpson).
+  /// `phase`. Points are numbered node 0, interior points of interval 0, node 1, ... (the
+  /// midpoint for Hermite–Simpson). The state index is -1 at a compressed Hermite–Simpson
+  /// midpoint (no state variable there).
   int state_index(int phase, int point) const { return layout_[phase].point_start[point]; }
-  int control_index(int phase, int point) const {
-    return layout_[phase].point_start[point] + problem_.phases[phase].nx;
-  }
+  int control_index(int phase, int point) const { return layout_[phase].control_start[point]; }
   int t0_index(int phase) const { return layout_[phase].t0; }
   int tf_index(int phase) const { return layout_[phase].t0 + 1; }
   int parameter_index(int phase) const { return layout_[phase].t0 + 2; }
@@ -65,13 +73,17 @@ class CollocationProblem {
     return layout_[phase].path_rows[point][path];
   }
   /// Point index of node k.
-  int node_point(int k) const { return kind_ == TranscriptionKind::kHermiteSimpson ? 2 * k : k; }
+  int node_point(int k) const { return k * points_per_interval_; }
+  /// Collocation points per interval counting its first node (1 trapezoidal, 2 Hermite–Simpson,
+  /// K Radau).
+  int points_per_interval() const { return points_per_interval_; }
 
  private:
   friend class Transcription;
   struct PhaseLayout {
     int t0 = 0;                    // t0, tf, p follow
-    std::vector<int> point_start;  // per collocation point: x then u
+    std::vector<int> point_start;    // per collocation point: x (-1 if none)
+    std::vector<int> control_start;  // per collocation point: u
     std::vector<double> sigma;     // normalized time per point
     std::vector<std::vector<int>> path_rows;  // per point, per path constraint: first row or -1
   };
@@ -80,19 +92,23 @@ class CollocationProblem {
   Problem problem_;
   std::vector<Mesh> meshes_;
   TranscriptionKind kind_ = TranscriptionKind::kHermiteSimpson;
+  int points_per_interval_ = 2;
+  std::vector<double> interior_;
   std::unique_ptr<Nlp> nlp_;
   std::vector<PhaseLayout> layout_;
   std::vector<int> defect_rows_;
 };
 
-/// A collocation method. MakeTranscription gives the two built-in ones.
+/// A collocation method. MakeTranscription gives the built-in ones.
 class Transcription {
  public:
   virtual ~Transcription() = default;
   virtual TranscriptionKind kind() const = 0;
   std::string name() const { return ToString(kind()); }
-  /// Order p of the method (2 trapezoidal, 4 Hermite–Simpson).
-  int order() const { return MethodOrder(kind()); }
+  /// Polynomial degree K (collocation points per interval) of Radau; 0 for the others.
+  virtual int degree() const { return 0; }
+  /// Order p of the method (2 trapezoidal, 4 Hermite–Simpson, 2K - 1 Radau).
+  int order() const { return MethodOrder(kind(), degree()); }
 
   /// Builds the NLP of `problem` on `meshes` (one per phase). The initial point comes from
   /// `warm_start` (interpolated with its own interpolants) if given and shaped like the
@@ -116,16 +132,28 @@ class Transcription {
   /// Quadrature weights of node k, the interior points, node k+1 for an interval of width h
   /// (the method's quadrature of the Lagrange term).
   virtual std::vector<double> QuadratureWeights(double h) const = 0;
+  /// Whether the interior points carry state variables (false: compressed Hermite–Simpson,
+  /// whose midpoint state is eq. 15's expression of the node values).
+  virtual bool InteriorStates() const { return true; }
+
+  /// The variables and dynamics of one interval's points: node k, the interior points, node
+  /// k+1. `x` / `u` the first state / control index (x -1 where there is no state variable),
+  /// `F` the id of the scaled-dynamics function at the point.
+  struct IntervalPoints {
+    std::vector<int> x, u, F;
+  };
 
  protected:
-  /// Adds the collocation rows of interval k of a phase. `xk`, `xm`, `x1` are the state
-  /// indices of node k, the midpoint (-1 if none), node k+1; `Fk`, `Fm`, `F1` the ids of the
-  /// scaled-dynamics functions at those points (-1 if none); h the normalized width.
-  virtual void AddIntervalRows(Nlp& nlp, const Phase& phase, int interval, double h, int xk,
-                               int xm, int x1, int Fk, int Fm, int F1,
+  /// Adds the collocation rows of interval k of a phase (h the normalized width, `last` for the
+  /// phase's last interval); the defect rows' indices go to `defect_rows`.
+  virtual void AddIntervalRows(Nlp& nlp, const Phase& phase, int interval, double h,
+                               const IntervalPoints& points, bool last,
                                std::vector<int>* defect_rows) const = 0;
 };
 
-std::unique_ptr<Transcription> MakeTranscription(TranscriptionKind kind);
+/// The method of `kind`; `degree` is Radau's K (collocation points per interval), 0 for its
+/// default kDefaultRadauDegree, ignored by the others.
+/// @throws sotp::InputError for a Radau degree < 0 or above 30.
+std::unique_ptr<Transcription> MakeTranscription(TranscriptionKind kind, int degree = 0);
 
 }  // namespace sotp
