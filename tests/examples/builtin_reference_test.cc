@@ -1,4 +1,4 @@
-// Known-answer suite: every built-in problem with a reference value, under both transcriptions
+// Known-answer suite: every built-in problem with a reference value, under every transcription
 // and the backends that take it where the size allows, solved through the one-call driver (SolveOcp), and
 // the two backends against each other on the same NLP.
 //
@@ -14,6 +14,11 @@
 //   brachistochrone    20: 1.8e-6           80: 2.1e-5     (40: 7.9e-5)
 //   double-integrator  20: 8.5e-9           80: 3.1e-4     (40: 1.25e-3)
 //   robot-arm          20: 7.5e-5           80: 2.4e-4     (40: 1.3e-3)
+//
+// hermite-simpson-compressed gives the separated form's solution (same errors, same meshes);
+// radau (K = 3) at 20 intervals: block-move 1.1e-14, lq-scalar 3.3e-11, bryson-denham 1.9e-5,
+// brachistochrone 1.7e-6 (the reference's own last digit; 1.7e-6 at 10 intervals too),
+// double-integrator 7.8e-9, robot-arm 3.0e-5 (10 intervals: 4.6e-4).
 //
 // nlopt-slsqp is dense (O(n^3) per iteration): it gets the reference checks only where
 // <= 40 intervals meet the tolerance, and the Ipopt comparison on meshes chosen to keep each
@@ -36,6 +41,8 @@ namespace {
 
 constexpr TranscriptionKind kHS = TranscriptionKind::kHermiteSimpson;
 constexpr TranscriptionKind kTrap = TranscriptionKind::kTrapezoidal;
+constexpr TranscriptionKind kHSC = TranscriptionKind::kHermiteSimpsonCompressed;
+constexpr TranscriptionKind kRadau = TranscriptionKind::kRadau;  // degree 3
 
 struct Case {
   std::string problem;
@@ -90,6 +97,19 @@ const std::vector<Case>& ReferenceCases() {
       {"robot-arm", kHS, "ipopt", 20, 1e-3},
       {"robot-arm", kHS, "ipopt", 50, 1e-3},
       {"robot-arm", kTrap, "ipopt", 80, 1e-3},
+      // The compressed Hermite-Simpson and Radau (degree 3) transcriptions.
+      {"block-move", kHSC, "ipopt", 20, 1e-6},
+      {"lq-scalar", kHSC, "ipopt", 40, 1e-8},
+      {"bryson-denham", kHSC, "ipopt", 20, 1e-3},
+      {"brachistochrone", kHSC, "ipopt", 20, 1e-4},
+      {"double-integrator", kHSC, "ipopt", 20, 1e-3},
+      {"robot-arm", kHSC, "ipopt", 20, 1e-3},
+      {"block-move", kRadau, "ipopt", 20, 1e-6},
+      {"lq-scalar", kRadau, "ipopt", 20, 1e-8},
+      {"bryson-denham", kRadau, "ipopt", 20, 1e-3},
+      {"brachistochrone", kRadau, "ipopt", 20, 1e-4},
+      {"double-integrator", kRadau, "ipopt", 20, 1e-3},
+      {"robot-arm", kRadau, "ipopt", 20, 1e-3},
       // The L-BFGS preset on the Hermite-Simpson meshes above (same NLPs, other Hessian).
       {"block-move", kHS, "ipopt-lbfgs", 20, 1e-6},
       {"lq-scalar", kHS, "ipopt-lbfgs", 40, 1e-8},

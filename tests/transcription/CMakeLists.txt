@@ -5,6 +5,7 @@ if(SOTP_WITH_IPOPT AND TARGET sotp::examples)
   add_executable(sotp_transcription_tests
     accuracy_test.cc
     convergence_test.cc
+    methods_test.cc
     derivatives_test.cc
     interpolation_test.cc
     mesh_test.cc

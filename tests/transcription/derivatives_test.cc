@@ -247,12 +247,13 @@ TEST_P(TimeDependentDerivatives, CheckerCatchesAWrongHessian) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, TimeDependentDerivatives,
-                         ::testing::Values(TranscriptionKind::kHermiteSimpson,
-                                           TranscriptionKind::kTrapezoidal),
+                         ::testing::ValuesIn(TranscriptionKinds()),
                          [](const auto& info) {
-                           return info.param == TranscriptionKind::kHermiteSimpson
-                                      ? std::string("HermiteSimpson")
-                                      : std::string("Trapezoidal");
+                           std::string n = ToString(info.param);
+                           for (char& c : n) {
+                             if (c == '-') c = '_';
+                           }
+                           return n;
                          });
 
 }  // namespace

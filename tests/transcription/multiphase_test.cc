@@ -77,6 +77,7 @@ struct Solved {
 
 Solved Solve(const Problem& p, TranscriptionKind kind, const std::vector<Mesh>& meshes) {
   auto cp = MakeTranscription(kind)->Build(p, meshes);
+  EXPECT_EQ(cp->meshes().size(), p.phases.size());
   SolverOptions options;
   options.tolerance = 1e-10;
   SolveResult r = MakeSolver("ipopt")->Solve(cp->nlp(), options);
@@ -369,6 +370,63 @@ TEST(Messages, EndpointBoundsOutsideTheStateBoundsShowBothIntervals) {
         << e.what();
   }
 }
+
+}  // namespace
+}  // namespace sotp
+
+namespace sotp {
+namespace {
+
+// Compressed Hermite–Simpson and Radau (degree 3) reproduce the cubic optimum exactly too, so the
+// multiphase cases above give J = 12 with them: continuity linkages on unequal meshes, a general
+// linkage function, and a free switching time.
+class MultiphaseNewMethods : public ::testing::TestWithParam<TranscriptionKind> {};
+
+TEST_P(MultiphaseNewMethods, LinkagesAndFreeSwitchingTimeGiveTheOnePhaseOptimum) {
+  const TranscriptionKind kind = GetParam();
+  Problem p = TwoPhaseBlockMove(0.3);
+  p.LinkConsecutivePhases();
+  const Solved a = Solve(p, kind, {Mesh::Uniform(5), Mesh::FromPoints({0.0, 0.4, 1.0})});
+  EXPECT_NEAR(a.objective, 12.0, 12.0 * 1e-6);
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i / 100.0;
+    const PhaseSolution& ps = t <= 0.3 ? a.solution.phases[0] : a.solution.phases[1];
+    EXPECT_NEAR(ps.State(t)[0], 3 * t * t - 2 * t * t * t, 1e-7) << t;
+    EXPECT_NEAR(ps.Control(t)[0], 6 - 12 * t, 1e-6) << t;
+  }
+
+  Problem g = TwoPhaseBlockMove(0.5);
+  Linkage l;
+  l.phase_a = 0;
+  l.phase_b = 1;
+  l.continuity = false;
+  l.function.name = "state jump";
+  l.function.function = MakeAutoDiff<6>(StateJump{}, 6, 2);
+  l.function.lower = l.function.upper = Eigen::Vector2d::Zero();
+  g.linkages.push_back(l);
+  EXPECT_NEAR(Solve(g, kind, {Mesh::Uniform(4), Mesh::Uniform(4)}).objective, 12.0, 12.0 * 1e-6);
+
+  Problem f;
+  f.phases.push_back(BlockPhase("first", EndpointBounds::Fixed(0.0),
+                                EndpointBounds::Free(0.2, 0.8), true, false));
+  f.phases.push_back(BlockPhase("second", EndpointBounds::Free(0.2, 0.8),
+                                EndpointBounds::Fixed(1.0), false, true));
+  f.phases[0].tf_guess = 0.6;
+  f.phases[1].t0_guess = 0.4;
+  f.LinkConsecutivePhases();
+  const Solved s = Solve(f, kind, {Mesh::Uniform(6), Mesh::Uniform(6)});
+  EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-6);
+  EXPECT_NEAR(s.solution.phases[0].tf, s.solution.phases[1].t0, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, MultiphaseNewMethods,
+                         ::testing::Values(TranscriptionKind::kHermiteSimpsonCompressed,
+                                           TranscriptionKind::kRadau),
+                         [](const auto& info) {
+                           return info.param == TranscriptionKind::kRadau
+                                      ? std::string("Radau")
+                                      : std::string("HermiteSimpsonCompressed");
+                         });
 
 }  // namespace
 }  // namespace sotp

@@ -51,7 +51,7 @@ TEST_P(Refinement, ReducesTheResidualAndReportsEachIteration) {
   const examples::BuiltinProblem bp = examples::MakeProblem(name);
   const auto transcription = MakeTranscription(kind);
   MeshRefinementOptions options;
-  options.tolerance = kind == TranscriptionKind::kHermiteSimpson ? 1e-6 : 1e-4;
+  options.tolerance = kind == TranscriptionKind::kTrapezoidal ? 1e-4 : 1e-6;
   options.max_iterations = 6;
   std::ostringstream progress;
   const MeshRefinementResult r = RefineMesh(bp.problem, *transcription, {Mesh::Uniform(8)},
@@ -102,7 +102,10 @@ INSTANTIATE_TEST_SUITE_P(
     Problems, Refinement,
     ::testing::Values(std::make_tuple("bryson-denham", TranscriptionKind::kHermiteSimpson),
                       std::make_tuple("brachistochrone", TranscriptionKind::kHermiteSimpson),
-                      std::make_tuple("bryson-denham", TranscriptionKind::kTrapezoidal)),
+                      std::make_tuple("bryson-denham", TranscriptionKind::kTrapezoidal),
+                      std::make_tuple("bryson-denham", TranscriptionKind::kHermiteSimpsonCompressed),
+                      std::make_tuple("bryson-denham", TranscriptionKind::kRadau),
+                      std::make_tuple("brachistochrone", TranscriptionKind::kRadau)),
     [](const auto& info) {
       std::string n = std::get<0>(info.param) + "_" + ToString(std::get<1>(info.param));
       for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
