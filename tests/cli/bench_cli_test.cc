@@ -66,6 +66,30 @@ double Num(const std::map<std::string, std::string>& row, const std::string& key
   return std::stod(row.at(key));
 }
 
+TEST_F(BenchCli, RadauDegreesAndCompressedHermiteSimpsonAreColumnsOfTheirOwn) {
+  const RunResult r = Bench(
+      "problems: [lq-scalar]\n"
+      "transcriptions: [hermite-simpson-compressed, radau, {name: radau, degree: 5}]\n"
+      "solvers: [ipopt]\n"
+      "solver_options: {tolerance: 1e-12}\n"
+      "intervals: [4]\n",
+      {"--no-plots"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = ReadCsv(dir_ / "out" / "bench.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  std::map<std::string, double> err;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("status"), "solved") << row.at("message");
+    err[row.at("transcription")] = Num(row, "relative_error");
+  }
+  ASSERT_TRUE(err.count("hermite-simpson-compressed"));
+  ASSERT_TRUE(err.count("radau(K=3)"));
+  ASSERT_TRUE(err.count("radau(K=5)"));
+  // Measured: 6.0e-6 (HS compressed), 1.0e-7 (K = 3), 5.4e-15 (K = 5) at 4 intervals.
+  EXPECT_LT(err["radau(K=3)"], 0.1 * err["hermite-simpson-compressed"]);
+  EXPECT_LT(err["radau(K=5)"], 1e-4 * err["radau(K=3)"]);
+}
+
 TEST_F(BenchCli, MatrixRowsErrorsAndTrapezoidalOrder) {
   const RunResult r = Bench(
       "problems: [block-move, lq-scalar]\n"
@@ -202,8 +226,16 @@ const std::string kMesh = "intervals: [10]\n";
 INSTANTIATE_TEST_SUITE_P(
     Cases, BenchCliBadInput,
     ::testing::Values(
-        BadBench{"UnknownTranscription", "transcriptions: [trapezoidal, radau]\n" + kMesh,
-                 {"transcriptions[1]", "'radau'"}},
+        BadBench{"UnknownTranscription", "transcriptions: [trapezoidal, gauss]\n" + kMesh,
+                 {"transcriptions[1]", "'gauss'"}},
+        BadBench{"RadauDegreeZero", "transcriptions: [radau, {name: radau, degree: 0}]\n" + kMesh,
+                 {"transcriptions[1].degree", "0"}},
+        BadBench{"RadauDegreeNotAnInteger",
+                 "transcriptions: [{name: radau, degree: 2.5}]\n" + kMesh,
+                 {"transcriptions[0].degree", "2.5"}},
+        BadBench{"DegreeOnHermiteSimpson",
+                 "transcriptions: [{name: hermite-simpson, degree: 3}]\n" + kMesh,
+                 {"transcriptions[0].degree", "only radau"}},
         BadBench{"UnknownSolver", "solvers: [snopt]\n" + kMesh, {"solvers[0]", "'snopt'"}},
         BadBench{"UnknownSolverOption", "solvers: [{name: nlopt-mma, options: {ftol_rell: 1}}]\n" +
                                             kMesh,

@@ -108,6 +108,31 @@ TEST_F(SolveCli, SetCreatesNestedKeysAndTrapezoidal) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 9);  // header + nodes only
 }
 
+TEST_F(SolveCli, RadauWithADegreeAndCompressedHermiteSimpson) {
+  // lq-scalar, J* = coth(1)/2: Radau of degree 4 on 8 intervals is within 1e-10 relative.
+  const RunResult r = RunSotp({"solve",
+                               WriteConfig("problem: lq-scalar\nintervals: 8\n"
+                                           "transcription: {name: radau, degree: 4}\n"
+                                           "solver: {options: {tolerance: 1e-12}}\n"),
+                               "--out", Out()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("radau(K=4)"), std::string::npos) << r.output;
+  const nlohmann::json j = Summary();
+  EXPECT_EQ(j["transcription"], "radau");
+  EXPECT_EQ(j["transcription_degree"], 4);
+  const double exact = 0.5 / std::tanh(1.0);
+  EXPECT_NEAR(j["objective"].get<double>(), exact, 1e-10 * exact);
+  const std::string csv = ReadFile(dir_ / "out" / "solution.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 9 + 8 * 3);  // nodes + LGR points
+
+  const RunResult c = RunSotp({"solve", WriteConfig("problem: lq-scalar\nintervals: 8\n"),
+                               "--out", Out(), "--set", "transcription=hermite-simpson-compressed"});
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(Summary()["transcription"], "hermite-simpson-compressed");
+  const std::string csv2 = ReadFile(dir_ / "out" / "solution.csv");
+  EXPECT_EQ(std::count(csv2.begin(), csv2.end(), '\n'), 1 + 9 + 8);  // nodes + midpoints
+}
+
 TEST_F(SolveCli, MeshRefinementReportsEachIteration) {
   const RunResult r = RunSotp(
       {"solve",
@@ -146,7 +171,8 @@ TEST_F(SolveCli, ListPrintsEveryProblemTranscriptionAndSolver) {
   for (const char* name : {"problems:", "block-move\t", "lq-scalar\t", "bryson-denham\t",
                            "brachistochrone\t", "double-integrator\t", "robot-arm\t",
                            "cart-pole\t", "transcriptions:", "trapezoidal\t",
-                           "hermite-simpson\t", "solvers:", "ipopt\t", "ipopt-lbfgs\t",
+                           "hermite-simpson\t", "hermite-simpson-compressed\t", "radau\t",
+                           "solvers:", "ipopt\t", "ipopt-lbfgs\t",
                            "nlopt-slsqp\t", "nlopt-auglag\t", "nlopt-mma\t", "nlopt-ccsaq\t"}) {
     EXPECT_NE(r.output.find(name), std::string::npos) << name << " missing from:\n" << r.output;
   }
@@ -157,7 +183,8 @@ TEST_F(SolveCli, ListOfOneKindHasOneLinePerMethod) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> kinds = {
       {"--list-solvers",
        {"ipopt", "ipopt-lbfgs", "nlopt-slsqp", "nlopt-auglag", "nlopt-mma", "nlopt-ccsaq"}},
-      {"--list-transcriptions", {"trapezoidal", "hermite-simpson"}},
+      {"--list-transcriptions",
+       {"trapezoidal", "hermite-simpson", "hermite-simpson-compressed", "radau"}},
       {"--list-problems", {"block-move", "lq-scalar", "bryson-denham", "brachistochrone",
                            "double-integrator", "robot-arm", "cart-pole"}}};
   for (const auto& [flag, names] : kinds) {
@@ -216,6 +243,25 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"UnknownSolver", kBase + "solver: {name: cplex}\n", {}, {"solver.name", "cplex"}},
         BadInput{"UnknownTranscription", kBase + "transcription: euler\n", {},
                  {"transcription", "euler"}},
+        BadInput{"UnknownTranscriptionInMap", kBase + "transcription: {name: gauss}\n", {},
+                 {"transcription.name", "gauss"}},
+        BadInput{"RadauDegreeZero", kBase + "transcription: {name: radau, degree: 0}\n", {},
+                 {"transcription.degree", "0"}},
+        BadInput{"RadauDegreeNegative", kBase + "transcription: {name: radau, degree: -2}\n", {},
+                 {"transcription.degree", "-2"}},
+        BadInput{"RadauDegreeNotAnInteger",
+                 kBase + "transcription: {name: radau, degree: 3.5}\n", {},
+                 {"transcription.degree", "3.5"}},
+        BadInput{"RadauDegreeNotANumber", kBase + "transcription: {name: radau, degree: four}\n",
+                 {}, {"transcription.degree", "four"}},
+        BadInput{"RadauDegreeSet", kBase + "transcription: {name: radau}\n",
+                 {"transcription.degree=0"}, {"transcription.degree", "0"}},
+        BadInput{"DegreeOnTrapezoidal",
+                 kBase + "transcription: {name: trapezoidal, degree: 2}\n", {},
+                 {"transcription.degree", "only radau"}},
+        BadInput{"UnknownTranscriptionKey",
+                 kBase + "transcription: {name: radau, order: 2}\n", {},
+                 {"transcription", "order"}},
         BadInput{"UnknownTopLevelKey", kBase + "intervalz: 10\n", {}, {"intervalz"}},
         BadInput{"UnknownSectionKey", kBase + "mesh_refinement: {tolerance: 1e-6, tol: 2}\n", {},
                  {"mesh_refinement.tol"}},
