@@ -76,7 +76,7 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
   MeshRefinementResult result;
   Solution previous;
   const Solution* guess = warm_start;
-  const double nominal_rate = transcription.order() + 1.0;
+  const double nominal_rate = transcription.refinement_order() + 1.0;
   // Per phase per interval of the current mesh: the interval it was split from on the previous
   // mesh (-1 if it was not split), that parent's error and the pieces it was cut into, and the
   // rate to split it with next.
@@ -205,7 +205,7 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
     if (it == options.max_iterations) break;
     bool too_big = false;
     for (size_t j = 0; j < meshes.size(); ++j) {
-      const auto pieces = PiecesFromErrors(rec.errors[j], tolerance, transcription.order(),
+      const auto pieces = PiecesFromErrors(rec.errors[j], tolerance, transcription.refinement_order(),
                                            options.max_new_points_per_interval, &rates[j]);
       meshes[j] = meshes[j].Split(pieces);
       parent[j].clear();

@@ -115,6 +115,7 @@ class Radau final : public Transcription {
   }
   TranscriptionKind kind() const override { return TranscriptionKind::kRadau; }
   int degree() const override { return K_; }
+  int refinement_order() const override { return K_; }
   std::vector<double> InteriorPoints() const override {
     return std::vector<double>(s_.begin() + 1, s_.end());
   }

@@ -3,8 +3,9 @@
 /// A generic mesh-refinement driver (the paper's Algorithm 1, eqs. 25-27): solve, estimate the
 /// error of every interval, and split the intervals whose error exceeds the tolerance into
 /// 1 + I_k equal parts, I_k the smallest count with e_k (1 + I_k)^-r <= tol (eq. 27 with
-/// r = p + 1, p the method's order), warm-starting each new NLP from the interpolated previous
-/// solution. Solving is a callback, so this layer does not depend on any solver backend.
+/// r = p + 1, p = Transcription::refinement_order()), warm-starting each new NLP from the
+/// interpolated previous solution. Solving is a callback, so this layer does not depend on any
+/// solver backend.
 ///
 /// The default error is EstimateDiscretizationError (relative: dynamics residual and objective
 /// quadrature, error_estimate.h). Where the solution is not smooth (a switch, a singular arc) the

@@ -109,6 +109,11 @@ class Transcription {
   virtual int degree() const { return 0; }
   /// Order p of the method (2 trapezoidal, 4 Hermite–Simpson, 2K - 1 Radau).
   int order() const { return MethodOrder(kind(), degree()); }
+  /// The p with which mesh refinement expects an interval's estimated error to fall like
+  /// h^(p+1) (eq. 27). order() for trapezoidal and Hermite–Simpson; K for Radau, whose
+  /// estimate (the residual of its degree-K interpolant between the collocation points) falls
+  /// like h^(K+1) although its node values converge like h^(2K-1).
+  virtual int refinement_order() const { return order(); }
 
   /// Builds the NLP of `problem` on `meshes` (one per phase). The initial point comes from
   /// `warm_start` (interpolated with its own interpolants) if given and shaped like the
