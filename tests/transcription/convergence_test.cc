@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "fitted_order.h"
 #include "sotp/examples/problems.h"
 #include "sotp/solvers/registry.h"
 #include "sotp/transcription/transcription.h"
@@ -65,16 +66,7 @@ double MaxCollocationPointError(const PhaseSolution& ps) {
   return worst;
 }
 
-// Least-squares slope of log(error) against log(h).
-double FittedOrder(const std::vector<int>& intervals, const std::vector<double>& errors) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = static_cast<double>(intervals.size());
-  for (size_t i = 0; i < intervals.size(); ++i) {
-    const double x = std::log(1.0 / intervals[i]), y = std::log(errors[i]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
+using testing_support::FittedOrder;
 
 struct OrderCase {
   TranscriptionKind kind;

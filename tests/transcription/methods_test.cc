@@ -15,6 +15,7 @@
 
 #include "sotp/core/errors.h"
 #include "sotp/core/point_function.h"
+#include "fitted_order.h"
 #include "sotp/examples/problems.h"
 #include "sotp/solvers/registry.h"
 #include "sotp/transcription/error_estimate.h"
@@ -49,16 +50,7 @@ MethodRun SolveWith(const Problem& problem, TranscriptionKind kind, int degree,
   return run;
 }
 
-// Least-squares slope of log(error) against log(h).
-double FittedOrder(const std::vector<int>& intervals, const std::vector<double>& errors) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = static_cast<double>(intervals.size());
-  for (size_t i = 0; i < intervals.size(); ++i) {
-    const double x = std::log(1.0 / intervals[i]), y = std::log(errors[i]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
+using testing_support::FittedOrder;
 
 double MaxNodeError(const PhaseSolution& ps) {
   double worst = 0.0;
@@ -205,7 +197,9 @@ TEST(Radau, ObjectiveConvergesExponentiallyInTheDegree) {
     char line[64];
     std::snprintf(line, sizeof(line), "  K = %d: relative J error %.3e\n", K, e);
     table += line;
-    if (K > 1 && previous > 1e-12) EXPECT_LT(e, previous / 10.0) << table;
+    if (K > 1 && previous > 1e-12) {
+      EXPECT_LT(e, previous / 10.0) << table;
+    }
     previous = e;
   }
   EXPECT_LT(previous, 1e-12) << table;

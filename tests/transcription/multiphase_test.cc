@@ -85,6 +85,33 @@ Solved Solve(const Problem& p, TranscriptionKind kind, const std::vector<Mesh>& 
   return {cp->Objective(r.x), cp->Reconstruct(r.x), r};
 }
 
+// Two-phase block-move at 0.5 joined by the general linkage function StateJump = 0.
+Problem FunctionLinkedBlockMove() {
+  Problem p = TwoPhaseBlockMove(0.5);
+  Linkage l;
+  l.phase_a = 0;
+  l.phase_b = 1;
+  l.continuity = false;
+  l.function.name = "state jump";
+  l.function.function = MakeAutoDiff<6>(StateJump{}, 6, 2);
+  l.function.lower = l.function.upper = Eigen::Vector2d::Zero();
+  p.linkages.push_back(l);
+  return p;
+}
+
+// Two-phase block-move whose switching time is free in [0.2, 0.8], continuity-linked.
+Problem FreeSwitchBlockMove() {
+  Problem p;
+  p.phases.push_back(BlockPhase("first", EndpointBounds::Fixed(0.0),
+                                EndpointBounds::Free(0.2, 0.8), true, false));
+  p.phases.push_back(BlockPhase("second", EndpointBounds::Free(0.2, 0.8),
+                                EndpointBounds::Fixed(1.0), false, true));
+  p.phases[0].tf_guess = 0.6;
+  p.phases[1].t0_guess = 0.4;
+  p.LinkConsecutivePhases();
+  return p;
+}
+
 TEST(Multiphase, ContinuityLinkagesGiveTheOnePhaseOptimum) {
   for (double split : {0.5, 0.3}) {
     Problem p = TwoPhaseBlockMove(split);
@@ -107,15 +134,7 @@ TEST(Multiphase, ContinuityLinkagesGiveTheOnePhaseOptimum) {
 }
 
 TEST(Multiphase, GeneralLinkageFunctionGivesTheOnePhaseOptimum) {
-  Problem p = TwoPhaseBlockMove(0.5);
-  Linkage l;
-  l.phase_a = 0;
-  l.phase_b = 1;
-  l.continuity = false;
-  l.function.name = "state jump";
-  l.function.function = MakeAutoDiff<6>(StateJump{}, 6, 2);
-  l.function.lower = l.function.upper = Eigen::Vector2d::Zero();
-  p.linkages.push_back(l);
+  const Problem p = FunctionLinkedBlockMove();
   const Solved s =
       Solve(p, TranscriptionKind::kHermiteSimpson, {Mesh::Uniform(4), Mesh::Uniform(4)});
   EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-6);
@@ -134,14 +153,7 @@ TEST(Multiphase, WithoutLinkageThePhasesAreIndependent) {
 TEST(Multiphase, FreeSwitchingTimeAndTrapezoidal) {
   // The switch time is free in [0.2, 0.8]; continuity ties tf of the first phase to t0 of the
   // second. Trapezoidal on 2 x 40 intervals: J within 1e-3 of 12 (second order in h).
-  Problem p;
-  p.phases.push_back(BlockPhase("first", EndpointBounds::Fixed(0.0),
-                                EndpointBounds::Free(0.2, 0.8), true, false));
-  p.phases.push_back(BlockPhase("second", EndpointBounds::Free(0.2, 0.8),
-                                EndpointBounds::Fixed(1.0), false, true));
-  p.phases[0].tf_guess = 0.6;
-  p.phases[1].t0_guess = 0.4;
-  p.LinkConsecutivePhases();
+  const Problem p = FreeSwitchBlockMove();
   const Solved s = Solve(p, TranscriptionKind::kTrapezoidal, {Mesh::Uniform(40), Mesh::Uniform(40)});
   EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-3);
   EXPECT_NEAR(s.solution.phases[0].tf, s.solution.phases[1].t0, 1e-9);
@@ -395,26 +407,10 @@ TEST_P(MultiphaseNewMethods, LinkagesAndFreeSwitchingTimeGiveTheOnePhaseOptimum)
     EXPECT_NEAR(ps.Control(t)[0], 6 - 12 * t, 1e-6) << t;
   }
 
-  Problem g = TwoPhaseBlockMove(0.5);
-  Linkage l;
-  l.phase_a = 0;
-  l.phase_b = 1;
-  l.continuity = false;
-  l.function.name = "state jump";
-  l.function.function = MakeAutoDiff<6>(StateJump{}, 6, 2);
-  l.function.lower = l.function.upper = Eigen::Vector2d::Zero();
-  g.linkages.push_back(l);
-  EXPECT_NEAR(Solve(g, kind, {Mesh::Uniform(4), Mesh::Uniform(4)}).objective, 12.0, 12.0 * 1e-6);
+  EXPECT_NEAR(Solve(FunctionLinkedBlockMove(), kind, {Mesh::Uniform(4), Mesh::Uniform(4)}).objective,
+              12.0, 12.0 * 1e-6);
 
-  Problem f;
-  f.phases.push_back(BlockPhase("first", EndpointBounds::Fixed(0.0),
-                                EndpointBounds::Free(0.2, 0.8), true, false));
-  f.phases.push_back(BlockPhase("second", EndpointBounds::Free(0.2, 0.8),
-                                EndpointBounds::Fixed(1.0), false, true));
-  f.phases[0].tf_guess = 0.6;
-  f.phases[1].t0_guess = 0.4;
-  f.LinkConsecutivePhases();
-  const Solved s = Solve(f, kind, {Mesh::Uniform(6), Mesh::Uniform(6)});
+  const Solved s = Solve(FreeSwitchBlockMove(), kind, {Mesh::Uniform(6), Mesh::Uniform(6)});
   EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-6);
   EXPECT_NEAR(s.solution.phases[0].tf, s.solution.phases[1].t0, 1e-9);
 }
