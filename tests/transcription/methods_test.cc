@@ -96,6 +96,36 @@ TEST(Radau, DegreeIsValidated) {
   EXPECT_EQ(MakeTranscription(TranscriptionKind::kHermiteSimpson, 7)->degree(), 0);
 }
 
+TEST(Radau, LastNodeControlIsTheExtrapolationWithoutBounds) {
+  // double-integrator has |u| <= 1: every collocated control keeps the bound, the phase's last
+  // node (no collocation point) is a row tying it to the last interval's polynomial.
+  const examples::BuiltinProblem bp = examples::MakeDoubleIntegrator();
+  const auto cp = MakeTranscription(kRadau, 3)->Build(bp.problem, {Mesh::Uniform(4)});
+  const Nlp& nlp = cp->nlp();
+  const int last = cp->num_points(0) - 1;
+  EXPECT_EQ(last, 4 * 3);
+  EXPECT_EQ(cp->node_point(4), last);
+  for (int pt = 0; pt < last; ++pt) {
+    EXPECT_EQ(nlp.variable_upper()[cp->control_index(0, pt)], bp.problem.phases[0].u_upper[0]);
+  }
+  EXPECT_TRUE(std::isinf(nlp.variable_upper()[cp->control_index(0, last)]));
+  // At the solution the end control is the quadratic through the last interval's 3 LGR
+  // controls, evaluated at its end.
+  const MethodRun run = SolveWith(bp.problem, kRadau, 3, {Mesh::Uniform(4)});
+  const PhaseSolution& ps = run.solution.phases[0];
+  const std::vector<double> s = {0.0, ps.interior[0], ps.interior[1]};
+  const std::vector<double> v = {ps.u(0, 3), ps.uc(0, 6), ps.uc(0, 7)};
+  double end = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    double l = 1.0;
+    for (int m = 0; m < 3; ++m) {
+      if (m != j) l *= (1.0 - s[m]) / (s[j] - s[m]);
+    }
+    end += l * v[j];
+  }
+  EXPECT_NEAR(ps.u(0, 4), end, 1e-8);
+}
+
 TEST(Radau, InterpolantsReproduceADegreeKPolynomial) {
   // Samples of x(t) = sum c_i t^i (degree K) at the nodes and interior points of a nonuniform
   // mesh on [0.5, 2.5]: State, StateRate, StateAcceleration and Control are exact.

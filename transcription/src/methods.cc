@@ -1,4 +1,5 @@
 // The built-in collocation methods: only their interval equations and quadrature differ.
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -140,6 +141,13 @@ class Radau final : public Transcription {
       }
     }
     if (!last) return;
+    // The phase's last node is no collocation point: its control is the extrapolation of the
+    // last interval's, free of the control bounds (which hold at the collocation points; an
+    // extrapolated polynomial may overshoot them without any collocated control doing so).
+    for (int i = 0; i < ph.nu; ++i) {
+      nlp.SetVariableBounds(p.u[K_] + i, -std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::infinity());
+    }
     for (int i = 0; i < ph.nu; ++i) {
       const int r = nlp.AddConstraint(
           0.0, 0.0,

@@ -15,7 +15,7 @@
 ///  - Radau (K points s_0 = 0 < ... < s_{K-1} < 1 of the interval, s_K = 1 the next node):
 ///                      sum_j D_ij x_j - h F_i = 0,  i = 0..K-1,  D_ij = l_j'(s_i)
 ///    with l_j the Lagrange polynomials of s_0..s_K; the control at the phase's last node (no
-///    collocation point) is the extrapolation of the last interval's controls.
+///    collocation point) is the extrapolation of the last interval's controls, without bounds.
 /// (h the normalized interval width), path constraints hold at every collocation point
 /// (eq. 16; for compressed Hermite–Simpson also the state bounds at the midpoints, as rows), and
 /// the Lagrange term uses the matching quadrature (trapezoid / Simpson / Radau).
