@@ -89,8 +89,8 @@ Reference FindReference(const BenchConfig& cfg, const BenchProblem& p) {
   o.solver = cfg.reference_solver;
   o.solver_options.tolerance = 1e-10;
   o.solver_options.max_wall_time_s = cfg.cell_time_limit_s;
-  ref.source = "fine mesh: " + cfg.reference_transcription.Label() + " N=" + std::to_string(o.intervals) +
-               ", " + o.solver;
+  ref.source = "fine mesh: " + cfg.reference_transcription.Label() + " N=" +
+               std::to_string(o.intervals) + ", " + o.solver;
   try {
     const OcpSolveReport rep = SolveOcp(p.problem.problem, o);
     if (rep.success()) {

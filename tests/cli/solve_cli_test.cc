@@ -125,8 +125,9 @@ TEST_F(SolveCli, RadauWithADegreeAndCompressedHermiteSimpson) {
   const std::string csv = ReadFile(dir_ / "out" / "solution.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 9 + 8 * 3);  // nodes + LGR points
 
-  const RunResult c = RunSotp({"solve", WriteConfig("problem: lq-scalar\nintervals: 8\n"),
-                               "--out", Out(), "--set", "transcription=hermite-simpson-compressed"});
+  const RunResult c =
+      RunSotp({"solve", WriteConfig("problem: lq-scalar\nintervals: 8\n"), "--out", Out(),
+               "--set", "transcription=hermite-simpson-compressed"});
   ASSERT_EQ(c.exit_code, 0) << c.output;
   EXPECT_EQ(Summary()["transcription"], "hermite-simpson-compressed");
   const std::string csv2 = ReadFile(dir_ / "out" / "solution.csv");

@@ -240,7 +240,8 @@ TEST(HermiteSimpsonCompressed, SameSolutionAsSeparatedOnFewerVariables) {
   for (const std::string name : {"lq-scalar", "bryson-denham", "brachistochrone", "cart-pole"}) {
     const examples::BuiltinProblem bp = examples::MakeProblem(name);
     const int n = 20;
-    const MethodRun sep = SolveWith(bp.problem, TranscriptionKind::kHermiteSimpson, 0, {Mesh::Uniform(n)});
+    const MethodRun sep =
+        SolveWith(bp.problem, TranscriptionKind::kHermiteSimpson, 0, {Mesh::Uniform(n)});
     const MethodRun com = SolveWith(bp.problem, kHSC, 0, {Mesh::Uniform(n)});
     const Phase& ph = bp.problem.phases[0];
     EXPECT_NEAR(com.objective, sep.objective, 1e-8 * std::abs(sep.objective)) << name;

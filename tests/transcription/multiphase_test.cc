@@ -407,8 +407,8 @@ TEST_P(MultiphaseNewMethods, LinkagesAndFreeSwitchingTimeGiveTheOnePhaseOptimum)
     EXPECT_NEAR(ps.Control(t)[0], 6 - 12 * t, 1e-6) << t;
   }
 
-  EXPECT_NEAR(Solve(FunctionLinkedBlockMove(), kind, {Mesh::Uniform(4), Mesh::Uniform(4)}).objective,
-              12.0, 12.0 * 1e-6);
+  const Solved g = Solve(FunctionLinkedBlockMove(), kind, {Mesh::Uniform(4), Mesh::Uniform(4)});
+  EXPECT_NEAR(g.objective, 12.0, 12.0 * 1e-6);
 
   const Solved s = Solve(FreeSwitchBlockMove(), kind, {Mesh::Uniform(6), Mesh::Uniform(6)});
   EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-6);

@@ -103,7 +103,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(std::make_tuple("bryson-denham", TranscriptionKind::kHermiteSimpson),
                       std::make_tuple("brachistochrone", TranscriptionKind::kHermiteSimpson),
                       std::make_tuple("bryson-denham", TranscriptionKind::kTrapezoidal),
-                      std::make_tuple("bryson-denham", TranscriptionKind::kHermiteSimpsonCompressed),
+                      std::make_tuple("bryson-denham",
+                                      TranscriptionKind::kHermiteSimpsonCompressed),
                       std::make_tuple("bryson-denham", TranscriptionKind::kRadau),
                       std::make_tuple("brachistochrone", TranscriptionKind::kRadau)),
     [](const auto& info) {

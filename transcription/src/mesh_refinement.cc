@@ -205,8 +205,9 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
     if (it == options.max_iterations) break;
     bool too_big = false;
     for (size_t j = 0; j < meshes.size(); ++j) {
-      const auto pieces = PiecesFromErrors(rec.errors[j], tolerance, transcription.refinement_order(),
-                                           options.max_new_points_per_interval, &rates[j]);
+      const auto pieces =
+          PiecesFromErrors(rec.errors[j], tolerance, transcription.refinement_order(),
+                           options.max_new_points_per_interval, &rates[j]);
       meshes[j] = meshes[j].Split(pieces);
       parent[j].clear();
       parent_error[j].clear();
