@@ -19,8 +19,9 @@ std::vector<std::pair<std::string, std::string>> TranscriptionList() {
        "compressed Hermite-Simpson (midpoint state eliminated, midpoint control kept): cubic "
        "state, quadratic control"},
       {TranscriptionKind::kRadau,
-       "Legendre-Gauss-Radau collocation of degree K per interval (degree:, default " +
-           std::to_string(kDefaultRadauDegree) + "): degree-K state polynomial"},
+       "Legendre-Gauss-Radau collocation, K points per interval ({name: radau, degree: K}, "
+       "default K = " +
+           std::to_string(kDefaultRadauDegree) + "): degree-K state and control polynomials"},
   };
   std::vector<std::pair<std::string, std::string>> list;
   for (const auto& [kind, description] : kinds) {
