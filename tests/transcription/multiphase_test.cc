@@ -77,11 +77,39 @@ struct Solved {
 
 Solved Solve(const Problem& p, TranscriptionKind kind, const std::vector<Mesh>& meshes) {
   auto cp = MakeTranscription(kind)->Build(p, meshes);
+  EXPECT_EQ(cp->meshes().size(), p.phases.size());
   SolverOptions options;
   options.tolerance = 1e-10;
   SolveResult r = MakeSolver("ipopt")->Solve(cp->nlp(), options);
   EXPECT_TRUE(r.success()) << r.FullReport();
   return {cp->Objective(r.x), cp->Reconstruct(r.x), r};
+}
+
+// Two-phase block-move at 0.5 joined by the general linkage function StateJump = 0.
+Problem FunctionLinkedBlockMove() {
+  Problem p = TwoPhaseBlockMove(0.5);
+  Linkage l;
+  l.phase_a = 0;
+  l.phase_b = 1;
+  l.continuity = false;
+  l.function.name = "state jump";
+  l.function.function = MakeAutoDiff<6>(StateJump{}, 6, 2);
+  l.function.lower = l.function.upper = Eigen::Vector2d::Zero();
+  p.linkages.push_back(l);
+  return p;
+}
+
+// Two-phase block-move whose switching time is free in [0.2, 0.8], continuity-linked.
+Problem FreeSwitchBlockMove() {
+  Problem p;
+  p.phases.push_back(BlockPhase("first", EndpointBounds::Fixed(0.0),
+                                EndpointBounds::Free(0.2, 0.8), true, false));
+  p.phases.push_back(BlockPhase("second", EndpointBounds::Free(0.2, 0.8),
+                                EndpointBounds::Fixed(1.0), false, true));
+  p.phases[0].tf_guess = 0.6;
+  p.phases[1].t0_guess = 0.4;
+  p.LinkConsecutivePhases();
+  return p;
 }
 
 TEST(Multiphase, ContinuityLinkagesGiveTheOnePhaseOptimum) {
@@ -106,15 +134,7 @@ TEST(Multiphase, ContinuityLinkagesGiveTheOnePhaseOptimum) {
 }
 
 TEST(Multiphase, GeneralLinkageFunctionGivesTheOnePhaseOptimum) {
-  Problem p = TwoPhaseBlockMove(0.5);
-  Linkage l;
-  l.phase_a = 0;
-  l.phase_b = 1;
-  l.continuity = false;
-  l.function.name = "state jump";
-  l.function.function = MakeAutoDiff<6>(StateJump{}, 6, 2);
-  l.function.lower = l.function.upper = Eigen::Vector2d::Zero();
-  p.linkages.push_back(l);
+  const Problem p = FunctionLinkedBlockMove();
   const Solved s =
       Solve(p, TranscriptionKind::kHermiteSimpson, {Mesh::Uniform(4), Mesh::Uniform(4)});
   EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-6);
@@ -133,14 +153,7 @@ TEST(Multiphase, WithoutLinkageThePhasesAreIndependent) {
 TEST(Multiphase, FreeSwitchingTimeAndTrapezoidal) {
   // The switch time is free in [0.2, 0.8]; continuity ties tf of the first phase to t0 of the
   // second. Trapezoidal on 2 x 40 intervals: J within 1e-3 of 12 (second order in h).
-  Problem p;
-  p.phases.push_back(BlockPhase("first", EndpointBounds::Fixed(0.0),
-                                EndpointBounds::Free(0.2, 0.8), true, false));
-  p.phases.push_back(BlockPhase("second", EndpointBounds::Free(0.2, 0.8),
-                                EndpointBounds::Fixed(1.0), false, true));
-  p.phases[0].tf_guess = 0.6;
-  p.phases[1].t0_guess = 0.4;
-  p.LinkConsecutivePhases();
+  const Problem p = FreeSwitchBlockMove();
   const Solved s = Solve(p, TranscriptionKind::kTrapezoidal, {Mesh::Uniform(40), Mesh::Uniform(40)});
   EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-3);
   EXPECT_NEAR(s.solution.phases[0].tf, s.solution.phases[1].t0, 1e-9);
@@ -403,6 +416,41 @@ TEST(Messages, NanFromAUserFunctionNamesFunctionPointComponentAndValueOnEveryBac
         << r.message;
   }
 }
+
+// Compressed Hermite–Simpson and Radau (degree 3) reproduce the cubic optimum exactly too, so the
+// multiphase cases above give J = 12 with them: continuity linkages on unequal meshes, a general
+// linkage function, and a free switching time.
+class MultiphaseNewMethods : public ::testing::TestWithParam<TranscriptionKind> {};
+
+TEST_P(MultiphaseNewMethods, LinkagesAndFreeSwitchingTimeGiveTheOnePhaseOptimum) {
+  const TranscriptionKind kind = GetParam();
+  Problem p = TwoPhaseBlockMove(0.3);
+  p.LinkConsecutivePhases();
+  const Solved a = Solve(p, kind, {Mesh::Uniform(5), Mesh::FromPoints({0.0, 0.4, 1.0})});
+  EXPECT_NEAR(a.objective, 12.0, 12.0 * 1e-6);
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i / 100.0;
+    const PhaseSolution& ps = t <= 0.3 ? a.solution.phases[0] : a.solution.phases[1];
+    EXPECT_NEAR(ps.State(t)[0], 3 * t * t - 2 * t * t * t, 1e-7) << t;
+    EXPECT_NEAR(ps.Control(t)[0], 6 - 12 * t, 1e-6) << t;
+  }
+
+  const Solved g = Solve(FunctionLinkedBlockMove(), kind, {Mesh::Uniform(4), Mesh::Uniform(4)});
+  EXPECT_NEAR(g.objective, 12.0, 12.0 * 1e-6);
+
+  const Solved s = Solve(FreeSwitchBlockMove(), kind, {Mesh::Uniform(6), Mesh::Uniform(6)});
+  EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-6);
+  EXPECT_NEAR(s.solution.phases[0].tf, s.solution.phases[1].t0, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, MultiphaseNewMethods,
+                         ::testing::Values(TranscriptionKind::kHermiteSimpsonCompressed,
+                                           TranscriptionKind::kRadau),
+                         [](const auto& info) {
+                           return info.param == TranscriptionKind::kRadau
+                                      ? std::string("Radau")
+                                      : std::string("HermiteSimpsonCompressed");
+                         });
 
 }  // namespace
 }  // namespace sotp
