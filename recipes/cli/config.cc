@@ -1,5 +1,7 @@
 #include "cli/config.h"
 
+#include <algorithm>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -64,14 +66,32 @@ double ParseNumber(const std::string& key, const YAML::Node& n) {
   }
 }
 
-void Walk(const YAML::Node& n, const std::string& prefix, std::vector<std::string>* keys) {
+// Collects the dotted keys of every map below `n`. A map that contains itself (a YAML alias to
+// an enclosing anchor, `pp: &p {foo: *p}`) and a key given twice in one map are input errors:
+// the first would recurse forever, the second would silently keep one of the values.
+void Walk(const YAML::Node& n, const std::string& prefix, std::vector<std::string>* keys,
+          std::vector<YAML::Node>* enclosing) {
   if (!n.IsMap()) return;
-  for (const auto& kv : n) {
-    const std::string k = prefix.empty() ? kv.first.as<std::string>()
-                                         : prefix + "." + kv.first.as<std::string>();
-    keys->push_back(k);
-    Walk(kv.second, k, keys);
+  for (const YAML::Node& e : *enclosing) {
+    if (e.is(n)) {
+      throw InputError("config: key '" + prefix +
+                       "' refers to a map that encloses it (a YAML alias to its own anchor); "
+                       "aliases may not refer to themselves");
+    }
   }
+  enclosing->push_back(n);
+  std::vector<std::string> seen;
+  for (const auto& kv : n) {
+    const std::string name = kv.first.as<std::string>();
+    const std::string k = prefix.empty() ? name : prefix + "." + name;
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+      throw InputError("config: duplicate key '" + k + "' (each key may appear once)");
+    }
+    seen.push_back(name);
+    keys->push_back(k);
+    Walk(kv.second, k, keys, enclosing);
+  }
+  enclosing->pop_back();
 }
 
 void ApplySet(YAML::Node& root, const std::string& set) {
@@ -244,7 +264,8 @@ std::vector<std::string> Config::Children(const std::string& key) const {
 
 void Config::CheckKnownKeys(const std::vector<std::string>& allowed) const {
   std::vector<std::string> keys;
-  Walk(impl_->root, "", &keys);
+  std::vector<YAML::Node> enclosing;
+  Walk(impl_->root, "", &keys, &enclosing);
   for (const auto& k : keys) {
     bool ok = false;
     for (const auto& a : allowed) {

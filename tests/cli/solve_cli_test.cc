@@ -239,6 +239,12 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadInput{"MalformedYaml", "problem: [block-move\nintervals: 10\n", {}, {"malformed YAML"}},
         BadInput{"TopLevelNotAMap", "- block-move\n", {}, {"top level"}},
+        // A YAML alias to its own anchor used to overflow the stack in the key checker.
+        BadInput{"SelfReferencingAlias",
+                 kBase + "mesh_refinement: &m {tolerance: 1e-6, foo: *m}\n", {},
+                 {"mesh_refinement.foo", "refers to a map that encloses it"}},
+        BadInput{"DuplicateKey", kBase + "problem: lq-scalar\n", {},
+                 {"duplicate key 'problem'"}},
         BadInput{"MissingProblem", "intervals: 10\n", {}, {"problem", "missing"}},
         BadInput{"UnknownProblem", "problem: no-such-problem\n", {}, {"problem", "no-such-problem"}},
         BadInput{"UnknownSolver", kBase + "solver: {name: cplex}\n", {}, {"solver.name", "cplex"}},

@@ -397,3 +397,22 @@ TEST_F(PlanCli, SolverFailureWritesSummaryAndExitsOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// Hardening (issue 14): a YAML alias to its own anchor used to overflow the stack in the key
+// checker (SIGSEGV); a key given twice kept the first value silently. Both are exit 2 now.
+TEST_F(PlanCli, SelfReferencingAliasesAndDuplicateKeysAreInputErrors) {
+  const std::string circle = kCircle;
+  std::string pp_alias = circle;
+  pp_alias.replace(pp_alias.find("pp: {"), 5, "pp: &p {foo: *p, ");
+  ExpectBadInput(pp_alias, "key 'pp.foo' refers to a map that encloses it");
+  std::string path_alias = circle;
+  path_alias.replace(path_alias.find("path: {"), 7, "path: &a {again: *a, ");
+  ExpectBadInput(path_alias, "key 'path.again' refers to a map that encloses it");
+  ExpectBadInput(circle + "model: rocr6\n", "duplicate key 'model'");
+  ExpectBadInput(circle + "tp: {objective: time-energy, objective: time}\n",
+                 "duplicate key 'tp.objective'");
+}
+
+}  // namespace
