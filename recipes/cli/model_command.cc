@@ -25,9 +25,9 @@ namespace {
 
 struct ModelArgs {
   std::string name;
-  std::vector<double> fk;
+  std::string fk;  // comma-separated lists, parsed strictly by ToVector
   bool id = false;
-  std::vector<double> q, qd, qdd;
+  std::string q, qd, qdd;
   std::string urdf;
   bool info = false;
 };
@@ -37,8 +37,34 @@ ModelArgs& Args() {
   return args;
 }
 
-Eigen::VectorXd ToVector(const models::RobotModel& model, const std::vector<double>& v,
+// "q1,...,qn": every entry a finite number, no empty entry (a trailing comma is an error).
+Eigen::VectorXd ToVector(const models::RobotModel& model, const std::string& text,
                          const std::string& option) {
+  std::vector<double> v;
+  size_t begin = 0;
+  while (true) {
+    const size_t comma = text.find(',', begin);
+    const std::string item =
+        text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    const std::string where = option + " value " + std::to_string(v.size() + 1);
+    if (item.find_first_not_of(" \t") == std::string::npos) {
+      throw InputError(where + " is empty in '" + text + "' (a stray or trailing comma?)");
+    }
+    size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos) {
+      throw InputError(where + ": expected a number, got '" + item + "'");
+    }
+    if (!std::isfinite(x)) throw InputError(where + " must be finite, got '" + item + "'");
+    v.push_back(x);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
   if (static_cast<int>(v.size()) != model.dof()) {
     throw InputError(option + " has " + std::to_string(v.size()) + " values but model '" +
                      model.name() + "' has " + std::to_string(model.dof()) + " joints");
@@ -113,15 +139,11 @@ int Run() {
 void Setup(CLI::App& sub) {
   ModelArgs& a = Args();
   sub.add_option("model", a.name, "registered name, .urdf, .yaml or plugin .so")->required();
-  sub.add_option("--fk", a.fk, "joint positions q1,...,qn (rad / m): print the tool pose")
-      ->delimiter(',')
-      ->allow_extra_args(false);
+  sub.add_option("--fk", a.fk, "joint positions q1,...,qn (rad / m): print the tool pose");
   sub.add_flag("--id", a.id, "print joint torques (N m) for --q, --qd, --qdd");
-  sub.add_option("--q", a.q, "joint positions (rad / m), comma separated")->delimiter(',')->allow_extra_args(false);
-  sub.add_option("--qd", a.qd, "joint velocities (rad/s), comma separated")->delimiter(',')->allow_extra_args(false);
-  sub.add_option("--qdd", a.qdd, "joint accelerations (rad/s^2), comma separated")
-      ->delimiter(',')
-      ->allow_extra_args(false);
+  sub.add_option("--q", a.q, "joint positions (rad / m), comma separated");
+  sub.add_option("--qd", a.qd, "joint velocities (rad/s), comma separated");
+  sub.add_option("--qdd", a.qdd, "joint accelerations (rad/s^2), comma separated");
   sub.add_option("--urdf", a.urdf, "export the model to this URDF file");
   sub.add_flag("--info", a.info, "print dof, limits and parameter sources");
 }

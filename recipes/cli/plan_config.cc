@@ -229,9 +229,10 @@ void LoadTrajectoryPlanning(const Config& cfg, PlanSetup* s) {
   }
   o.speed_profile = recipes::ParseSpeedProfile(cfg.GetString("tp.speed_profile", "constant"));
   o.ramp_length_mm = cfg.GetDouble("tp.ramp_length_mm", o.ramp_length_mm);
-  if (!std::isfinite(o.ramp_length_mm) || o.ramp_length_mm >= s->path->length()) {
-    throw InputError("tp.ramp_length_mm: must be finite and shorter than the path (" +
-                     FormatNumber(s->path->length()) + " mm), got " +
+  if (!std::isfinite(o.ramp_length_mm) || o.ramp_length_mm < 0 ||
+      o.ramp_length_mm >= s->path->length()) {
+    throw InputError("tp.ramp_length_mm: must be >= 0 (0: 10 % of the path) and shorter than the "
+                     "path (" + FormatNumber(s->path->length()) + " mm), got " +
                      FormatNumber(o.ramp_length_mm));
   }
   o.intervals_per_phase = PositiveInt(cfg, "tp.intervals_per_phase", o.intervals_per_phase);

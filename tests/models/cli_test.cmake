@@ -30,6 +30,18 @@ if(NOT out MATCHES "--qd has 2 values")
   message(FATAL_ERROR "wrong-length message does not name the option: ${out}")
 endif()
 run(2 out model no_such_robot --info)
+# Non-finite and malformed joint values are refused (they used to give exit 0 with null
+# positions, and a trailing comma was accepted).
+foreach(bad "nan,0,0,0,0,0" "inf,0,0,0,0,0" "0,0,0,0,0,0," "0,0,,0,0,0" "0,0,x,0,0,0")
+  run(2 out model rocr6 --fk ${bad})
+  if(NOT out MATCHES "--fk value [0-9]")
+    message(FATAL_ERROR "--fk ${bad}: the message does not name the option and value: ${out}")
+  endif()
+endforeach()
+run(2 out model rocr6 --id --q 0,0,0,0,0,0 --qd 0,0,0,0,0,nan)
+if(NOT out MATCHES "--qd value 6 must be finite")
+  message(FATAL_ERROR "non-finite --qd not named: ${out}")
+endif()
 
 run(0 out model puma560 --urdf ${OUT}/cli_puma560.urdf)
 run(0 out model ${OUT}/cli_puma560.urdf --info)

@@ -413,6 +413,8 @@ TEST_F(PlanCli, SelfReferencingAliasesAndDuplicateKeysAreInputErrors) {
   ExpectBadInput(circle + "model: rocr6\n", "duplicate key 'model'");
   ExpectBadInput(circle + "tp: {objective: time-energy, objective: time}\n",
                  "duplicate key 'tp.objective'");
+  // A negative ramp length used to be taken as the default.
+  ExpectBadInput(circle, "tp.ramp_length_mm: must be >= 0", {"--set", "tp.ramp_length_mm=-5"});
 }
 
 }  // namespace
