@@ -158,6 +158,10 @@ int Run() {
     return kExitOk;
   }
   if (args.config.empty()) throw InputError("solve: a CONFIG.yaml argument is required");
+  if (!(args.check_tolerance > 0.0) || !std::isfinite(args.check_tolerance)) {
+    throw InputError("--check-tolerance: must be a positive number, got " +
+                     FormatNumber(args.check_tolerance));
+  }
   const Config cfg = Config::Load(args.config, args.sets);
   SolveSetup s = Setup(cfg, std::filesystem::path(args.config).parent_path());
   s.options.progress = &std::cout;

@@ -204,6 +204,17 @@ TEST_F(SolveCli, ListOfOneKindHasOneLinePerMethod) {
   }
 }
 
+TEST_F(SolveCli, ACheckToleranceThatIsNotPositiveIsRefusedBeforeSolving) {
+  const RunResult r = RunSotp({"solve", WriteConfig("problem: block-move\nintervals: 10\n"),
+                               "--check-derivatives", "--check-tolerance", "-1", "--out", Out()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--check-tolerance: must be a positive number, got -1"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("ipopt:"), std::string::npos) << "it solved first:\n" << r.output;
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
 // Bad input: exit 2, a message naming the key and the value, and no output directory.
 struct BadInput {
   std::string name;
