@@ -1,5 +1,6 @@
 # core: the OCP model, the NLP layer and the sparse-Jacobian module.
 add_library(sotp_core
+  src/errors.cc
   src/nlp.cc
   src/ocp.cc
   src/sparse/pattern.cc

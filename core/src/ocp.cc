@@ -1,7 +1,6 @@
 #include "sotp/core/ocp.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -121,14 +120,6 @@ void Phase::Validate() const {
       }
     }
   }
-}
-
-std::string MessageNumber(double value, int significant) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[40];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", significant, value);
-  return buffer;
 }
 
 void Problem::LinkConsecutivePhases() {

@@ -60,6 +60,9 @@ DiscretizationError EstimateDiscretizationError(const Problem& problem, const So
   for (const PhaseSolution& ps : solution.phases) duration += std::abs(ps.tf - ps.t0);
   // Scale of J: |J|, or the integral of |L| where the objective nearly cancels.
   double abs_integral = 0.0;
+  // Per phase per interval: the absolute quadrature error of the Lagrange term (scaled once the
+  // scale is known, below).
+  std::vector<std::vector<double>> objective_abs;
   for (size_t j = 0; j < solution.phases.size(); ++j) {
     const Phase& ph = problem.phases[j];
     const PhaseSolution& ps = solution.phases[j];
@@ -94,7 +97,7 @@ DiscretizationError EstimateDiscretizationError(const Problem& problem, const So
       obj[k] = ok ? std::abs(exact - method) : kInf;
       abs_integral += std::abs(exact);
     }
-    err.intervals.push_back(std::move(obj));  // absolute for now, scaled below
+    objective_abs.push_back(std::move(obj));
     err.dynamics_intervals.push_back(std::move(dyn));
   }
   err.objective_scale =
@@ -102,18 +105,18 @@ DiscretizationError EstimateDiscretizationError(const Problem& problem, const So
   for (size_t j = 0; j < solution.phases.size(); ++j) {
     const PhaseSolution& ps = solution.phases[j];
     const int n = ps.intervals();
-    std::vector<double>& obj = err.intervals[j];
     const std::vector<double>& dyn = err.dynamics_intervals[j];
     std::vector<double> combined(n);
     for (int k = 0; k < n; ++k) {
-      obj[k] /= err.objective_scale;
+      const double obj = objective_abs[j][k] / err.objective_scale;
       const double h = ps.t[k + 1] - ps.t[k];
       const double share = (duration > 0.0 && h > 0.0) ? duration / h : 1.0;
-      combined[k] = std::max(std::isnan(dyn[k]) ? kInf : dyn[k], obj[k] * share);
-      err.dynamics = std::max(err.dynamics, std::isnan(dyn[k]) ? kInf : dyn[k]);
-      err.objective += obj[k];
+      const double d = std::isnan(dyn[k]) ? kInf : dyn[k];
+      combined[k] = std::max(d, obj * share);
+      err.dynamics = std::max(err.dynamics, d);
+      err.objective += obj;
     }
-    obj = std::move(combined);
+    err.intervals.push_back(std::move(combined));
   }
   err.estimate = std::max(err.dynamics, err.objective);
   return err;

@@ -77,15 +77,13 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
   Solution previous;
   const Solution* guess = warm_start;
   const double nominal_rate = transcription.refinement_order() + 1.0;
-  // Per phase per interval of the current mesh: the interval it was split from on the previous
-  // mesh (-1 if it was not split), that parent's error and the pieces it was cut into, and the
-  // rate to split it with next.
-  std::vector<std::vector<int>> parent(meshes.size());
+  // Per phase per interval of the current mesh: the error of the interval it was cut from on
+  // the previous mesh and into how many pieces (1: not split), and the rate to split it with.
   std::vector<std::vector<double>> parent_error(meshes.size()), rates(meshes.size());
   std::vector<std::vector<int>> parent_pieces(meshes.size());
   for (size_t j = 0; j < meshes.size(); ++j) {
     rates[j].assign(meshes[j].intervals(), nominal_rate);
-    parent[j].assign(meshes[j].intervals(), -1);
+    parent_pieces[j].assign(meshes[j].intervals(), 1);
   }
   const bool verify = options.verify && !errors;
   double tolerance = options.tolerance;  // tightened when a verification solve fails
@@ -131,8 +129,8 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
     for (size_t j = 0; j < meshes.size() && j < rec.errors.size(); ++j) {
       const int n = static_cast<int>(rec.errors[j].size());
       rates[j].assign(n, nominal_rate);
-      for (int k = 0; k < n && k < static_cast<int>(parent[j].size()); ++k) {
-        if (parent[j][k] < 0 || parent_pieces[j][k] < 2) continue;
+      for (int k = 0; k < n && k < static_cast<int>(parent_pieces[j].size()); ++k) {
+        if (parent_pieces[j][k] < 2) continue;
         const double e = rec.errors[j][k], ep = parent_error[j][k];
         if (!(e > tolerance) || !std::isfinite(ep) || !(e > 0.0)) continue;
         const double observed = std::log(ep / e) / std::log(parent_pieces[j][k]);
@@ -186,7 +184,6 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
       bool too_big = false;
       for (size_t j = 0; j < meshes.size(); ++j) {
         meshes[j] = meshes[j].Split(std::vector<int>(meshes[j].intervals(), 2));
-        parent[j].assign(meshes[j].intervals(), -1);
         parent_error[j].assign(meshes[j].intervals(), 0.0);
         parent_pieces[j].assign(meshes[j].intervals(), 1);
         too_big = too_big || meshes[j].intervals() > options.max_intervals;
@@ -209,12 +206,10 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
           PiecesFromErrors(rec.errors[j], tolerance, transcription.refinement_order(),
                            options.max_new_points_per_interval, &rates[j]);
       meshes[j] = meshes[j].Split(pieces);
-      parent[j].clear();
       parent_error[j].clear();
       parent_pieces[j].clear();
       for (size_t k = 0; k < pieces.size(); ++k) {
         for (int c = 0; c < pieces[k]; ++c) {
-          parent[j].push_back(pieces[k] > 1 ? static_cast<int>(k) : -1);
           parent_error[j].push_back(rec.errors[j][k]);
           parent_pieces[j].push_back(pieces[k]);
         }
