@@ -9,6 +9,10 @@ pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy
 )
+# `--dev`: also the tools of `make format`, `make format-check` and `make lint`.
+if [ "${1:-}" = "--dev" ]; then
+  pkgs+=(clang-format-14 clang-tidy-14)
+fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -263,6 +263,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadBench{"DuplicateLabel", "solvers: [ipopt, ipopt]\n" + kMesh,
                  {"solvers[1]", "'ipopt'", "twice"}},
         BadBench{"CellTimeLimit", kMesh + "cell_time_limit_s: 0\n", {"cell_time_limit_s", "0"}}),
-    [](const ::testing::TestParamInfo<BadBench>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<BadBench>& param_info) { return param_info.param.name; });
 
 }  // namespace

@@ -331,7 +331,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"UnknownAuglagInner", kBase + "solver: {name: nlopt-auglag, options: "
                  "{inner: newton}}\n", {}, {"solver.options", "inner", "newton"}},
         BadInput{"SetUnknownSolver", kBase, {"solver.name=snopt"}, {"solver.name", "snopt"}}),
-    [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<BadInput>& param_info) { return param_info.param.name; });
 
 TEST_F(SolveCli, MissingConfigFileExitsTwo) {
   const std::string missing = (dir_ / "no_such_config.yaml").string();

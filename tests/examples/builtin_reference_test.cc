@@ -145,8 +145,8 @@ TEST_P(KnownOptimum, MatchesTheReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Builtins, KnownOptimum, ::testing::ValuesIn(ReferenceCases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           const Case& c = info.param;
+                         [](const ::testing::TestParamInfo<Case>& param_info) {
+                           const Case& c = param_info.param;
                            return CaseName(c.problem, c.kind, c.solver, c.intervals);
                          });
 
@@ -192,8 +192,8 @@ TEST_P(SlsqpMatchesIpopt, SameOptimumOnTheSameNlp) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Builtins, SlsqpMatchesIpopt, ::testing::ValuesIn(PairCases()),
-                         [](const ::testing::TestParamInfo<Pair>& info) {
-                           const Pair& c = info.param;
+                         [](const ::testing::TestParamInfo<Pair>& param_info) {
+                           const Pair& c = param_info.param;
                            return CaseName(c.problem, c.kind, "both", c.intervals);
                          });
 

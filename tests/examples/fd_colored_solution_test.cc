@@ -41,8 +41,8 @@ TEST_P(FdColoredSolution, SameObjectiveAsAd) {
 
 INSTANTIATE_TEST_SUITE_P(Builtins, FdColoredSolution,
                          ::testing::ValuesIn(examples::ProblemNames()),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
                            for (char& c : n) {
                              if (c == '-') c = '_';
                            }

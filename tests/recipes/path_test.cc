@@ -134,7 +134,7 @@ TEST_P(EveryPath, ClosedPathsReturnToStartOpenPathsClamp) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, EveryPath, ::testing::ValuesIn(AllPaths()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& param_info) { return param_info.param.name; });
 
 TEST(PaperCircle, MatchesEquation65) {
   auto c = MakePaperCirclePath();

@@ -96,7 +96,7 @@ struct CircleCase {
 };
 
 const CircleCase& Circle() {
-  static const CircleCase c = [] {
+  static const CircleCase cached = [] {
     CircleCase c;
     c.path = MakePaperCirclePath();
     c.q0 = models::Rocr6Q0();
@@ -106,7 +106,7 @@ const CircleCase& Circle() {
     c.pp_wall_s = Seconds(t0);
     return c;
   }();
-  return c;
+  return cached;
 }
 
 struct CircleTp {
@@ -115,7 +115,7 @@ struct CircleTp {
 };
 
 const CircleTp& CircleReducedTp() {
-  static const CircleTp r = [] {
+  static const CircleTp cached = [] {
     const CircleCase& c = Circle();
     CircleTp r;
     r.limits = ModelLimits(*Rocr6(), models::Rocr6Qmax());
@@ -125,7 +125,7 @@ const CircleTp& CircleReducedTp() {
     if (c.pp.solved) r.tp = PlanTrajectory(Rocr6(), c.path, c.orientation, c.pp, o, &std::cout);
     return r;
   }();
-  return r;
+  return cached;
 }
 
 // --- 1. PP on the paper's circle. ----------------------------------------------------------
@@ -551,7 +551,7 @@ struct LineCase {
 // 60 mm from the circle's start (350, 350, 300) towards (300, 380, 300), orientation of q0 held,
 // PP from 6 intervals.
 const LineCase& Line() {
-  static const LineCase c = [] {
+  static const LineCase cached = [] {
     LineCase c;
     const Eigen::Vector3d a(350, 350, 300), towards(300, 380, 300);
     c.path = MakeLinePath(a, a + 60.0 * (towards - a).normalized());
@@ -561,7 +561,7 @@ const LineCase& Line() {
     c.limits = ModelLimits(*Rocr6(), models::Rocr6Qmax());
     return c;
   }();
-  return c;
+  return cached;
 }
 
 TrajectoryPlanningOptions LineTpOptions(TpFormulation f) {
@@ -577,7 +577,7 @@ struct FullVsReduced {
 };
 
 const FullVsReduced& LineFullVsReduced() {
-  static const FullVsReduced r = [] {
+  static const FullVsReduced cached = [] {
     const LineCase& c = Line();
     FullVsReduced r;
     if (!c.pp.solved) return r;
@@ -593,7 +593,7 @@ const FullVsReduced& LineFullVsReduced() {
               << r.full.total_time_s << " s, reduced " << r.reduced.total_time_s << " s\n";
     return r;
   }();
-  return r;
+  return cached;
 }
 
 void RecordFullVsReduced(const FullVsReduced& r) {

@@ -96,8 +96,8 @@ TEST_P(BackendSuite, IsSilentAtVerbosityZero) {
   EXPECT_EQ(err, "");
 }
 
-std::string Name(const ::testing::TestParamInfo<std::tuple<std::string, int>>& info) {
-  std::string s = std::get<0>(info.param) + "_" + KnownProblems()[std::get<1>(info.param)].name;
+std::string Name(const ::testing::TestParamInfo<std::tuple<std::string, int>>& param_info) {
+  std::string s = std::get<0>(param_info.param) + "_" + KnownProblems()[std::get<1>(param_info.param)].name;
   for (char& c : s) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   }
@@ -235,8 +235,8 @@ TEST(NlpMultiplierGuess, WrongSizesAndNonFiniteEntriesAreInputErrorsNamingTheVec
 
 INSTANTIATE_TEST_SUITE_P(AllAvailable, BackendFailures,
                          ::testing::ValuesIn(AvailableSolverNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string s = info.param;
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           std::string s = param_info.param;
                            for (char& c : s) {
                              if (c == '-') c = '_';
                            }

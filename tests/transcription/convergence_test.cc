@@ -121,10 +121,10 @@ INSTANTIATE_TEST_SUITE_P(
                       OrderCase{TranscriptionKind::kHermiteSimpson, true, 3.0},
                       OrderCase{TranscriptionKind::kTrapezoidal, false, 2.0},
                       OrderCase{TranscriptionKind::kTrapezoidal, true, 2.0}),
-    [](const ::testing::TestParamInfo<OrderCase>& info) {
-      return std::string(info.param.kind == TranscriptionKind::kHermiteSimpson ? "HermiteSimpson"
+    [](const ::testing::TestParamInfo<OrderCase>& param_info) {
+      return std::string(param_info.param.kind == TranscriptionKind::kHermiteSimpson ? "HermiteSimpson"
                                                                                : "Trapezoidal") +
-             (info.param.interpolant ? "_Interpolant" : "_CollocationPoints");
+             (param_info.param.interpolant ? "_Interpolant" : "_CollocationPoints");
     });
 
 TEST(Convergence, LqScalarObjectiveAt40HermiteSimpsonIntervals) {

@@ -248,8 +248,8 @@ TEST_P(TimeDependentDerivatives, CheckerCatchesAWrongHessian) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, TimeDependentDerivatives,
                          ::testing::ValuesIn(TranscriptionKinds()),
-                         [](const auto& info) {
-                           std::string n = ToString(info.param);
+                         [](const auto& param_info) {
+                           std::string n = ToString(param_info.param);
                            for (char& c : n) {
                              if (c == '-') c = '_';
                            }

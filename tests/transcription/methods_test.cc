@@ -212,7 +212,7 @@ INSTANTIATE_TEST_SUITE_P(Degrees, RadauOrder,
                          ::testing::Values(RadauOrderCase{1, {10, 20, 40, 80}},
                                            RadauOrderCase{2, {4, 8, 16, 32}},
                                            RadauOrderCase{3, {2, 4, 8}}),
-                         [](const auto& info) { return "K" + std::to_string(info.param.K); });
+                         [](const auto& param_info) { return "K" + std::to_string(param_info.param.K); });
 
 TEST(Radau, ObjectiveConvergesExponentiallyInTheDegree) {
   // One interval, K = 1..8: |J - coth(1)/2| falls by at least 10x per added point until it

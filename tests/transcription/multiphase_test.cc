@@ -446,8 +446,8 @@ TEST_P(MultiphaseNewMethods, LinkagesAndFreeSwitchingTimeGiveTheOnePhaseOptimum)
 INSTANTIATE_TEST_SUITE_P(Methods, MultiphaseNewMethods,
                          ::testing::Values(TranscriptionKind::kHermiteSimpsonCompressed,
                                            TranscriptionKind::kRadau),
-                         [](const auto& info) {
-                           return info.param == TranscriptionKind::kRadau
+                         [](const auto& param_info) {
+                           return param_info.param == TranscriptionKind::kRadau
                                       ? std::string("Radau")
                                       : std::string("HermiteSimpsonCompressed");
                          });

@@ -107,8 +107,8 @@ INSTANTIATE_TEST_SUITE_P(
                                       TranscriptionKind::kHermiteSimpsonCompressed),
                       std::make_tuple("bryson-denham", TranscriptionKind::kRadau),
                       std::make_tuple("brachistochrone", TranscriptionKind::kRadau)),
-    [](const auto& info) {
-      std::string n = std::get<0>(info.param) + "_" + ToString(std::get<1>(info.param));
+    [](const auto& param_info) {
+      std::string n = std::get<0>(param_info.param) + "_" + ToString(std::get<1>(param_info.param));
       for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
       return n;
     });

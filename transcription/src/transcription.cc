@@ -112,9 +112,9 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
     auto point_name = [&](int pt) -> std::string {
       if (pt == 0) return "start";
       if (pt == n_pts - 1) return "end";
-      const int k = pt / per_interval, j = pt % per_interval;
-      if (j == 0) return "node " + std::to_string(k);
-      return (per_interval == 2 ? "mid " : "point " + std::to_string(j) + " of interval ") +
+      const int k = pt / per_interval, i = pt % per_interval;
+      if (i == 0) return "node " + std::to_string(k);
+      return (per_interval == 2 ? "mid " : "point " + std::to_string(i) + " of interval ") +
              std::to_string(k);
     };
     const auto x_names = Names(ph.nx, [&](int i) { return ph.state_name(i); });

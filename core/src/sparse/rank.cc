@@ -106,7 +106,7 @@ RankReport DiagnoseEqualityRank(Nlp& nlp, const Eigen::VectorXd& x, double tol) 
     std::vector<int> combo_rows;
     std::vector<std::string> combo_labels;
     std::vector<double> combo_coeffs;
-    if (k - rank < kMaxCombinations && static_cast<long>(R->ncol) > k) {
+    if ((k - rank) < kMaxCombinations && k < static_cast<long>(R->ncol)) {
       std::fill(b.begin(), b.end(), 0.0);
       for (long e = rp[k]; e < rp[k + 1]; ++e) {
         if (ri[e] < rank) b[ri[e]] = rv[e];

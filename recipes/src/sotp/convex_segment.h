@@ -57,9 +57,9 @@ struct SegmentState {
     return speed * (ar - al) * (1.0 / ds_);
   }
   /// c(u)^2 of a segment with an end at rest (see the file comment).
-  T RestC2(SegmentKind kind, double ds, double u) const {
-    return kind == SegmentKind::kRestLeft ? (al * 2.0 + (ar - al) * (u * u)) * ds
-                                          : (ar * -2.0 + (ar - al) * (u * u)) * ds;
+  T RestC2(SegmentKind kind, double width, double u) const {
+    return kind == SegmentKind::kRestLeft ? (al * 2.0 + (ar - al) * (u * u)) * width
+                                          : (ar * -2.0 + (ar - al) * (u * u)) * width;
   }
 };
 

@@ -446,9 +446,9 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
     const int fid = nlp->AddFunction(Differentiate(cs.Cost(i), ni, 2), in.vars, seg + " / cost");
     if (w_time > 0) nlp->AddObjectiveTerm(fid, 0, w_time);
     if (w_energy > 0) nlp->AddObjectiveTerm(fid, 1, w_energy);
-    for (size_t k = 0; k < pts[i].size(); ++k) {
-      const std::vector<char>& lo = sel.lower[i][k];
-      const std::vector<char>& hi = sel.upper[i][k];
+    for (size_t pt = 0; pt < pts[i].size(); ++pt) {
+      const std::vector<char>& lo = sel.lower[i][pt];
+      const std::vector<char>& hi = sel.upper[i][pt];
       if (std::none_of(lo.begin(), lo.end(), [](char v) { return v; }) &&
           std::none_of(hi.begin(), hi.end(), [](char v) { return v; })) {
         continue;
@@ -456,9 +456,9 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
       SegmentLimits f;
       f.in = in;
       f.ds = g.Length(i);
-      f.theta = pts[i][k].theta;
+      f.theta = pts[i][pt].theta;
       f.at_rest = g.AtRest(i, f.theta);
-      f.point = pts[i][k].point;
+      f.point = pts[i][pt].point;
       f.friction_model = cs.friction_model;
       f.arc_row = cs.arc_row;
       f.jerk_row = cs.jerk_row;
@@ -469,9 +469,9 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
                                        where);
       for (int r = 0; r < R; ++r) {
         if (!lo[r] && !hi[r]) continue;
-        const double f = pts[i][k].scale[r];
-        const int row = nlp->AddConstraint(lo[r] ? cs.Lower(r, f) : -kInf,
-                                           hi[r] ? cs.Upper(r, f) : kInf,
+        const double scale = pts[i][pt].scale[r];
+        const int row = nlp->AddConstraint(lo[r] ? cs.Lower(r, scale) : -kInf,
+                                           hi[r] ? cs.Upper(r, scale) : kInf,
                                            where + cs.RowName(r));
         nlp->AddTerm(row, lid, r, 1.0);
       }
@@ -706,7 +706,10 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   const Sampler sampler(model, g, c.cubics);
   ToolLimitCheck tool_check;
   if (cs.tool_row >= 0) {
-    tool_check = {&model, cs.tool_row, lim.tool_speed_mm_s, lim.tool_acceleration_mm_s2};
+    tool_check.model = &model;
+    tool_check.tool_row = cs.tool_row;
+    tool_check.speed_mm_s = lim.tool_speed_mm_s;
+    tool_check.acceleration_mm_s2 = lim.tool_acceleration_mm_s2;
   }
   if (cs.jerk_row >= 0) {
     tool_check.jerk_row = cs.jerk_row;
@@ -792,8 +795,8 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
       const double th = std::clamp((cert.s - g.s[i]) / g.Length(i), 0.0, 1.0);
       // The certificate's tool acceleration is the norm: back off every polygon row.
       const int last = cs.PolygonRow(cert.row) ? cs.tool_row + kToolDirections : cert.row;
-      for (int r = cert.row; r <= last; ++r) {
-        BackOff(cs, i, r, cert.ratio, th, ev, &pts);
+      for (int row = cert.row; row <= last; ++row) {
+        BackOff(cs, i, row, cert.ratio, th, ev, &pts);
       }
       ++pw.added;
     }

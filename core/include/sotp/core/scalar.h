@@ -48,7 +48,7 @@ struct InnerJet : ceres::Jet<double, N> {
   InnerJet(A value) : Base(static_cast<double>(value)) {}  // NOLINT(google-explicit-constructor)
   InnerJet(const Base& jet) : Base(jet) {}                  // NOLINT(google-explicit-constructor)
   template <typename Derived>
-  InnerJet(double a, const Eigen::DenseBase<Derived>& v) : Base(a, v) {}
+  InnerJet(double value, const Eigen::DenseBase<Derived>& derivative) : Base(value, derivative) {}
 };
 
 /// First derivatives in N directions.
