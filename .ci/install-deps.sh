@@ -8,6 +8,7 @@ pkgs=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy
+  pybind11-dev python3-dev python3-pytest
 )
 missing=()
 for p in "${pkgs[@]}"; do

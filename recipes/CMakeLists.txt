@@ -25,10 +25,14 @@ sotp_target_defaults(sotp_recipes)
 
 # The `sotp plan` configuration (YAML parsing and validation into the stage options) as a
 # library of its own, so that benchmarks run the example configs exactly as the tool does.
-set(SOTP_CLI_CONFIG_SOURCES cli/config.cc cli/output.cc cli/plan_config.cc)
+# The plan pipeline (plan_run), its output files (plan_output) and the solve setup (solve_setup)
+# are here too, for the Python bindings.
+set(SOTP_CLI_CONFIG_SOURCES cli/config.cc cli/output.cc cli/plan_config.cc cli/plan_output.cc
+    cli/plan_run.cc cli/problem_source.cc cli/solve_setup.cc cli/transcription_choice.cc)
 add_library(sotp_cli_config STATIC ${SOTP_CLI_CONFIG_SOURCES})
 target_include_directories(sotp_cli_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sotp_cli_config PUBLIC sotp_recipes yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(sotp_cli_config PUBLIC sotp_recipes sotp::examples yaml-cpp
+                      nlohmann_json::nlohmann_json)
 if(TARGET sotp_models)
   target_link_libraries(sotp_cli_config PUBLIC sotp::models)
 endif()

@@ -443,6 +443,8 @@ std::string FormatTimingTable(const PlanRun& run) {
   return os.str();
 }
 
+std::string PlanSummaryJson(const PlanRun& run) { return SummaryJson(run); }
+
 std::vector<std::string> WritePlanOutputs(const OutputDir& out, const PlanRun& run) {
   const PlanSetup& s = *run.setup;
   const int n = s.model->dof();

@@ -43,6 +43,9 @@ std::string FormatRefinementTable(const PlanSetup& setup, const recipes::PathPla
 /// PP, TP, execution and total wall times (and the NLP solve share of PP and TP).
 std::string FormatTimingTable(const PlanRun& run);
 
+/// The content of summary.json (docs/plan.md lists its keys).
+std::string PlanSummaryJson(const PlanRun& run);
+
 /// Writes every output file (CSV files first, summary.json last), each atomically, and removes
 /// the files of stages that did not run. Returns the names written.
 /// @throws std::runtime_error on I/O failure.

@@ -182,7 +182,8 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   }
 
   Ipopt::SmartPtr<NlpTnlp> tnlp =
-      new NlpTnlp(nlp, exact, options.verbosity, options.max_wall_time_s, start);
+      new NlpTnlp(nlp, exact, options.verbosity, options.max_wall_time_s, start,
+                  options.stop_requested);
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   try {
     status = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
@@ -203,6 +204,7 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     result.message += " [wall-time limit of " + std::to_string(options.max_wall_time_s) +
                       " s reached]";
   }
+  if (tnlp->caller_stopped()) result.message += " [stopped by the caller]";
   if (!tnlp->callback_exception().empty()) {
     result.message += " [an evaluation callback threw: " + tnlp->callback_exception() + "]";
   }

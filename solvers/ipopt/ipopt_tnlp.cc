@@ -9,12 +9,13 @@
 namespace sotp::internal {
 
 NlpTnlp::NlpTnlp(Nlp& nlp, bool exact_hessian, int verbosity, double max_wall_time_s,
-                 Clock::time_point start)
+                 Clock::time_point start, std::function<bool()> stop_requested)
     : nlp_(nlp),
       exact_hessian_(exact_hessian && nlp.has_hessian()),
       verbosity_(verbosity),
       max_wall_time_s_(max_wall_time_s),
-      start_(start) {}
+      start_(start),
+      stop_requested_(std::move(stop_requested)) {}
 
 template <typename F>
 bool NlpTnlp::Guard(F&& evaluate) {
@@ -149,6 +150,10 @@ bool NlpTnlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
   if (elapsed > max_wall_time_s_) {
     time_limit_hit_ = true;
+    return false;
+  }
+  if (stop_requested_ && stop_requested_()) {
+    caller_stopped_ = true;
     return false;
   }
   return true;

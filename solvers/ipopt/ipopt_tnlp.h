@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace sotp {
@@ -27,8 +28,9 @@ class NlpTnlp final : public Ipopt::TNLP {
 
   /// @param verbosity       1 prints one line per iteration to stdout, otherwise silent.
   /// @param max_wall_time_s wall-time budget (s) measured from `start`; +inf for none.
+  /// @param stop_requested  polled each iteration (may be empty): true stops the run.
   NlpTnlp(Nlp& nlp, bool exact_hessian, int verbosity, double max_wall_time_s,
-          Clock::time_point start);
+          Clock::time_point start, std::function<bool()> stop_requested = {});
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -75,6 +77,8 @@ class NlpTnlp final : public Ipopt::TNLP {
   int failed_evaluations() const { return failed_evaluations_; }
   bool last_evaluation_failed() const { return last_evaluation_failed_; }
   bool time_limit_hit() const { return time_limit_hit_; }
+  /// The caller's stop_requested asked to stop.
+  bool caller_stopped() const { return caller_stopped_; }
   /// Non-empty if a callback threw; the run was then stopped.
   const std::string& callback_exception() const { return callback_exception_; }
 
@@ -98,6 +102,8 @@ class NlpTnlp final : public Ipopt::TNLP {
   int failed_evaluations_ = 0;
   bool last_evaluation_failed_ = false;
   bool time_limit_hit_ = false;
+  std::function<bool()> stop_requested_;
+  bool caller_stopped_ = false;
   std::string callback_exception_;
 };
 

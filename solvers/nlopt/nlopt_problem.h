@@ -14,6 +14,7 @@
 // sparse Jacobian through sparse::DenseRowMajorScatter, as dense row-major m x n blocks, which is
 // the layout of nlopt_mfunc.
 
+#include <functional>
 #include <Eigen/Core>
 
 #include <string>
@@ -61,6 +62,15 @@ class NloptProblem {
   bool stop_requested() const { return stop_requested_; }
   const std::string& stop_reason() const { return stop_reason_; }
 
+  /// The caller's SolverOptions::stop_requested (may be empty), polled by PollCallerStop.
+  void set_caller_stop(std::function<bool()> stop) { caller_stop_ = std::move(stop); }
+  /// True, and remembered, once the caller's function has asked to stop.
+  bool PollCallerStop() {
+    if (!caller_stopped_ && caller_stop_ && caller_stop_()) caller_stopped_ = true;
+    return caller_stopped_;
+  }
+  bool caller_stopped() const { return caller_stopped_; }
+
  private:
   struct Inequality {
     int row;
@@ -88,6 +98,8 @@ class NloptProblem {
   int failed_evaluations_ = 0;
   bool stop_requested_ = false;
   std::string stop_reason_;
+  std::function<bool()> caller_stop_;
+  bool caller_stopped_ = false;
 };
 
 }  // namespace sotp::internal

@@ -96,7 +96,8 @@ std::string Join(const std::vector<std::string>& names) {
 double ObjectiveThunk(unsigned, const double* y, double* grad, void* data) {
   auto* problem = static_cast<NloptProblem*>(data);
   const double f = problem->Objective(y, grad);
-  if (problem->stop_requested()) throw nlopt::forced_stop();  // caught by nlopt.hpp's wrapper
+  // caught by nlopt.hpp's wrapper
+  if (problem->stop_requested() || problem->PollCallerStop()) throw nlopt::forced_stop();
   return f;
 }
 
@@ -172,6 +173,7 @@ SolveResult NloptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   const auto start = std::chrono::steady_clock::now();
   SolveResult result;
   NloptProblem problem(nlp, options.verbosity);
+  problem.set_caller_stop(options.stop_requested);
   if (!method_.equalities && problem.num_equalities() > 0) {
     throw InputError(name() + " handles inequality constraints only, and this problem has " +
                      std::to_string(problem.num_equalities()) + " equality row(s) (the first: '" +
@@ -327,6 +329,7 @@ SolveResult NloptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
       result.status = problem.stop_requested() ? SolveStatus::kEvaluationError
                                                : SolveStatus::kFailed;
       if (problem.stop_requested()) outcome += ": " + problem.stop_reason();
+      if (problem.caller_stopped()) outcome += ": stopped by the caller";
       break;
     default:
       result.status = SolveStatus::kFailed;

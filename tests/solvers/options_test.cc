@@ -150,6 +150,25 @@ TEST(Registry, CompiledOutBackendsSayNotAvailable) {
   }
 }
 
+// SolverOptions::stop_requested (the Python bindings' Ctrl-C): every backend polls it and stops
+// with kFailed and a message saying so, after as many polls as it was allowed.
+TEST(Registry, StopRequestedStopsEveryBackend) {
+  for (const std::string& name : AvailableSolverNames()) {
+    if (!MakeSolver(name)->handles_equality_constraints()) continue;  // HS071 has one
+    std::unique_ptr<Nlp> nlp = MakeHs071();
+    SolverOptions o;
+    int polls = 0;
+    o.stop_requested = [&polls] { return ++polls >= 3; };
+    const SolveResult r = MakeSolver(name)->Solve(*nlp, o);
+    EXPECT_EQ(r.status, SolveStatus::kFailed) << name << ": " << r.message;
+    EXPECT_TRUE(Contains(r.message, "stopped by the caller")) << name << ": " << r.message;
+    EXPECT_EQ(polls, 3) << name;
+    // Without the hook the same problem solves.
+    std::unique_ptr<Nlp> again = MakeHs071();
+    EXPECT_TRUE(MakeSolver(name)->Solve(*again, SolverOptions{}).success()) << name;
+  }
+}
+
 TEST(Registry, CommonFieldsAreValidatedBeforeTheBackend) {
   SolverOptions o;
   o.tolerance = 0.0;

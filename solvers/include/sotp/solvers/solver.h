@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <utility>
@@ -82,6 +83,11 @@ struct SolverOptions {
   /// fields above, e.g. {"mu_strategy", "adaptive"} for Ipopt. Keys and value types are checked
   /// against the backend by NlpSolver::ValidateOptions; an unknown key is an InputError.
   std::vector<std::pair<std::string, std::string>> backend_options;
+
+  /// Polled by the backend between iterations (Ipopt: each iteration; NLopt: each objective
+  /// evaluation); once it returns true the run stops and ends with kFailed, its message saying
+  /// "stopped by the caller". Empty (the default): never. The Python bindings use it for Ctrl-C.
+  std::function<bool()> stop_requested;
 
   /// Returns "" if the options are consistent, otherwise a message naming the field and value.
   std::string Validate() const;

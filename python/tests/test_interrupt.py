@@ -1,0 +1,38 @@
+"""Ctrl-C: SIGINT sent to a process in the middle of a long solve raises KeyboardInterrupt
+promptly, and the process can solve again afterwards (the GIL is released during the solve,
+and the solvers poll Python's signal handlers between iterations)."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+import sotp
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+@pytest.mark.parametrize("kind", ["builtin", "python", "plan"])
+def test_sigint_interrupts_a_long_solve(kind):
+    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(sotp.__file__)))
+    p = subprocess.Popen([sys.executable, os.path.join(HERE, "interrupt_child.py"), kind],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=HERE,
+                         env=env)
+    try:
+        assert p.stdout.readline().strip() == "started"
+        time.sleep(1.5)  # inside the solve by now
+        sent = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=60)
+        latency = time.monotonic() - sent
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert p.returncode == 0, (out, err)
+    assert "interrupted after" in out and "after: solved" in out, out
+    # Interrupted inside the solve (started well after the imports), and promptly.
+    assert float(out.split("interrupted after ")[1].split()[0]) >= 1.0, out
+    assert latency < 10.0, latency

@@ -1,0 +1,76 @@
+"""Problems written in Python reach the optimum of their built-in C++ twins (to 1e-6, every
+backend that takes equality rows, two transcriptions), errors in them name the function, and an
+exception raised by a callable reaches the caller."""
+
+import numpy as np
+import pytest
+
+import sotp
+import twins
+
+BACKENDS = ["ipopt", "nlopt-slsqp"]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("transcription", ["hermite-simpson", "trapezoidal"])
+@pytest.mark.parametrize("twin,builtin", [(twins.brachistochrone, "brachistochrone"),
+                                          (twins.block_move, "block-move")])
+def test_python_twin_reaches_the_cpp_optimum(twin, builtin, transcription, backend):
+    method = {"transcription": transcription, "intervals": 10, "solver": {"name": backend}}
+    cpp = sotp.solve(dict(method, problem=builtin))
+    py = sotp.solve(method, problem=twin())
+    assert cpp.success and py.success, (cpp.message, py.message)
+    assert py.summary["derivatives"] == "fd-colored"
+    assert py.objective == pytest.approx(cpp.objective, rel=1e-6)
+    np.testing.assert_allclose(py.phases[0]["x"], cpp.phases[0]["x"], atol=1e-4)
+
+
+def test_per_function_differences_and_overrides():
+    r = twins.block_move().solve({"intervals": 10}, {"derivatives": "ad"})
+    assert r.success and r.summary["derivatives"] == "ad"
+    assert r.objective == pytest.approx(12.0, rel=1e-3)
+
+
+def test_path_and_boundary_constraints():
+    prob = twins.block_move()
+    ph = prob.phases[0]
+    ph.path = [sotp.PathConstraint("speed", lambda x, u, p, t: [x[1]], [-float("inf")], [1.2])]
+    r = prob.solve({"intervals": 16})
+    assert r.success, r.message
+    assert r.phases[0]["x"][:, 1].max() <= 1.2 + 1e-6
+    assert r.objective > 12.0  # the speed limit is active (unconstrained peak is 1.5)
+
+
+
+
+def test_wrong_output_size_names_the_function():
+    prob = twins.block_move()
+    prob.phases[0].dynamics = lambda x, u, p, t: [x[1]]
+    with pytest.raises(sotp.InputError, match="phase 'block' dynamics: expected 2 value"):
+        prob.solve()
+
+
+def test_bad_bounds_and_config_name_the_field():
+    prob = twins.block_move()
+    prob.phases[0].u_lower = [0.0, 1.0]
+    with pytest.raises(sotp.InputError, match="u_lower"):
+        prob.solve()
+    with pytest.raises(sotp.InputError, match="problem"):
+        twins.block_move().solve({"problem": "block-move"})
+
+
+def test_exception_in_a_callable_reaches_the_caller():
+    prob = twins.block_move()
+    calls = []
+
+    def dynamics(x, u, p, t):
+        calls.append(1)
+        if len(calls) > 50:
+            raise ZeroDivisionError("boom from dynamics")
+        return [x[1], u[0]]
+
+    prob.phases[0].dynamics = dynamics
+    with pytest.raises(ZeroDivisionError, match="boom"):
+        prob.solve()
+    # The module is still usable.
+    assert twins.block_move().solve().success
