@@ -43,37 +43,30 @@ std::shared_ptr<PlanOutcome> Plan(const std::string& source, bool is_path,
   return out;
 }
 
-py::dict Trajectory(const recipes::PlannedTrajectory& t) {
+// A dict of named arrays.
+py::dict Arrays(std::initializer_list<std::pair<const char*, py::object>> items) {
   py::dict d;
-  d["t"] = ToNumpy(t.t);
-  d["s"] = ToNumpy(t.s);
-  d["q"] = ToNumpy(t.q);
-  d["qd"] = ToNumpy(t.qd);
-  d["tau"] = ToNumpy(t.tau);
+  for (const auto& [name, value] : items) d[name] = value;
   return d;
+}
+
+py::dict Trajectory(const recipes::PlannedTrajectory& t) {
+  return Arrays({{"t", ToNumpy(t.t)}, {"s", ToNumpy(t.s)}, {"q", ToNumpy(t.q)},
+                 {"qd", ToNumpy(t.qd)}, {"tau", ToNumpy(t.tau)}});
 }
 
 py::dict Servo(const recipes::ExecutionReport& r) {
-  py::dict d;
-  d["t"] = ToNumpy(r.servo.t);
-  d["q"] = ToNumpy(r.servo.q);
-  d["qd"] = ToNumpy(r.servo.qd);
-  d["qdd"] = ToNumpy(r.servo.qdd);
-  d["tau"] = ToNumpy(r.servo_tau);
-  d["deviation_mm"] = ToNumpy(r.servo_deviation_mm);
-  d["s_mm"] = ToNumpy(r.servo_s_mm);
-  d["tool_speed_mm_s"] = ToNumpy(r.servo_tool_speed_mm_s);
-  return d;
+  return Arrays({{"t", ToNumpy(r.servo.t)}, {"q", ToNumpy(r.servo.q)},
+                 {"qd", ToNumpy(r.servo.qd)}, {"qdd", ToNumpy(r.servo.qdd)},
+                 {"tau", ToNumpy(r.servo_tau)}, {"deviation_mm", ToNumpy(r.servo_deviation_mm)},
+                 {"s_mm", ToNumpy(r.servo_s_mm)},
+                 {"tool_speed_mm_s", ToNumpy(r.servo_tool_speed_mm_s)}});
 }
 
 py::dict Simulation(const recipes::ExecutionReport& r) {
-  py::dict d;
-  d["t"] = ToNumpy(r.sim_t);
-  d["q"] = ToNumpy(r.sim_q);
-  d["tau"] = ToNumpy(r.sim_tau);
-  d["deviation_mm"] = ToNumpy(r.sim_deviation_mm);
-  d["tracking_error_mm"] = ToNumpy(r.sim_tracking_error_mm);
-  return d;
+  return Arrays({{"t", ToNumpy(r.sim_t)}, {"q", ToNumpy(r.sim_q)}, {"tau", ToNumpy(r.sim_tau)},
+                 {"deviation_mm", ToNumpy(r.sim_deviation_mm)},
+                 {"tracking_error_mm", ToNumpy(r.sim_tracking_error_mm)}});
 }
 
 }  // namespace

@@ -118,7 +118,11 @@ Eigen::VectorXd Bound(py::handle phase, const char* name, int n, double fallback
   const py::object v = phase.attr(name);
   if (v.is_none()) return Eigen::VectorXd::Constant(n, fallback);
   const std::string what = where + "." + name;
-  if (AsArray(v, what).ndim() == 0) return Eigen::VectorXd::Constant(n, v.cast<double>());
+  const Array a = AsArray(v, what);
+  if (a.ndim() == 0) {
+    if (std::isnan(a.data()[0])) throw InputError(what + ": is NaN");
+    return Eigen::VectorXd::Constant(n, a.data()[0]);
+  }
   return ToVector(v, what, n, true);
 }
 

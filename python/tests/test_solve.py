@@ -61,3 +61,26 @@ def test_bad_input_names_the_key():
     with pytest.raises(sotp.InputError, match="solver.name"):
         sotp.solve(CONFIG, {"solver.name": "snopt"})
     assert "brachistochrone" in sotp.problems()
+
+
+def test_the_gil_is_released_during_a_solve():
+    # Python keeps running in another thread while a built-in problem is solved: the largest
+    # gap between two iterations of this loop stays far below the solve's duration.
+    import threading
+    import time
+
+    done = {}
+    config = {"problem": "cart-pole", "intervals": 400}
+    worker = threading.Thread(target=lambda: done.setdefault("r", sotp.solve(config)))
+    start = time.monotonic()
+    worker.start()
+    last, gap = start, 0.0
+    while worker.is_alive():
+        now = time.monotonic()
+        gap = max(gap, now - last)
+        last = now
+        time.sleep(0.001)
+    duration = time.monotonic() - start
+    assert done["r"].success
+    assert duration > 0.5, duration  # long enough for the check to mean something
+    assert gap < 0.25 * duration, (gap, duration)

@@ -72,4 +72,17 @@ if(DEFINED PLUGIN_DIR)
                         "${status}, objective ${objective}")
   endif()
 endif()
+
+# The installed Python package (python/): imported from the prefix, not the build tree, it
+# solves the same plugin problem.
+if(DEFINED PYTHON AND DEFINED PYTHON_INSTALL_DIR AND DEFINED PLUGIN_DIR)
+  set(site ${prefix}/${PYTHON_INSTALL_DIR})
+  run("python import" ${CMAKE_COMMAND} -E env PYTHONPATH=${site} ${PYTHON} -c
+      "import sotp; assert sotp.__file__.startswith('${site}'), sotp.__file__; \
+r = sotp.solve({'problem': {'plugin': '${WORK_DIR}/plugin/libmyocp.so', \
+'name': 'min-time-double-integrator'}, 'intervals': 40}); \
+assert r.status == 'solved' and abs(r.objective - 2) < 2e-4, r; \
+print('python package: OK', sotp.Model.load('rocr6'))")
+  message(STATUS "${last_output}")
+endif()
 file(REMOVE_RECURSE ${WORK_DIR})
