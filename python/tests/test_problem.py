@@ -1,5 +1,5 @@
-"""Problems written in Python reach the optimum of their built-in C++ twins (to 1e-6, every
-backend that takes equality rows, two transcriptions), errors in them name the function, and an
+"""Problems written in Python reach the optimum of their built-in C++ twins (to 1e-6, with each
+backend that solves the twins, three transcriptions), errors in them name the function, and an
 exception raised by a callable reaches the caller."""
 
 import numpy as np
@@ -8,18 +8,25 @@ import pytest
 import sotp
 import twins
 
-BACKENDS = ["ipopt", "nlopt-slsqp"]
+# Every backend that takes equality rows and solves these problems in C++: nlopt-mma and
+# nlopt-ccsaq take inequality rows only, and nlopt-auglag stops short on the C++ twins too.
+BACKENDS = ["ipopt", "ipopt-lbfgs", "nlopt-slsqp"]
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
-@pytest.mark.parametrize("transcription", ["hermite-simpson", "trapezoidal"])
+@pytest.mark.parametrize("transcription", ["hermite-simpson", "trapezoidal", "radau"])
 @pytest.mark.parametrize("twin,builtin", [(twins.brachistochrone, "brachistochrone"),
                                           (twins.block_move, "block-move")])
 def test_python_twin_reaches_the_cpp_optimum(twin, builtin, transcription, backend):
     method = {"transcription": transcription, "intervals": 10, "solver": {"name": backend}}
     cpp = sotp.solve(dict(method, problem=builtin))
     py = sotp.solve(method, problem=twin())
-    assert cpp.success and py.success, (cpp.message, py.message)
+    # The twins succeed or fail together (Ipopt's status may differ between solved and
+    # acceptable: exact Hessian in C++, L-BFGS for Python); SLSQP stops Radau's brachistochrone
+    # just short of the constraint tolerance (7e-7 > 1e-7) in C++ and in Python alike.
+    assert py.success == cpp.success, (cpp.message, py.message)
+    assert cpp.success or (builtin, transcription, backend) == (
+        "brachistochrone", "radau", "nlopt-slsqp"), cpp.message
     assert py.summary["derivatives"] == "fd-colored"
     assert py.objective == pytest.approx(cpp.objective, rel=1e-6)
     np.testing.assert_allclose(py.phases[0]["x"], cpp.phases[0]["x"], atol=1e-4)
