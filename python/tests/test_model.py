@@ -42,10 +42,13 @@ def test_fk_equals_cli(rocr6, cli_json, q):
     np.testing.assert_allclose(R.ravel(), ref["rotation"], rtol=0, atol=1e-12)
 
 
-def test_inverse_dynamics_equals_cli(rocr6, cli_json):
-    ref = cli_json("model", "rocr6", "--id", "--q", csv(Q), "--qd", csv(QD), "--qdd", csv(QDD))
-    tau = rocr6.inverse_dynamics(Q, QD, QDD)
-    np.testing.assert_allclose(tau, ref["tau"], rtol=1e-12, atol=1e-12)
+@pytest.mark.parametrize("name", ["rocr6", "ur5", "puma560"])
+def test_inverse_dynamics_and_fk_equal_cli_for_every_registered_arm(name, cli_json):
+    m = sotp.Model.load(name)
+    ref = cli_json("model", name, "--id", "--q", csv(Q), "--qd", csv(QD), "--qdd", csv(QDD))
+    np.testing.assert_allclose(m.inverse_dynamics(Q, QD, QDD), ref["tau"], rtol=1e-12, atol=1e-12)
+    ref = cli_json("model", name, "--fk", csv(Q))
+    np.testing.assert_allclose(m.fk(Q)[0], ref["position_mm"], rtol=1e-12, atol=1e-12)
 
 
 def test_batched_forms_equal_single(rocr6):

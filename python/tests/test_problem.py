@@ -50,6 +50,22 @@ def test_path_and_boundary_constraints():
 
 
 
+def test_two_linked_phases_equal_one():
+    # The block move split at t = 0.5 into two phases linked by continuity: on the same nodes
+    # (2 x 8 intervals against 16) the NLP is the same, so is its optimum.
+    one = twins.block_move().solve({"intervals": 16})
+    first, second = twins.block_move().phases[0], twins.block_move().phases[0]
+    first.name, second.name = "first", "second"
+    first.tf, second.t0 = 0.5, 0.5
+    first.xf_lower = first.xf_upper = second.x0_lower = second.x0_upper = None
+    first.xf_guess = second.x0_guess = [0.5, 1.5]
+    two = sotp.Problem("block-move-2", [first, second]).solve({"intervals": 8})
+    assert one.success and two.success, two.message
+    assert len(two.phases) == 2 and two.phases[1]["t0"] == 0.5
+    assert two.objective == pytest.approx(one.objective, rel=1e-9)
+    np.testing.assert_allclose(two.phases[0]["x"][-1], two.phases[1]["x"][0], atol=1e-9)
+
+
 def test_wrong_output_size_names_the_function():
     prob = twins.block_move()
     prob.phases[0].dynamics = lambda x, u, p, t: [x[1]]
