@@ -70,7 +70,7 @@ def test_the_gil_is_released_during_a_solve():
     import time
 
     done = {}
-    config = {"problem": "cart-pole", "intervals": 400}
+    config = {"problem": "cart-pole", "intervals": 1200}  # about 2 s
     worker = threading.Thread(target=lambda: done.setdefault("r", sotp.solve(config)))
     start = time.monotonic()
     worker.start()
