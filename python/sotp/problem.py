@@ -7,10 +7,12 @@ functions are Python callables on numpy arrays:
     mayer(x0, t0, xf, tf, p) -> scalar           path constraint: f(x, u, p, t) -> (m,)
     boundary constraint: f(x0, t0, xf, tf, p) -> (m,)
 
-Only values are computed in Python. Jacobians are finite differences: by default the NLP's
-colored differences (derivatives "fd-colored", a handful of evaluations per Jacobian on the
-sparsity the transcription knows); "ad" means per-function central differences. The Hessian is
-the backend's quasi-Newton (limited-memory) approximation.
+Jacobians: by default (derivatives "fd-colored") the NLP's colored finite differences, a
+handful of evaluations per Jacobian on the sparsity the transcription knows; with derivatives
+"ad", each function's own Jacobian: the `*_jacobian` / `jacobian` callable when given (same
+arguments, returns the (m, inputs) matrix with columns in the order (x, u, p, t) for point
+functions and (x0, t0, xf, tf, p) for event functions), else central differences. The Hessian
+is the backend's quasi-Newton (limited-memory) approximation.
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ class PathConstraint:
     function: Callable
     lower: Sequence[float]
     upper: Sequence[float]
+    jacobian: Optional[Callable] = None
 
 
 @dataclass
@@ -40,6 +43,7 @@ class BoundaryConstraint:
     function: Callable
     lower: Sequence[float]
     upper: Sequence[float]
+    jacobian: Optional[Callable] = None
 
 
 @dataclass
@@ -57,6 +61,9 @@ class Phase:
     dynamics: Optional[Callable] = None
     lagrange: Optional[Callable] = None
     mayer: Optional[Callable] = None
+    dynamics_jacobian: Optional[Callable] = None
+    lagrange_jacobian: Optional[Callable] = None
+    mayer_jacobian: Optional[Callable] = None
     path: List[PathConstraint] = field(default_factory=list)
     boundary: List[BoundaryConstraint] = field(default_factory=list)
     t0: Time = 0.0

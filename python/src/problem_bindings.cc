@@ -1,9 +1,9 @@
 // Problems written in Python (sotp.Problem / sotp.Phase, python/sotp/problem.py): each callable
 // becomes an NlpFunction that calls back into Python with the GIL taken. Only values come from
-// Python; derivatives are finite differences: the NLP's colored (CPR) differences on the
-// structure the transcription knows (derivatives: fd-colored, the default for these problems), or
-// per-function central differences (derivatives: ad, the functions' "own" Jacobians), with the
-// Hessian from the backend's quasi-Newton approximation.
+// Python; derivatives are the NLP's colored (CPR) finite differences on the structure the
+// transcription knows (derivatives: fd-colored, the default for these problems), or each
+// function's own Jacobian (derivatives: ad): the user's Jacobian callable if given, else central
+// differences; the Hessian is the backend's quasi-Newton approximation.
 #include <pybind11/stl.h>
 
 #include <cmath>
@@ -25,25 +25,47 @@ class PyFunction final : public NlpFunction {
  public:
   enum class Kind { kPoint, kEvent };
 
-  PyFunction(py::object f, Kind kind, int nx, int nu, int np, int m, std::string label,
-             std::shared_ptr<Interrupt> interrupt)
-      : f_(std::move(f)), kind_(kind), nx_(nx), nu_(nu), np_(np), m_(m),
+  /// `jacobian` (None: central differences) returns the m x inputs Jacobian, columns in the
+  /// packed order: (x, u, p, t) or (x0, t0, xf, tf, p).
+  PyFunction(py::object f, py::object jacobian, Kind kind, int nx, int nu, int np, int m,
+             std::string label, std::shared_ptr<Interrupt> interrupt)
+      : f_(std::move(f)), jacobian_(std::move(jacobian)), kind_(kind), nx_(nx), nu_(nu), np_(np), m_(m),
         n_(kind == Kind::kPoint ? nx + nu + np + 1 : 2 * nx + 2 + np),
         label_(std::move(label)), interrupt_(std::move(interrupt)) {}
 
   ~PyFunction() override {
     py::gil_scoped_acquire gil;
     f_ = py::object();
+    jacobian_ = py::object();
   }
 
   int num_inputs() const override { return n_; }
   int num_outputs() const override { return m_; }
 
-  bool Evaluate(const double* z, double* out) const override {
+  bool Evaluate(const double* z, double* out) const override { return Guarded(z, out, nullptr); }
+
+  bool EvaluateJacobian(const double* z, double* out, double* jac) const override {
+    if (!jacobian_.is_none()) return Guarded(z, out, jac);
+    return CentralDifferences(z, out, jac);
+  }
+
+  /// Calls the function (and its Jacobian) once, GIL held, and checks what they return.
+  /// @throws sotp::InputError naming the function; Python's exception from the function itself.
+  void CheckAt(const std::vector<double>& z) const {
+    std::vector<double> out(static_cast<size_t>(m_)), jac(static_cast<size_t>(m_) * n_);
+    if (!Call(z.data(), out.data(), jacobian_.is_none() ? nullptr : jac.data())) {
+      throw InputError(label_ + ": returned a non-finite value at the initial guess");
+    }
+  }
+
+ private:
+  // Call with the GIL taken; a Python exception is kept by the Interrupt (which stops the
+  // solver) and the evaluation fails.
+  bool Guarded(const double* z, double* out, double* jac) const {
     if (interrupt_->pending()) return false;
     py::gil_scoped_acquire gil;
     try {
-      return Call(z, out);
+      return Call(z, out, jac);
     } catch (py::error_already_set& e) {
       e.restore();
       interrupt_->Record();
@@ -55,7 +77,7 @@ class PyFunction final : public NlpFunction {
   }
 
   // Central differences, step cbrt(eps) relative: error O(h^2) ~ 1e-11 relative.
-  bool EvaluateJacobian(const double* z, double* out, double* jac) const override {
+  bool CentralDifferences(const double* z, double* out, double* jac) const {
     if (!Evaluate(z, out)) return false;
     std::vector<double> zz(z, z + n_), plus(static_cast<size_t>(m_)), minus(static_cast<size_t>(m_));
     for (int j = 0; j < n_; ++j) {
@@ -70,43 +92,43 @@ class PyFunction final : public NlpFunction {
     return true;
   }
 
-  /// Calls the function once (GIL held) and checks the size of what it returns.
-  /// @throws sotp::InputError naming the function; Python's exception from the function itself.
-  void CheckAt(const std::vector<double>& z) const {
-    std::vector<double> out(static_cast<size_t>(m_));
-    if (!Call(z.data(), out.data())) {
-      throw InputError(label_ + ": returned a non-finite value at the initial guess");
-    }
-  }
-
- private:
-  bool Call(const double* z, double* out) const {
+  // Writes f(z) to out and, if `jac`, the user's Jacobian to jac (row-major m x n).
+  bool Call(const double* z, double* out, double* jac = nullptr) const {
     auto vec = [](const double* p, int size) {
       py::array_t<double> a(size);
       std::copy(p, p + size, a.mutable_data());
       return a;
     };
-    py::object r;
-    if (kind_ == Kind::kPoint) {
-      r = f_(vec(z, nx_), vec(z + nx_, nu_), vec(z + nx_ + nu_, np_), z[nx_ + nu_ + np_]);
-    } else {
-      r = f_(vec(z, nx_), z[nx_], vec(z + nx_ + 1, nx_), z[2 * nx_ + 1], vec(z + 2 * nx_ + 2, np_));
-    }
+    auto call = [&](const py::object& f) {
+      if (kind_ == Kind::kPoint) {
+        return f(vec(z, nx_), vec(z + nx_, nu_), vec(z + nx_ + nu_, np_), z[nx_ + nu_ + np_]);
+      }
+      return f(vec(z, nx_), z[nx_], vec(z + nx_ + 1, nx_), z[2 * nx_ + 1],
+               vec(z + 2 * nx_ + 2, np_));
+    };
+    bool finite = Copy(call(f_), m_, "", out);
+    if (jac) finite = Copy(call(jacobian_), m_ * n_, " Jacobian", jac) && finite;
+    return finite;
+  }
+
+  // Copies `size` values of `r` (any shape) to `out`; false if one is not finite.
+  bool Copy(const py::object& r, int size, const char* what, double* out) const {
     const Array a = Array::ensure(r);
-    if (!a || a.size() != m_) {
+    if (!a || a.size() != size) {
       PyErr_Clear();
-      throw InputError(label_ + ": expected " + std::to_string(m_) + " value(s), got " +
-                       std::string(py::repr(r)));
+      throw InputError(label_ + what + ": expected " +
+                       (what[0] ? std::to_string(m_) + " x " + std::to_string(n_) + " = " : "") +
+                       std::to_string(size) + " value(s), got " + std::string(py::repr(r)));
     }
     bool finite = true;
-    for (int i = 0; i < m_; ++i) {
+    for (int i = 0; i < size; ++i) {
       out[i] = a.data()[i];
       finite = finite && std::isfinite(out[i]);
     }
     return finite;
   }
 
-  py::object f_;
+  py::object f_, jacobian_;
   Kind kind_;
   int nx_, nu_, np_, m_, n_;
   std::string label_;
@@ -207,19 +229,23 @@ Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
   event.push_back(ph.tf_guess);
   event.insert(event.end(), ph.p_guess.data(), ph.p_guess.data() + np);
 
-  auto wrap = [&](py::object f, PyFunction::Kind kind, int m, const std::string& label) {
-    auto fn = std::make_shared<PyFunction>(std::move(f), kind, nx, nu, np, m, where + " " + label,
-                                           interrupt);
+  auto wrap = [&](py::object f, py::object jacobian, PyFunction::Kind kind, int m,
+                  const std::string& label) {
+    auto fn = std::make_shared<PyFunction>(std::move(f), std::move(jacobian), kind, nx, nu, np, m,
+                                           where + " " + label, interrupt);
     checks->emplace_back(fn, kind == PyFunction::Kind::kPoint ? point : event);
     return fn;
   };
   if (p.attr("dynamics").is_none()) throw InputError(where + ".dynamics: required");
-  ph.dynamics = wrap(p.attr("dynamics"), PyFunction::Kind::kPoint, nx, "dynamics");
+  ph.dynamics = wrap(p.attr("dynamics"), p.attr("dynamics_jacobian"), PyFunction::Kind::kPoint,
+                     nx, "dynamics");
   if (!p.attr("lagrange").is_none()) {
-    ph.lagrange = wrap(p.attr("lagrange"), PyFunction::Kind::kPoint, 1, "lagrange");
+    ph.lagrange = wrap(p.attr("lagrange"), p.attr("lagrange_jacobian"), PyFunction::Kind::kPoint,
+                       1, "lagrange");
   }
   if (!p.attr("mayer").is_none()) {
-    ph.mayer = wrap(p.attr("mayer"), PyFunction::Kind::kEvent, 1, "mayer");
+    ph.mayer = wrap(p.attr("mayer"), p.attr("mayer_jacobian"), PyFunction::Kind::kEvent, 1,
+                    "mayer");
   }
   for (const char* list : {"path", "boundary"}) {
     const bool is_path = std::string(list) == "path";
@@ -230,7 +256,7 @@ Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
       bf.lower = ToVector(c.attr("lower"), where + " " + label + " lower", -1, true);
       const int m = static_cast<int>(bf.lower.size());
       bf.upper = ToVector(c.attr("upper"), where + " " + label + " upper", m, true);
-      bf.function = wrap(c.attr("function"),
+      bf.function = wrap(c.attr("function"), c.attr("jacobian"),
                          is_path ? PyFunction::Kind::kPoint : PyFunction::Kind::kEvent, m, label);
       (is_path ? ph.path : ph.boundary).push_back(std::move(bf));
     }

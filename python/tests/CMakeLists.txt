@@ -7,7 +7,7 @@ set(SOTP_PYTEST_ENV
     SOTP_CLI=$<TARGET_FILE:sotp>
     SOTP_SOURCE_DIR=${PROJECT_SOURCE_DIR}
     PYTHONDONTWRITEBYTECODE=1)
-set(SOTP_PYTEST_MIN_TESTS 54)
+set(SOTP_PYTEST_MIN_TESTS 56)
 foreach(name model plan solve problem interrupt examples)
   add_test(NAME python.pytest.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider

@@ -38,6 +38,20 @@ def test_per_function_differences_and_overrides():
     assert r.objective == pytest.approx(12.0, rel=1e-3)
 
 
+def test_user_jacobians():
+    # Analytic Jacobians (columns x, v, u, t) give the per-function derivatives ("ad").
+    prob = twins.block_move()
+    ph = prob.phases[0]
+    ph.dynamics_jacobian = lambda x, u, p, t: [[0, 1, 0, 0], [0, 0, 1, 0]]
+    ph.lagrange_jacobian = lambda x, u, p, t: [[0, 0, 2 * u[0], 0]]
+    exact = prob.solve({"intervals": 10, "derivatives": "ad"})
+    fd = twins.block_move().solve({"intervals": 10, "derivatives": "ad"})
+    assert exact.success and exact.objective == pytest.approx(fd.objective, rel=1e-9)
+    ph.dynamics_jacobian = lambda x, u, p, t: [[0, 1, 0], [0, 0, 1]]
+    with pytest.raises(sotp.InputError, match="dynamics Jacobian: expected 2 x 4 = 8 value"):
+        prob.solve({"derivatives": "ad"})
+
+
 def test_path_and_boundary_constraints():
     prob = twins.block_move()
     ph = prob.phases[0]
@@ -64,6 +78,19 @@ def test_two_linked_phases_equal_one():
     assert len(two.phases) == 2 and two.phases[1]["t0"] == 0.5
     assert two.objective == pytest.approx(one.objective, rel=1e-9)
     np.testing.assert_allclose(two.phases[0]["x"][-1], two.phases[1]["x"][0], atol=1e-9)
+
+
+def test_boundary_constraint_replaces_a_fixed_end():
+    # x(tf) = 1 as a boundary row instead of a bound: the same optimum (12, Kelly 2017 §2).
+    prob = twins.block_move()
+    ph = prob.phases[0]
+    ph.xf_lower, ph.xf_upper = [-np.inf, 0.0], [np.inf, 0.0]
+    ph.boundary = [sotp.BoundaryConstraint("reach", lambda x0, t0, xf, tf, p: [xf[0]], [1.0],
+                                           [1.0])]
+    r = prob.solve({"intervals": 20})
+    assert r.success, r.message
+    assert r.objective == pytest.approx(12.0, rel=1e-6)
+    assert r.phases[0]["x"][-1, 0] == pytest.approx(1.0, abs=1e-8)
 
 
 def test_wrong_output_size_names_the_function():
