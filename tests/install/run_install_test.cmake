@@ -77,12 +77,20 @@ endif()
 # solves the same plugin problem.
 if(DEFINED PYTHON AND DEFINED PYTHON_INSTALL_DIR AND DEFINED PLUGIN_DIR)
   set(site ${prefix}/${PYTHON_INSTALL_DIR})
-  run("python import" ${CMAKE_COMMAND} -E env PYTHONPATH=${site} ${PYTHON} -c
-      "import sotp; assert sotp.__file__.startswith('${site}'), sotp.__file__; \
-r = sotp.solve({'problem': {'plugin': '${WORK_DIR}/plugin/libmyocp.so', \
-'name': 'min-time-double-integrator'}, 'intervals': 40}); \
-assert r.status == 'solved' and abs(r.objective - 2) < 2e-4, r; \
-print('python package: OK', sotp.Model.load('rocr6'))")
+  # A script file: run() passes its arguments as a list, which would split code at semicolons.
+  file(WRITE ${WORK_DIR}/check_python.py
+"import sotp
+assert sotp.__file__.startswith('${site}'), sotp.__file__
+r = sotp.solve({'problem': {'plugin': '${WORK_DIR}/plugin/libmyocp.so',
+                            'name': 'min-time-double-integrator'}, 'intervals': 40})
+assert r.status == 'solved' and abs(r.objective - 2) < 2e-4, r
+print('python package: OK,', sotp.__file__, r)
+")
+  run("python package" ${CMAKE_COMMAND} -E env PYTHONPATH=${site} ${PYTHON}
+      ${WORK_DIR}/check_python.py)
   message(STATUS "${last_output}")
+  if(NOT last_output MATCHES "python package: OK")
+    message(FATAL_ERROR "install test: the Python package did not report OK:\n${last_output}")
+  endif()
 endif()
 file(REMOVE_RECURSE ${WORK_DIR})
