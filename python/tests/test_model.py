@@ -1,6 +1,8 @@
 """sotp.Model against the `sotp model` CLI (to 1e-12) and against identities of rigid-body
 dynamics (M qdd + h = tau, forward = inverse^-1, the Jacobian = finite differences of fk)."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -112,6 +114,41 @@ def test_urdf_round_trip(rocr6, tmp_path):
     np.testing.assert_allclose(again.fk(Q)[0], rocr6.fk(Q)[0], atol=1e-9)
     np.testing.assert_allclose(again.inverse_dynamics(Q, QD, QDD),
                                rocr6.inverse_dynamics(Q, QD, QDD), rtol=1e-9, atol=1e-9)
+
+
+PLANAR = """name: planar2
+convention: standard
+gravity: [0, 0, -9.81]
+joints:
+  - {name: j1, a: 0.3, inertial: {mass: 2.0, com: [-0.15, 0, 0], inertia: {ixx: 0.001, iyy: 0.01, izz: 0.01}}}
+  - {name: j2, a: 0.2, inertial: {mass: 1.0, com: [-0.1, 0, 0], inertia: {ixx: 0.001, iyy: 0.005, izz: 0.005}}}
+"""
+
+
+def test_dh_yaml_model_matches_planar_geometry_and_cli(tmp_path, cli_json):
+    path = tmp_path / "planar2.yaml"
+    path.write_text(PLANAR)
+    m = sotp.Model.load(str(path))
+    assert m.dof == 2 and m.joint_names == ["j1", "j2"]
+    q = np.array([0.4, -1.1])
+    p, R = m.fk(q)
+    expected = 1000 * np.array([0.3 * np.cos(q[0]) + 0.2 * np.cos(q.sum()),
+                                0.3 * np.sin(q[0]) + 0.2 * np.sin(q.sum()), 0.0])
+    np.testing.assert_allclose(p, expected, atol=1e-9)
+    np.testing.assert_allclose(R[:2, :2], [[np.cos(q.sum()), -np.sin(q.sum())],
+                                           [np.sin(q.sum()), np.cos(q.sum())]], atol=1e-12)
+    ref = cli_json("model", path, "--fk", csv(q))
+    np.testing.assert_allclose(p, ref["position_mm"], rtol=1e-12, atol=1e-12)
+
+
+def test_plugin_model_equals_the_registered_one():
+    plugin = os.environ.get("SOTP_ROCR6_PLUGIN")
+    assert plugin, "SOTP_ROCR6_PLUGIN not set (run through ctest)"
+    m = sotp.Model.load(plugin)
+    ref = sotp.Model.load("rocr6")
+    assert m.dof == 6
+    np.testing.assert_array_equal(m.fk(Q)[0], ref.fk(Q)[0])
+    np.testing.assert_array_equal(m.inverse_dynamics(Q, QD, QDD), ref.inverse_dynamics(Q, QD, QDD))
 
 
 def test_bad_input_is_input_error_naming_the_argument(rocr6):
