@@ -78,11 +78,11 @@ py::array_t<double> ToNumpy(const Eigen::MatrixXd& m) {
   return a;
 }
 
-py::array_t<double> Stack(const std::vector<Eigen::MatrixXd>& ms) {
+py::array_t<double> Stack(const std::vector<Eigen::MatrixXd>& ms, bool vectors) {
   const Eigen::Index rows = ms.empty() ? 0 : ms.front().rows();
   const Eigen::Index cols = ms.empty() ? 0 : ms.front().cols();
   const auto count = static_cast<py::ssize_t>(ms.size());
-  py::array_t<double> a = cols == 1 ? py::array_t<double>({count, static_cast<py::ssize_t>(rows)})
+  py::array_t<double> a = vectors ? py::array_t<double>({count, static_cast<py::ssize_t>(rows)})
                                     : py::array_t<double>({count, static_cast<py::ssize_t>(rows),
                                                            static_cast<py::ssize_t>(cols)});
   double* p = a.mutable_data();

@@ -43,8 +43,9 @@ std::vector<Eigen::VectorXd> ToRows(py::handle obj, const std::string& what, Eig
 /// numpy copies (C order) of Eigen data.
 py::array_t<double> ToNumpy(const Eigen::VectorXd& v);
 py::array_t<double> ToNumpy(const Eigen::MatrixXd& m);
-/// Stacks equally shaped matrices into a (N, rows, cols) array (cols == 1: (N, rows)).
-py::array_t<double> Stack(const std::vector<Eigen::MatrixXd>& ms);
+/// Stacks equally shaped matrices into a (N, rows, cols) array; `vectors`: column vectors into
+/// (N, rows).
+py::array_t<double> Stack(const std::vector<Eigen::MatrixXd>& ms, bool vectors);
 
 /// Stops solves on Ctrl-C. While the GIL is released, Check() (called from the solvers'
 /// per-iteration hook and from the progress stream) takes the GIL and runs Python's signal

@@ -21,10 +21,10 @@ using models::RobotModel;
 using ModelPtr = std::shared_ptr<RobotModel>;
 
 // Applies f to every row of the batch `q` (and of the optional same-shaped `others`), returning
-// one result per row or, unbatched, the single result.
+// one result per row or, unbatched, the single result; `vectors`: f returns column vectors.
 template <typename F>
-py::object Map(const RobotModel& m, py::handle q, const std::vector<std::pair<py::handle, const char*>>& others,
-               F f) {
+py::object Map(const RobotModel& m, py::handle q,
+               const std::vector<std::pair<py::handle, const char*>>& others, bool vectors, F f) {
   bool batched = false;
   const auto rows = ToRows(q, "q", m.dof(), &batched);
   std::vector<std::vector<Eigen::VectorXd>> args;
@@ -48,9 +48,9 @@ py::object Map(const RobotModel& m, py::handle q, const std::vector<std::pair<py
   }
   if (!batched) {
     const Eigen::MatrixXd& r = out.front();
-    return r.cols() == 1 ? py::object(ToNumpy(Eigen::VectorXd(r.col(0)))) : py::object(ToNumpy(r));
+    return vectors ? py::object(ToNumpy(Eigen::VectorXd(r.col(0)))) : py::object(ToNumpy(r));
   }
-  return Stack(out);
+  return Stack(out, vectors);
 }
 
 Eigen::VectorXd Limits(const RobotModel& m, double models::JointLimits::*field) {
@@ -117,25 +117,25 @@ or a batch (N, n); the result is then stacked along a first axis of length N.)")
           }
         }
         if (!batched) return py::make_tuple(ToNumpy(Eigen::VectorXd(p[0])), ToNumpy(r[0]));
-        return py::make_tuple(Stack(p), Stack(r));
+        return py::make_tuple(Stack(p, true), Stack(r, false));
       }, py::arg("q"), "Tool pose: (position in mm (3,), rotation (3, 3)); batched (N, 3), (N, 3, 3).")
       .def("jacobian", [](const RobotModel& m, py::handle q) {
-        return Map(m, q, {}, [&](const Eigen::VectorXd& qk, const auto&) {
+        return Map(m, q, {}, false, [&](const Eigen::VectorXd& qk, const auto&) {
           return Eigen::MatrixXd(models::tool_jacobian(m, qk));
         });
       }, py::arg("q"), "Geometric tool Jacobian (6, n): linear rows (m per rad) first, base frame.")
       .def("inverse_dynamics", [](const RobotModel& m, py::handle q, py::handle qd, py::handle qdd) {
-        return Map(m, q, {{qd, "qd"}, {qdd, "qdd"}}, [&](const Eigen::VectorXd& qk, const auto& a) {
+        return Map(m, q, {{qd, "qd"}, {qdd, "qdd"}}, true, [&](const Eigen::VectorXd& qk, const auto& a) {
           return Eigen::MatrixXd(models::inverse_dynamics<double>(m, qk, *a[0], *a[1]));
         });
       }, py::arg("q"), py::arg("qd"), py::arg("qdd"), "Joint torques tau(q, qd, qdd) (n,), N m.")
       .def("mass_matrix", [](const RobotModel& m, py::handle q) {
-        return Map(m, q, {}, [&](const Eigen::VectorXd& qk, const auto&) {
+        return Map(m, q, {}, false, [&](const Eigen::VectorXd& qk, const auto&) {
           return Eigen::MatrixXd(models::mass_matrix<double>(m, qk));
         });
       }, py::arg("q"), "Mass matrix M(q) (n, n), kg m^2, armature on the diagonal.")
       .def("forward_dynamics", [](const RobotModel& m, py::handle q, py::handle qd, py::handle tau) {
-        return Map(m, q, {{qd, "qd"}, {tau, "tau"}}, [&](const Eigen::VectorXd& qk, const auto& a) {
+        return Map(m, q, {{qd, "qd"}, {tau, "tau"}}, true, [&](const Eigen::VectorXd& qk, const auto& a) {
           return Eigen::MatrixXd(models::forward_dynamics<double>(m, qk, *a[0], *a[1]));
         });
       }, py::arg("q"), py::arg("qd"), py::arg("tau"), "Joint accelerations qdd(q, qd, tau) (n,), rad/s^2.")
