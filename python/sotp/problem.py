@@ -27,23 +27,20 @@ Time = Union[float, Tuple[float, float]]
 
 
 @dataclass
-class PathConstraint:
+class _Constraint:
+    name: str
+    function: Callable
+    lower: Sequence[float]
+    upper: Sequence[float]
+    jacobian: Optional[Callable] = None
+
+
+class PathConstraint(_Constraint):
     """lower <= function(x, u, p, t) <= upper at every collocation point."""
-    name: str
-    function: Callable
-    lower: Sequence[float]
-    upper: Sequence[float]
-    jacobian: Optional[Callable] = None
 
 
-@dataclass
-class BoundaryConstraint:
+class BoundaryConstraint(_Constraint):
     """lower <= function(x0, t0, xf, tf, p) <= upper."""
-    name: str
-    function: Callable
-    lower: Sequence[float]
-    upper: Sequence[float]
-    jacobian: Optional[Callable] = None
 
 
 @dataclass
