@@ -93,6 +93,15 @@ def test_boundary_constraint_replaces_a_fixed_end():
     assert r.phases[0]["x"][-1, 0] == pytest.approx(1.0, abs=1e-8)
 
 
+def test_maximize_reports_the_maximized_value():
+    prob = twins.block_move()
+    prob.phases[0].lagrange = lambda x, u, p, t: -u[0] ** 2
+    prob.maximize = True
+    r = prob.solve({"intervals": 10})
+    assert r.success and r.summary["objective"] == r.objective
+    assert r.objective == pytest.approx(-12.0, rel=1e-6)
+
+
 def test_wrong_output_size_names_the_function():
     prob = twins.block_move()
     prob.phases[0].dynamics = lambda x, u, p, t: [x[1]]
