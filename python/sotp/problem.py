@@ -81,6 +81,9 @@ class Phase:
     p_guess: Bounds = None
     t0_guess: Optional[float] = None
     tf_guess: Optional[float] = None
+    #: Samples (t (K,), x (K, nx), u (K, nu)) interpolated linearly onto the mesh; overrides the
+    #: linear x0_guess -> xf_guess default.
+    guess: Optional[Tuple[np.ndarray, np.ndarray, np.ndarray]] = None
     state_names: Optional[List[str]] = None
     control_names: Optional[List[str]] = None
     parameter_names: Optional[List[str]] = None

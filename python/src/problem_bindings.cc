@@ -162,6 +162,30 @@ EndpointBounds Endpoint(py::handle phase, const char* name, const std::string& w
   }
 }
 
+// (t (K,), x (K, nx), u (K, nu)) samples of a guess, interpolated onto the mesh by the
+// transcription.
+TrajectoryGuess Guess(py::handle g, int nx, int nu, const std::string& what) {
+  const auto parts = py::reinterpret_borrow<py::object>(g).cast<py::tuple>();
+  if (parts.size() != 3) throw InputError(what + ": expected (t, x, u)");
+  TrajectoryGuess guess;
+  guess.t = ToVector(parts[0], what + " t");
+  const Eigen::Index k = guess.t.size();
+  auto samples = [&](py::handle obj, int n, const char* name) {
+    const Array a = AsArray(obj, what + " " + name);
+    if (a.ndim() != 2 || a.shape(0) != k || a.shape(1) != n) {
+      throw InputError(what + " " + name + ": expected shape (" + std::to_string(k) + ", " +
+                       std::to_string(n) + ")");
+    }
+    Eigen::MatrixXd m(n, k);
+    for (Eigen::Index j = 0; j < k; ++j)
+      for (int i = 0; i < n; ++i) m(i, j) = a.at(j, i);
+    return m;
+  };
+  guess.x = samples(parts[1], nx, "x");
+  guess.u = samples(parts[2], nu, "u");
+  return guess;
+}
+
 std::vector<std::string> Names(py::handle phase, const char* name) {
   const py::object v = phase.attr(name);
   return v.is_none() ? std::vector<std::string>{} : v.cast<std::vector<std::string>>();
@@ -216,6 +240,8 @@ Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
                                            : ToVector(p.attr("u_guess"), where + ".u_guess", nu);
   ph.p_guess = p.attr("p_guess").is_none() ? Eigen::VectorXd::Zero(np).eval()
                                            : ToVector(p.attr("p_guess"), where + ".p_guess", np);
+
+  if (!p.attr("guess").is_none()) ph.guess = Guess(p.attr("guess"), nx, nu, where + ".guess");
 
   std::vector<double> point(static_cast<size_t>(nx + nu + np + 1));
   std::copy(ph.x0_guess.data(), ph.x0_guess.data() + nx, point.begin());

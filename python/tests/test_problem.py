@@ -93,6 +93,21 @@ def test_boundary_constraint_replaces_a_fixed_end():
     assert r.phases[0]["x"][-1, 0] == pytest.approx(1.0, abs=1e-8)
 
 
+def test_trajectory_guess_at_the_optimum_needs_few_iterations():
+    # The block move's optimum is x = 3t^2 - 2t^3, v = 6t - 6t^2, u = 6 - 12t (Kelly 2017 §2).
+    t = np.linspace(0.0, 1.0, 11)
+    prob = twins.block_move()
+    prob.phases[0].guess = (t, np.stack([3 * t**2 - 2 * t**3, 6 * t - 6 * t**2], axis=1),
+                            (6 - 12 * t)[:, None])
+    warm = prob.solve({"intervals": 10, "derivatives": "ad"})
+    cold = twins.block_move().solve({"intervals": 10, "derivatives": "ad"})
+    assert warm.success and warm.objective == pytest.approx(cold.objective, rel=1e-8)
+    assert warm.summary["iterations"] < cold.summary["iterations"]
+    prob.phases[0].guess = (t, np.zeros((11, 3)), np.zeros((11, 1)))
+    with pytest.raises(sotp.InputError, match=r"guess x: expected shape \(11, 2\)"):
+        prob.solve()
+
+
 def test_maximize_reports_the_maximized_value():
     prob = twins.block_move()
     prob.phases[0].lagrange = lambda x, u, p, t: -u[0] ** 2
