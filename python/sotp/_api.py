@@ -187,15 +187,6 @@ def solve(config: ConfigLike, overrides: Optional[Mapping[str, Any]] = None, *,
     from .problem import Problem
     if not isinstance(problem, Problem):
         raise _sotp.InputError(f"problem: expected a sotp.Problem, got {type(problem).__name__}")
-    if config is None:
-        config = {}
-    if not isinstance(config, Mapping):
-        source, is_path = _source(config)
-        if is_path:
-            with open(source, encoding="utf-8") as f:
-                source = f.read()
-    else:
-        config = dict(config)
-        config.setdefault("derivatives", "fd-colored")
-        source = _yaml(config)
-    return SolveResult(_sotp._solve_problem(problem, source, _sets(overrides), _log_sink(log)))
+    source, is_path = _source({} if config is None else config)
+    return SolveResult(_sotp._solve_problem(problem, source, is_path, _sets(overrides),
+                                            _log_sink(log)))

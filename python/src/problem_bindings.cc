@@ -293,7 +293,7 @@ Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
 }  // namespace
 
 void BindProblems(py::module_& m) {
-  m.def("_solve_problem", [](py::handle problem, const std::string& source,
+  m.def("_solve_problem", [](py::handle problem, const std::string& source, bool is_path,
                              const std::vector<std::string>& sets, py::object log) {
     auto interrupt = std::make_shared<Interrupt>();
     examples::BuiltinProblem b;
@@ -307,9 +307,9 @@ void BindProblems(py::module_& m) {
     if (b.problem.phases.size() > 1) b.problem.LinkConsecutivePhases();
     for (const auto& [fn, z] : checks) fn->CheckAt(z);
     b.default_intervals = problem.attr("default_intervals").cast<int>();
-    return Solve(source, false, sets, std::move(log), &b, interrupt.get());
-  }, py::arg("problem"), py::arg("source"), py::arg("sets"), py::arg("log"),
-     "Solves a sotp.Problem with the method keys of the YAML text `source`.");
+    return Solve(source, is_path, sets, std::move(log), &b, interrupt.get());
+  }, py::arg("problem"), py::arg("source"), py::arg("is_path"), py::arg("sets"), py::arg("log"),
+     "Solves a sotp.Problem with the method keys of a YAML file (is_path) or YAML text.");
 }
 
 }  // namespace sotp::python

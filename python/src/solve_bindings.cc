@@ -13,8 +13,16 @@ namespace sotp::python {
 std::shared_ptr<SolveOutcome> Solve(const std::string& source, bool is_path,
                                     const std::vector<std::string>& sets, py::object log,
                                     examples::BuiltinProblem* given, Interrupt* interrupt) {
-  const cli::Config cfg =
-      is_path ? cli::Config::Load(source, sets) : cli::Config::Parse(source, sets);
+  auto load = [&](const std::vector<std::string>& s) {
+    return is_path ? cli::Config::Load(source, s) : cli::Config::Parse(source, s);
+  };
+  cli::Config cfg = load(sets);
+  if (given && !cfg.Has("derivatives")) {
+    // A problem written in Python has values only: colored differences by default.
+    std::vector<std::string> with_default = sets;
+    with_default.push_back("derivatives=fd-colored");
+    cfg = load(with_default);
+  }
   auto out = std::make_shared<SolveOutcome>();
   const std::filesystem::path base = is_path ? std::filesystem::path(source).parent_path()
                                              : std::filesystem::path();

@@ -8,7 +8,7 @@ set(SOTP_PYTEST_ENV
     SOTP_SOURCE_DIR=${PROJECT_SOURCE_DIR}
     $<$<TARGET_EXISTS:sotp_rocr6>:SOTP_ROCR6_PLUGIN=$<TARGET_FILE:sotp_rocr6>>
     PYTHONDONTWRITEBYTECODE=1)
-set(SOTP_PYTEST_MIN_TESTS 60)
+set(SOTP_PYTEST_MIN_TESTS 61)
 foreach(name model plan solve problem interrupt examples)
   add_test(NAME python.pytest.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider

@@ -32,6 +32,14 @@ def test_python_twin_reaches_the_cpp_optimum(twin, builtin, transcription, backe
     np.testing.assert_allclose(py.phases[0]["x"], cpp.phases[0]["x"], atol=1e-4)
 
 
+def test_yaml_file_config_for_a_python_problem(tmp_path):
+    path = tmp_path / "method.yaml"
+    path.write_text("transcription: trapezoidal\nintervals: 12\n")
+    r = twins.block_move().solve(str(path))
+    assert r.success and r.summary["transcription"] == "trapezoidal"
+    assert r.summary["intervals"] == 12 and r.summary["derivatives"] == "fd-colored"
+
+
 def test_per_function_differences_and_overrides():
     r = twins.block_move().solve({"intervals": 10}, {"derivatives": "ad"})
     assert r.success and r.summary["derivatives"] == "ad"
