@@ -1,12 +1,10 @@
 // `sotp solve CONFIG.yaml [--out DIR] [--set key=value ...]`: solve a built-in OCP or one from a
 // problem plugin.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "cli/command.h"
 #include "cli/config.h"
