@@ -13,7 +13,7 @@ fi
 # Only the project's sources: the regex is matched against the absolute file names in the database.
 root=$(pwd)
 start=$(date +%s)
-run-clang-tidy-14 -p "$build_dir" -j "$jobs" -quiet "^$root/(core|transcription|solvers|models|recipes|examples|benchmarks|tests)/.*\.cc$" \
+run-clang-tidy-14 -p "$build_dir" -j "$jobs" -quiet "^$root/(core|transcription|solvers|models|recipes|examples|benchmarks|tests|python)/.*\.cc$" \
   > "$build_dir/lint.log" 2>&1 || status=$?
 status=${status:-0}
 grep -E "(warning|error):" "$build_dir/lint.log" | sort -u || true

@@ -39,7 +39,7 @@ class Reader {
 
   double Number(const YAML::Node& node, const std::string& path) const {
     if (!node.IsScalar()) Fail(path, "expected a number");
-    const std::string s = node.Scalar();
+    const std::string& s = node.Scalar();
     if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf")
       return std::numeric_limits<double>::infinity();
     if (s == "-inf" || s == "-.inf") return -std::numeric_limits<double>::infinity();

@@ -160,7 +160,7 @@ or a batch (N, n); the result is then stacked along a first axis of length N.)")
       }, py::arg("position_mm"), py::arg("rotation") = py::none(), py::arg("q_seed") = py::none(),
          "Inverse kinematics from q_seed (default zeros); rotation None = position only.\n"
          "Returns an IkResult; an unreachable target is ok=False, not an exception.")
-      .def("to_urdf", [](const RobotModel& m, py::object path) -> py::object {
+      .def("to_urdf", [](const RobotModel& m, const py::object& path) -> py::object {
         if (path.is_none()) return py::str(models::ExportUrdf(m));
         models::WriteUrdfFile(m, py::str(path));
         return py::none();

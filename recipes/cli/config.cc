@@ -29,7 +29,7 @@ std::vector<std::string> SplitKey(const std::string& key) {
 
 // Read-only walk over const nodes (no insertion); undefined when absent. yaml-cpp's Node
 // assignment rebinds shared data, so the walk only ever copy-constructs.
-YAML::Node FindFrom(const YAML::Node node, const std::vector<std::string>& parts, size_t i) {
+YAML::Node FindFrom(const YAML::Node& node, const std::vector<std::string>& parts, size_t i) {
   if (i == parts.size()) return node;
   if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
   const YAML::Node child = node[parts[i]];
@@ -51,7 +51,7 @@ std::string Show(const YAML::Node& n) {
 
 double ParseNumber(const std::string& key, const YAML::Node& n) {
   if (!n.IsScalar()) throw InputError(key + ": expected a number, got " + Show(n));
-  const std::string s = n.Scalar();
+  const std::string& s = n.Scalar();
   if (s == "inf" || s == ".inf" || s == "none" || s == "+inf") {
     return std::numeric_limits<double>::infinity();
   }

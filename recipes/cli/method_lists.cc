@@ -24,6 +24,7 @@ std::vector<std::pair<std::string, std::string>> TranscriptionList() {
            std::to_string(kDefaultRadauDegree) + "): degree-K state and control polynomials"},
   };
   std::vector<std::pair<std::string, std::string>> list;
+  list.reserve(kinds.size());
   for (const auto& [kind, description] : kinds) {
     list.emplace_back(ToString(kind),
                       description + ", order " +

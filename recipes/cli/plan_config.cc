@@ -64,7 +64,7 @@ Eigen::VectorXd Bound(const Config& cfg, const std::string& key, int n,
                       const Eigen::VectorXd& fallback) {
   if (!cfg.Has(key)) return fallback;
   if (cfg.IsNone(key)) return Eigen::VectorXd::Constant(n, kInf);
-  const Eigen::VectorXd v = ToEigen(cfg.GetVector(key, n));
+  Eigen::VectorXd v = ToEigen(cfg.GetVector(key, n));
   for (int i = 0; i < n; ++i) {
     if (!(v[i] > 0)) {
       throw InputError(key + "[" + std::to_string(i) + "]: must be positive (or none), got " +

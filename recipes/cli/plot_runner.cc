@@ -21,7 +21,7 @@ std::string FindScript(const std::string& script) {
     if (const char* env = std::getenv("SOTP_PLOT_SCRIPT"); env && *env) return env;
   }
   std::vector<fs::path> candidates;
-  if (std::string(SOTP_SOURCE_DIR).size()) {
+  if (!std::string(SOTP_SOURCE_DIR).empty()) {
     candidates.push_back(fs::path(SOTP_SOURCE_DIR) / "recipes/plots" / script);
   }
   std::error_code ec;

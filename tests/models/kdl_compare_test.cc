@@ -54,7 +54,7 @@ TEST_P(KdlCompare, RandomStatesAgreeTo1e9) {
   const RobotModel model = full.WithoutDriveTerms();  // KDL has no friction
   const KDL::Chain chain = ToKdlChain(model);
   ASSERT_EQ(chain.getNrOfJoints(), static_cast<unsigned>(model.dof()));
-  const Eigen::Vector3d g = model.gravity();
+  const Eigen::Vector3d& g = model.gravity();
   KDL::ChainFkSolverPos_recursive fk(chain);
   KDL::ChainJntToJacSolver jac(chain);
   KDL::ChainIdSolver_RNE id(chain, KDL::Vector(g.x(), g.y(), g.z()));

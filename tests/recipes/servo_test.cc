@@ -64,18 +64,18 @@ TEST(Servo, HitsTheSamplesAndInterpolatesTorque) {
 TEST(Servo, BadInputThrows) {
   Eigen::VectorXd t(3);
   t << 0.0, 0.2, 0.1;
-  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(3, 2), qd = q;
+  const Eigen::MatrixXd q = Eigen::MatrixXd::Zero(3, 2);
   try {
-    ResampleAtServoRate(t, q, qd);
+    ResampleAtServoRate(t, q, q);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("t[2] = 0.1"), std::string::npos) << e.what();
   }
   t << 0.0, 0.1, 0.2;
-  EXPECT_THROW(ResampleAtServoRate(t, q, qd, 0.0), InputError);
+  EXPECT_THROW(ResampleAtServoRate(t, q, q, 0.0), InputError);
   EXPECT_THROW(ResampleAtServoRate(t, q, Eigen::MatrixXd::Zero(2, 2)), InputError);
   const Eigen::MatrixXd tau_bad = Eigen::MatrixXd::Zero(3, 1);
-  EXPECT_THROW(ResampleAtServoRate(t, q, qd, 0.004, &tau_bad), InputError);
+  EXPECT_THROW(ResampleAtServoRate(t, q, q, 0.004, &tau_bad), InputError);
 }
 
 // "Kinematics" that is the identity: q = (x, y, z) in mm.

@@ -73,11 +73,12 @@ TEST(SolverOptions, FromMapSetsFieldsAndForwardsTheRest) {
 }
 
 TEST(SolverOptions, FromMapRejectsBadValuesNamingKeyAndValue) {
-  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+  for (const auto& entry : std::vector<std::pair<std::string, std::string>>{
            {"max_iterations", "abc"}, {"max_iterations", "-1"}, {"max_iterations", "1.5"},
            {"tolerance", "0"}, {"tolerance", "x1e-3"}, {"constraint_tolerance", "nan"},
            {"verbosity", "loud"}, {"hessian", "bfgs"}, {"max_wall_time_s", "-2"}}) {
-    const std::string m = InputErrorMessage([&] { SolverOptionsFromMap({{key, value}}); });
+    const std::string &key = entry.first, &value = entry.second;
+    const std::string m = InputErrorMessage([&] { SolverOptionsFromMap({entry}); });
     EXPECT_TRUE(Contains(m, key)) << m;
     EXPECT_TRUE(Contains(m, value)) << m;
   }

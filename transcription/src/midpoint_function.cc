@@ -8,8 +8,7 @@ MidpointFunction::MidpointFunction(std::shared_ptr<const NlpFunction> g,
                                    std::shared_ptr<const NlpFunction> fk,
                                    std::shared_ptr<const NlpFunction> f1, double h, int nx,
                                    int nu, int np)
-    : g_(std::move(g)), fk_(std::move(fk)), f1_(std::move(f1)), h_(h), nx_(nx), nu_(nu),
-      np_(np) {
+    : g_(std::move(g)), fk_(std::move(fk)), f1_(std::move(f1)), h_(h), nx_(nx), nu_(nu) {
   n_ = nx + nu + np + 2;
   nz_ = 2 * nx + 3 * nu + np + 2;
   const int p0 = 2 * nx + 3 * nu;  // p, t0, tf in z

@@ -15,6 +15,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::vector<std::string> Names(int n, const std::function<std::string(int)>& name) {
   std::vector<std::string> out;
+  out.reserve(n);
   for (int i = 0; i < n; ++i) out.push_back(name(i));
   return out;
 }

@@ -133,7 +133,7 @@ PathProjection ProjectOntoPathGlobal(const Path& path, const Eigen::Vector3d& p)
   std::vector<int> minima;
   for (int i = 0; i <= n; ++i) {
     const double left = i > 0 ? d[static_cast<size_t>(i - 1)] : INFINITY;
-    const double right = i < n ? d[static_cast<size_t>(i + 1)] : INFINITY;
+    const double right = i < n ? d[static_cast<size_t>(i) + 1] : INFINITY;
     if (d[static_cast<size_t>(i)] <= left && d[static_cast<size_t>(i)] <= right) minima.push_back(i);
   }
   std::sort(minima.begin(), minima.end(),

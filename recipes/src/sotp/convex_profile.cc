@@ -10,8 +10,8 @@
 
 namespace sotp::recipes::internal {
 
-int Grid::SegmentOf(double x) const {
-  const auto it = std::upper_bound(s.begin(), s.end(), x);
+int Grid::SegmentOf(double arc) const {
+  const auto it = std::upper_bound(s.begin(), s.end(), arc);
   return std::clamp(static_cast<int>(it - s.begin()) - 1, 0, segments() - 1);
 }
 

@@ -43,7 +43,7 @@ struct Grid {
     return SegmentKind::kRegular;
   }
   /// The segment holding arc length s.
-  int SegmentOf(double s) const;
+  int SegmentOf(double arc) const;
   /// The function inputs of segment i (its distinct variables) with their scales.
   SegmentInputs Inputs(int i, double b_ref, double a_ref) const;
 };
@@ -102,7 +102,7 @@ struct ToolLimitCheck {
   int jerk_row = -1;
   Eigen::VectorXd jerk;  // n
 };
-LimitCertificate Certify(const PlannedTrajectory& samples, const Eigen::VectorXd& limits,
+LimitCertificate Certify(const PlannedTrajectory& d, const Eigen::VectorXd& limits,
                          const std::vector<double>& key_s, const ToolLimitCheck& tool = {});
 
 }  // namespace sotp::recipes::internal

@@ -133,7 +133,7 @@ std::vector<Eigen::VectorXd> IdealJointPath(const models::RobotModel& model, con
   const Eigen::Matrix3d R0 = models::tool_pose<double>(model, q0).R;
   models::IkOptions ik;
   ik.max_joint_step = 0.5;
-  const auto q = models::FollowPath(
+  auto q = models::FollowPath(
       model, [&](double si) { return internal::PathTarget(path, orientation, R0, si); }, s, q0,
       ik, !orientation);
   if (qmax.size() == model.dof()) {
@@ -178,7 +178,7 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
   std::vector<double> s_dense(dense + 1);
   for (int k = 0; k <= dense; ++k) s_dense[k] = L * k / dense;
   const std::vector<Eigen::VectorXd> q_dense = [&] {
-    const auto q = IdealJointPath(*model, *path, orientation, q0, s_dense, Eigen::VectorXd());
+    auto q = IdealJointPath(*model, *path, orientation, q0, s_dense, Eigen::VectorXd());
     for (int k = 0; k <= dense; ++k) CheckLimits(q[k], qlo, qhi, s_dense[k]);
     return q;
   }();

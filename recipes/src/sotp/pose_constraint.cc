@@ -214,7 +214,7 @@ constexpr double kRateHessianStep = 1e-4;  // mm of path
 
 PathRateConstraint::PathRateConstraint(std::shared_ptr<const NlpFunction> c, double s)
     : c_(std::move(c)), n_(c_->num_inputs() - 1), m_(c_->num_outputs()), s_(s) {
-  const size_t ni = static_cast<size_t>(n_ + 1);
+  const size_t ni = static_cast<size_t>(n_) + 1;
   zc_.resize(ni);
   dir_.resize(ni);
   cout_.resize(m_);

@@ -133,6 +133,7 @@ inline Taylor2<N, M> cos(const Taylor2<N, M>& x) {
 // ---------------------------------------------------------------------------------------------
 // 3-vectors and row-major 3x3 matrices of any scalar; mixed double x T products stay T.
 template <typename S>
+// NOLINTNEXTLINE(bugprone-reserved-identifier): clang-tidy 14 names the implicit array copy.
 struct Vec3 {
   S x[3];
   const S& operator[](int i) const { return x[i]; }

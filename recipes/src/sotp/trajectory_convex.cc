@@ -249,13 +249,14 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
       }
       auto beta = [](const LimitRow& row) { return row.beta; };
       auto alpha = [](const LimitRow& row) { return row.alpha; };
-      if (g.Cruise(i) && cs.fixed_cruise_b > 0) {
-        // A fixed cruise speed: every row there is a constant, checked by CheckFixedCruise.
+      // Rows that are constants here select nothing: all of them on a fixed-speed cruise (checked
+      // by CheckFixedCruise), all but the jerk at rest with a jerk limit (a = b = 0 there).
+      const bool constant_rows = g.Cruise(i) ? cs.fixed_cruise_b > 0 : rest && g.jerk;
+      if (constant_rows) {
+        // nothing to keep
       } else if (g.Cruise(i)) {
         KeepTightest1D(rows, beta, 0.0, &lo, &hi, cruise_lb, cruise_ub, &cruise_ub_taken,
                        &cruise_lb_taken);
-      } else if (rest && g.jerk) {
-        // a = b = 0 at rest with a jerk limit: every row but the jerk is a constant.
       } else if (rest) {
         // b = 0: every row bounds a alone; keep the tightest sides.
         double a_lb = -kInf, a_ub = kInf;

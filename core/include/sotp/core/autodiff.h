@@ -122,7 +122,7 @@ class AutoDiffFunction final : public NlpFunction {
 /// Chooses the Jet width: one pass when n <= 16 is known at compile time, chunks of 8 otherwise.
 template <int kInputs>
 constexpr int AutoDiffChunk() {
-  return (kInputs > 0 && kInputs <= 16) ? kInputs : 8;
+  return (kInputs > 0 && kInputs <= 16) ? kInputs : 8;  // NOLINT(bugprone-branch-clone): at 8
 }
 
 /// Makes an AD-differentiated NlpFunction. Pass kInputs = 0 when n is only known at run time.

@@ -127,7 +127,7 @@ class Nlp {
   // ----------------------------------------------------------------------------------------
   // Evaluation (what solver backends call). All return false on numerical failure.
 
-  bool EvalObjective(const double* x, double* f);
+  bool EvalObjective(const double* x, double* obj);
   bool EvalGradient(const double* x, double* grad);       ///< dense, num_variables
   bool EvalConstraints(const double* x, double* g);       ///< num_constraints
   /// Jacobian values in jacobian_pattern() slot order (nnz). Uses the override if one is set.

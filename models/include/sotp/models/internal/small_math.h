@@ -12,6 +12,7 @@
 namespace sotp::models::internal {
 
 template <typename T>
+// NOLINTNEXTLINE(bugprone-reserved-identifier): clang-tidy 14 names the implicit array copy.
 struct V3 {
   T x[3];
 
@@ -28,6 +29,7 @@ struct V3 {
 
 /// Row-major 3x3 matrix.
 template <typename T>
+// NOLINTNEXTLINE(bugprone-reserved-identifier): clang-tidy 14 names the implicit array copy.
 struct M3 {
   T m[9];
 
