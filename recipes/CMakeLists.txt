@@ -25,7 +25,7 @@ sotp_target_defaults(sotp_recipes)
 
 # The `sotp plan` configuration (YAML parsing and validation into the stage options) as a
 # library of its own, so that benchmarks run the example configs exactly as the tool does.
-set(SOTP_CLI_CONFIG_SOURCES cli/config.cc cli/output.cc cli/plan_config.cc)
+set(SOTP_CLI_CONFIG_SOURCES cli/budget.cc cli/config.cc cli/output.cc cli/plan_config.cc)
 add_library(sotp_cli_config STATIC ${SOTP_CLI_CONFIG_SOURCES})
 target_include_directories(sotp_cli_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sotp_cli_config PUBLIC sotp_recipes yaml-cpp nlohmann_json::nlohmann_json)

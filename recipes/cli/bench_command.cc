@@ -254,6 +254,7 @@ int Run() {
   const Config cfg = Config::Load(args.config, args.sets);
   const BenchConfig bench =
       LoadBenchConfig(cfg, std::filesystem::path(args.config).parent_path());
+  OutputDir(args.out).CheckWritable("--out");
   std::cout << "sotp bench: " << bench.problems.size() << " problem(s) x "
             << bench.transcriptions.size() << " transcription(s) x " << bench.solvers.size()
             << " solver(s) x "

@@ -18,6 +18,12 @@ class OutputDir {
   std::string File(const std::string& name) const { return path_ + "/" + name; }
   /// Creates the directory (and parents) if needed.
   void Create() const;
+  /// Checks, before any work, that files can be written into the directory: `flag` (the option
+  /// that named it, e.g. "--out") is named in the error when the path is empty, is or lies under
+  /// a file, or cannot be created or written (a read-only place, /proc). Probes by creating the
+  /// missing directories and a temporary file, and removes both again, so nothing is left.
+  /// @throws sotp::InputError
+  void CheckWritable(const std::string& flag) const;
 
  private:
   std::string path_;

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/budget.h"
 #include "cli/command.h"
 #include "cli/config.h"
 #include "cli/output.h"
@@ -34,6 +35,7 @@ struct PlanArgs {
   std::string out = "out/plan";
   std::vector<std::string> sets;
   bool no_plots = false;
+  double max_time = 0;  // --max-time, s; 0: time_budget_s or the default
 } args;
 
 double Seconds(Clock::time_point since) {
@@ -81,7 +83,10 @@ void SetStatus(PlanRun* run) {
   if (!pp.solved) set("pp-failed", "path planning: " + pp.message);
   if (!pp.converged) set("pp-not-converged", "path planning: " + pp.message);
   if (run->tp && !run->tp->solved) set("tp-failed", "trajectory planning: " + run->tp->message);
-  if (!run->tp && run->status.empty()) set("tp-failed", "trajectory planning did not run");
+  if (!run->tp && run->status.empty()) {
+    set("tp-failed", run->tp_skipped.empty() ? "trajectory planning did not run"
+                                             : "trajectory planning: " + run->tp_skipped);
+  }
   if (run->execution) {
     const auto& e = *run->execution;
     if (!e.within_limits) set("limits-violated", "execution check: " + e.OneLine());
@@ -97,29 +102,99 @@ void SetStatus(PlanRun* run) {
   if (run->status.empty()) set("ok", "PP converged, TP solved, limits respected, within accuracy");
 }
 
+// Why TP must not run on these key nodes (its NLP or its sampled trajectories above the
+// budgets of cli/budget.h), or "". The duration is bounded below by each key-node step of the
+// slowest joint at its velocity limit and by the path at the tool-speed limit.
+std::string TpBudgetMessage(const PlanSetup& s, const recipes::PathPlanningResult& pp) {
+  const int phases = static_cast<int>(pp.key_s.size()) - 1;
+  try {
+    CheckNlpBudget("pp key nodes", phases + 1, TpVariables(s, phases),
+                   "the trajectory-planning NLP on the " + std::to_string(phases) + " PP phases");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  double t_min = s.path->length() / s.tp.limits.tool_speed_mm_s;
+  double t_joints = 0;
+  for (int k = 0; k < phases; ++k) {
+    const Eigen::VectorXd dq = (pp.key_q.row(k + 1) - pp.key_q.row(k)).transpose().cwiseAbs();
+    t_joints += dq.cwiseQuotient(s.tp.limits.velocity).maxCoeff();
+  }
+  t_min = std::max(t_min, t_joints);
+  std::string why = SampleBudgetMessage("tp.check_period_s", s.tp.check_period_s, t_min,
+                                        t_min / s.tp.check_period_s);
+  if (why.empty()) {
+    why = SampleBudgetMessage("execution.servo_period_s", s.execution.servo_period_s, t_min,
+                              t_min / s.execution.servo_period_s);
+  }
+  if (why.empty() && s.execution.simulate) {
+    why = SampleBudgetMessage("execution.simulation_rate_hz", s.execution.simulation_rate_hz,
+                              t_min, t_min * s.execution.simulation_rate_hz);
+  }
+  if (why.empty()) return "";
+  return why + "; the duration is at least " + FormatNumber(t_min) +
+         " s by tp.limits.velocity (and tool_speed_mm_s) along the PP key nodes";
+}
+
+// Why the execution check must not run on a trajectory of `duration_s`, or "".
+std::string ExecutionBudgetMessage(const PlanSetup& s, double duration_s) {
+  const double servo = duration_s / s.execution.servo_period_s;
+  if (servo < kMinServoSamples) {
+    return "execution.servo_period_s = " + FormatNumber(s.execution.servo_period_s) +
+           ": gives " + FormatNumber(std::floor(servo) + 1) + " samples of the " +
+           FormatNumber(duration_s) + " s trajectory; the servo check needs at least " +
+           FormatNumber(kMinServoSamples) + " to show anything between the key nodes";
+  }
+  std::string why =
+      SampleBudgetMessage("execution.servo_period_s", s.execution.servo_period_s, duration_s, servo);
+  if (why.empty() && s.execution.simulate) {
+    why = SampleBudgetMessage("execution.simulation_rate_hz", s.execution.simulation_rate_hz,
+                              duration_s, duration_s * s.execution.simulation_rate_hz);
+  }
+  return why;
+}
+
 int Run() {
   const auto start = Clock::now();
   if (args.config.empty()) throw InputError("plan: a CONFIG.yaml argument is required");
   const Config cfg = Config::Load(args.config, args.sets);
-  const PlanSetup setup = LoadPlanSetup(cfg, args.config);
+  PlanSetup setup = LoadPlanSetup(cfg, args.config);
+  const double budget = LoadTimeBudget(cfg, args.max_time);
+  const OutputDir out(args.out);
+  out.CheckWritable("--out");
+  // What is left of the run's wall-time budget (at least 1 ms: a spent budget ends the next
+  // solve as max-time rather than skipping it).
+  auto remaining = [&] { return std::max(1e-3, budget - Seconds(start)); };
   std::cout << HeaderLine(setup) << "\n" << std::flush;
 
   PlanRun run;
   run.setup = &setup;
+  setup.pp.time_budget_s = remaining();
   run.pp = recipes::PlanPath(setup.model, setup.path, setup.orientation, setup.q0, setup.qf,
                              setup.pp, &std::cout);
   std::cout << FormatRefinementTable(setup, run.pp) << std::flush;
 
-  if (run.pp.solved && run.pp.key_s.size() >= 2) {
+  if (!run.pp.solved || run.pp.key_s.size() < 2) {
+    std::cout << "TP skipped: path planning failed\n";
+  } else if (!run.pp.converged) {
+    // Key nodes of an unconverged refinement are no plan to follow, and their number can be
+    // anything up to pp.max_nodes (a path that doubles back: 1532 phases, minutes of TP).
+    run.tp_skipped = "path planning did not converge (" + run.pp.message +
+                     "); TP is not run on its key nodes";
+    std::cout << "TP skipped: " << run.tp_skipped << "\n";
+  } else if (run.tp_skipped = TpBudgetMessage(setup, run.pp); !run.tp_skipped.empty()) {
+    std::cout << "TP skipped: " << run.tp_skipped << "\n";
+  } else {
+    setup.tp.time_budget_s = remaining();
     run.tp = recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp, setup.tp,
                                      &std::cout);
     std::cout << TpLine(setup, *run.tp) << "\n" << std::flush;
-  } else {
-    std::cout << "TP skipped: path planning failed\n";
   }
 
   std::string execution_error;
-  if (run.tp && run.tp->solved) {
+  if (run.tp && run.tp->solved &&
+      !(execution_error = ExecutionBudgetMessage(setup, run.tp->duration_s)).empty()) {
+    std::cout << "execution check skipped: " << execution_error << "\n";
+  } else if (run.tp && run.tp->solved) {
     const auto exec_start = Clock::now();
     try {
       run.execution = recipes::CheckExecution(*setup.model, *setup.path, run.tp->trajectory,
@@ -144,6 +219,7 @@ int Run() {
   run.total_time_s = Seconds(start);
   if (setup.compare_formulations && run.tp) {
     recipes::TrajectoryPlanningOptions other = setup.tp;
+    other.time_budget_s = remaining();
     // The paper's full form against the plan's path-parameterized one, or the default
     // (convex) against a full plan.
     other.formulation = setup.tp.formulation != recipes::TpFormulation::kFull
@@ -167,6 +243,7 @@ int Run() {
     bo.tol_cartesian_mm = setup.pp.tol_cartesian_mm;
     bo.error_samples = setup.pp.error_samples;  // the same error definition as PP
     bo.tp = setup.tp;
+    bo.tp.time_budget_s = remaining();
     bo.qmax = setup.qmax;
     std::cout << "baseline: time-domain mesh refinement, re-solving TP (" 
               << recipes::ToString(setup.tp.formulation) << ") every iteration\n";
@@ -189,7 +266,6 @@ int Run() {
   }
   std::cout << FormatTimingTable(run);
 
-  const OutputDir out(args.out);
   const std::vector<std::string> written = WritePlanOutputs(out, run);
   std::cout << "status: " << run.status << " (" << run.message << ")\nwrote " << out.path()
             << "/{";
@@ -208,6 +284,8 @@ const CommandRegistrar kRegistrar(Command{
       sub.add_option("--set", args.sets, "override a config key: key.path=value")
           ->allow_extra_args(false);
       sub.add_flag("--no-plots", args.no_plots, "do not run the plotting script");
+      sub.add_option("--max-time", args.max_time,
+                     "wall-time budget of the run, s (default: time_budget_s, else 3600)");
     },
     Run});
 

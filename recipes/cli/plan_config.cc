@@ -5,6 +5,7 @@
 #include <limits>
 #include <utility>
 
+#include "cli/budget.h"
 #include "cli/output.h"
 #include "sotp/core/errors.h"
 #include "sotp/models/builtin_models.h"
@@ -18,6 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Documented ranges of the sampling keys (docs/plan.md).
+constexpr double kMinPeriodS = 1e-6;
+constexpr double kMaxServoPeriodS = 1.0;
+constexpr double kMaxSimulationRateHz = 1e6;
 
 Eigen::VectorXd ToEigen(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
@@ -94,6 +99,12 @@ double ScalarBound(const Config& cfg, const std::string& key) {
   const double v = cfg.GetDouble(key, kInf);
   if (!(v > 0)) throw InputError(key + ": must be positive (or none), got " + FormatNumber(v));
   return v;
+}
+
+void InRange(const std::string& key, double v, double lo, double hi, const std::string& unit) {
+  if (v >= lo && v <= hi) return;
+  throw InputError(key + ": must be within [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "] " +
+                   unit + ", got " + FormatNumber(v));
 }
 
 void LoadModel(const Config& cfg, const fs::path& base_dir, PlanSetup* s) {
@@ -192,10 +203,19 @@ void LoadPathPlanning(const Config& cfg, PlanSetup* s) {
   const int n = s->model->dof();
   recipes::PathPlanningOptions& o = s->pp;
   o.initial_intervals = PositiveInt(cfg, "pp.intervals", o.initial_intervals);
+  CheckNlpBudget("pp.intervals", o.initial_intervals, PpVariables(o.initial_intervals + 1, n),
+                 "the path-planning NLP");
   o.tol_joint_rad = PositiveDouble(cfg, "pp.tol_joint_rad", o.tol_joint_rad);
   o.tol_cartesian_mm = PositiveDouble(cfg, "pp.tol_cartesian_mm", o.tol_cartesian_mm);
   o.max_iterations = PositiveInt(cfg, "pp.max_iterations", o.max_iterations);
   o.max_nodes = PositiveInt(cfg, "pp.max_nodes", o.max_nodes);
+  if (o.max_nodes < o.initial_intervals + 1) {
+    throw InputError("pp.max_nodes = " + std::to_string(o.max_nodes) + ": must exceed the " +
+                     std::to_string(o.initial_intervals + 1) + " initial nodes of pp.intervals = " +
+                     std::to_string(o.initial_intervals));
+  }
+  CheckNlpBudget("pp.max_nodes", o.max_nodes, PpVariables(o.max_nodes, n),
+                 "the path-planning NLP at pp.max_nodes nodes");
   o.error_samples = PositiveInt(cfg, "pp.error_samples", o.error_samples);
   const std::string guess = cfg.GetString("pp.guess", "ik");
   if (guess == "ik") {
@@ -298,6 +318,12 @@ void LoadExecution(const Config& cfg, PlanSetup* s) {
   if (const std::string e = o.Validate(); !e.empty()) {
     throw InputError(e.rfind("execution", 0) == 0 ? e : "execution: " + e);
   }
+  // Documented ranges (docs/plan.md): a servo period of more than a second checks nothing
+  // between its samples; below a microsecond, or a simulation above a megahertz, no arm runs.
+  InRange("execution.servo_period_s", o.servo_period_s, kMinPeriodS, kMaxServoPeriodS, "s");
+  InRange("execution.simulation_rate_hz", o.simulation_rate_hz, 1.0, kMaxSimulationRateHz, "Hz");
+  InRange("tp.check_period_s", s->tp.check_period_s, kMinPeriodS, o.servo_period_s,
+          "s (at most execution.servo_period_s: a coarser check misses what the servo sees)");
 }
 
 bool IsPaperCircle(const PlanSetup& s) {
@@ -327,8 +353,30 @@ const std::vector<std::string>& PlanKnownKeys() {
       "execution.natural_frequency_rad_s", "execution.damping_ratio", "execution.mass_scale",
       "execution.accuracy_mm",
       "solver", "solver.name", "solver.options.*", "baseline",
-      "compare_formulations"};
+      "compare_formulations", "time_budget_s"};
   return keys;
+}
+
+double PpVariables(int nodes, int dof) {
+  // Hermite-Simpson: q and u = dq/ds at every node and midpoint.
+  return 4.0 * dof * std::max(nodes - 1, 1) + 2.0 * dof;
+}
+
+double TpVariables(const PlanSetup& s, int phases) {
+  const int n = s.model->dof();
+  switch (s.tp.formulation) {
+    case recipes::TpFormulation::kConvex:
+      // b and s'' per grid point (the jerk form doubles the grid).
+      return 2.0 * phases * s.tp.grid_per_phase *
+                 (s.tp.limits.jerk.array().isFinite().any() ? 2 : 1) + 2;
+    case recipes::TpFormulation::kReduced:
+      // (s, sd) and sdd at every node and midpoint, plus the phase times.
+      return phases * (2.0 * s.tp.intervals_per_phase * 3 + 1);
+    case recipes::TpFormulation::kFull:
+      // (q, qd) and (qdd, tau) at every node and midpoint, plus the phase times.
+      return phases * (2.0 * s.tp.intervals_per_phase * 4 * n + 1);
+  }
+  return 0;
 }
 
 PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
@@ -361,6 +409,15 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
   // The plan is sampled on the controller's grid, so the servo samples coincide with the
   // plan's own (and the limit check's 1 ms grid contains them when the period is a multiple).
   s.tp.sample_period_s = s.execution.servo_period_s;
+  // TP on the initial mesh must fit (a finer PP mesh is checked again before TP runs).
+  const int phases0 = s.pp.initial_intervals;
+  CheckNlpBudget(s.tp.formulation == recipes::TpFormulation::kConvex ? "tp.grid_per_phase"
+                                                                      : "tp.intervals_per_phase",
+                 s.tp.formulation == recipes::TpFormulation::kConvex ? s.tp.grid_per_phase
+                                                                      : s.tp.intervals_per_phase,
+                 TpVariables(s, phases0),
+                 "the trajectory-planning NLP on the " + std::to_string(phases0) +
+                     " phases of the initial PP mesh");
 
   s.baseline = cfg.GetBool("baseline", false);
   s.compare_formulations = cfg.GetBool("compare_formulations", false);

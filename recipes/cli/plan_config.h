@@ -66,6 +66,11 @@ struct PlanSetup {
   bool paper_case = false;
 };
 
+/// Estimated NLP variables of PP on `nodes` key nodes, and of TP on `phases` phases, for the
+/// resource budget (cli/budget.h).
+double PpVariables(int nodes, int dof);
+double TpVariables(const PlanSetup& setup, int phases);
+
 /// Every key `sotp plan` accepts (dotted; ".*" subtrees are checked by their own parsers).
 const std::vector<std::string>& PlanKnownKeys();
 

@@ -309,6 +309,7 @@ std::string SummaryJson(const PlanRun& run) {
   j["paper_case"] = s.paper_case;
   j["pp"] = PpJson(s, run.pp);
   j["tp"] = TpJson(s, run.tp);
+  if (!run.tp && !run.tp_skipped.empty()) j["tp"]["message"] = run.tp_skipped;
   j["execution"] = ExecutionJson(run);
   j["timing"] = {{"pp_s", run.pp.total_time_s},
                  {"tp_s", run.tp ? run.tp->total_time_s : 0.0},

@@ -31,6 +31,8 @@ struct PlanRun {
   /// limits-violated, accuracy-exceeded, simulation-failed.
   std::string status;
   std::string message;          ///< one sentence on the status
+  /// Why TP did not run (PP not converged, a resource budget), "" when it ran.
+  std::string tp_skipped;
 };
 
 /// Slack on a limit ratio (the acceptance: ratios <= 1 + 1e-6).

@@ -8,11 +8,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/budget.h"
 #include "cli/command.h"
 #include "cli/config.h"
 #include "cli/method_lists.h"
 #include "cli/output.h"
 #include "cli/problem_source.h"
+#include "cli/solve_config.h"
 #include "cli/transcription_choice.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/sparse/derivative_check.h"
@@ -35,83 +37,8 @@ struct SolveArgs {
   bool check_derivatives = false;
   bool diagnose = false;
   double check_tolerance = 1e-6;
+  double max_time = 0;  // --max-time, s; 0: time_budget_s or the default
 } args;
-
-const std::vector<std::string> kKnownKeys = {
-    "problem", "problem.plugin", "problem.name", "transcription", "transcription.*", "intervals",
-    "derivatives", "warm_start",
-    "solver", "solver.name", "solver.options.*",
-    "mesh_refinement", "mesh_refinement.tolerance", "mesh_refinement.max_iterations",
-    "mesh_refinement.max_intervals", "mesh_refinement.max_new_points_per_interval"};
-
-// Everything the run needs, validated before anything is written.
-struct SolveSetup {
-  examples::BuiltinProblem builtin;
-  OcpSolveOptions options;
-};
-
-SolveSetup Setup(const Config& cfg, const std::filesystem::path& base_dir) {
-  cfg.CheckKnownKeys(kKnownKeys);
-  // Sections given as a scalar would otherwise be ignored silently (`solver: nlopt-slsqp`
-  // solving with Ipopt, `mesh_refinement: 1e-3` refining to the default tolerance).
-  // `mesh_refinement: none` (or off) is the documented way to turn refinement off.
-  for (const char* section : {"solver", "mesh_refinement"}) {
-    const bool off = std::string(section) == "mesh_refinement" && cfg.IsNone(section);
-    if (cfg.Has(section) && !off && !cfg.IsMap(section)) {
-      throw InputError(std::string(section) + ": expected a map of keys (docs/framework.md), got '" +
-                       cfg.Dump(section) + "'");
-    }
-  }
-  SolveSetup s;
-  s.builtin = MakeProblem(ProblemSpecFromConfig(cfg, "problem", base_dir), "problem");
-  OcpSolveOptions& o = s.options;
-  const TranscriptionChoice tc = ParseTranscriptionChoice(cfg, "transcription", "hermite-simpson");
-  o.transcription = tc.kind;
-  o.transcription_degree = tc.degree;
-  o.intervals = cfg.GetInt("intervals", s.builtin.default_intervals);
-  if (o.intervals < 1) {
-    throw InputError("intervals: must be a positive integer, got " + std::to_string(o.intervals));
-  }
-  // Backend messages name the solver or option but not the config key: add it.
-  o.solver = cfg.GetString("solver.name", "ipopt");
-  try {
-    MakeSolver(o.solver);
-  } catch (const InputError& e) {
-    throw InputError(std::string("solver.name: ") + e.what());
-  }
-  const auto option_map = cfg.GetScalarMap("solver.options");
-  try {
-    o.solver_options = SolverOptionsFromMap(option_map);
-  } catch (const InputError& e) {
-    throw InputError(std::string("solver.options: ") + e.what());
-  }
-  o.derivatives = ParseDerivativeMode(cfg.GetString("derivatives", "ad"));
-  o.warm_start = ParseWarmStartMode(cfg.GetString("warm_start", "none"));
-  if (cfg.Has("mesh_refinement") && !cfg.IsNone("mesh_refinement")) {
-    o.refine = true;
-    o.refinement.tolerance = cfg.GetDouble("mesh_refinement.tolerance", 1e-6);
-    o.refinement.max_iterations = cfg.GetInt("mesh_refinement.max_iterations", 10);
-    o.refinement.max_intervals = cfg.GetInt("mesh_refinement.max_intervals", 5000);
-    o.refinement.max_new_points_per_interval =
-        cfg.GetInt("mesh_refinement.max_new_points_per_interval", 10);
-    if (!(o.refinement.tolerance > 0)) {
-      throw InputError("mesh_refinement.tolerance: must be positive, got " +
-                       FormatNumber(o.refinement.tolerance));
-    }
-    if (o.refinement.max_iterations < 1) {
-      throw InputError("mesh_refinement.max_iterations: must be at least 1");
-    }
-  }
-  try {
-    ValidateOcpSolveOptions(o);
-  } catch (const InputError& e) {
-    // Intervals and the solver name were checked above; what is left is about the options.
-    const std::string msg = e.what();
-    if (msg.rfind("solver.", 0) == 0) throw;
-    throw InputError("solver.options: " + msg);
-  }
-  return s;
-}
 
 std::string SolutionCsv(const examples::BuiltinProblem& b, const Solution& sol) {
   std::ostringstream csv;
@@ -163,8 +90,11 @@ int Run() {
                      FormatNumber(args.check_tolerance));
   }
   const Config cfg = Config::Load(args.config, args.sets);
-  SolveSetup s = Setup(cfg, std::filesystem::path(args.config).parent_path());
+  SolveSetup s = LoadSolveSetup(cfg, std::filesystem::path(args.config).parent_path());
   s.options.progress = &std::cout;
+  s.options.time_budget_s = LoadTimeBudget(cfg, args.max_time);
+  const OutputDir out(args.out);
+  out.CheckWritable("--out");
 
   const TranscriptionChoice tc{s.options.transcription, s.options.transcription_degree};
   std::cout << "sotp solve: " << s.builtin.name << ", " << tc.Label()
@@ -264,7 +194,6 @@ int Run() {
                             {"tolerance", s.options.refinement.tolerance},
                             {"iterations", its}};
   }
-  const OutputDir out(args.out);
   out.Write("solution.csv", SolutionCsv(s.builtin, rep.solution));
   out.Write("summary.json", j.dump(2) + "\n");
   std::cout << "wrote " << out.File("summary.json") << " and " << out.File("solution.csv") << "\n";
@@ -288,6 +217,9 @@ const CommandRegistrar kRegistrar(Command{
                    "compare derivatives with central differences at the guess and the solution");
       sub.add_option("--check-tolerance", args.check_tolerance,
                      "relative tolerance of --check-derivatives (default 1e-6)");
+      sub.add_option("--max-time", args.max_time,
+                     "wall-time budget of the solve and its refinement, s (default: "
+                     "time_budget_s, else 3600)");
       sub.add_flag("--diagnose", args.diagnose,
                    "rank of the equality Jacobian and the most violated constraints");
     },

@@ -1,5 +1,7 @@
 #include "sotp/solvers/ocp_solve.h"
 
+#include <algorithm>
+#include <chrono>
 #include <utility>
 
 #include "sotp/core/errors.h"
@@ -44,6 +46,10 @@ void ValidateOcpSolveOptions(const OcpSolveOptions& options) {
     so.hessian = SolverOptions::Hessian::kLimitedMemory;
   }
   solver->ValidateOptions(so);
+  if (!(options.time_budget_s > 0)) {
+    throw InputError("time_budget_s: must be > 0 (or inf), got " +
+                     std::to_string(options.time_budget_s));
+  }
 }
 
 OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) {
@@ -55,6 +61,7 @@ OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) 
   std::vector<Mesh> meshes = options.meshes;
   if (meshes.empty()) meshes.assign(problem.phases.size(), Mesh::Uniform(options.intervals));
 
+  const auto start = std::chrono::steady_clock::now();
   OcpSolveReport report;
   SolverOptions so = options.solver_options;
   if (options.derivatives == DerivativeMode::kFdColored) {
@@ -74,7 +81,13 @@ OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) 
       report.projection_iterations += pr.iterations;
       nlp.set_initial_point(pr.x);
     }
-    report.result = solver->Solve(nlp, so);
+    // What is left of the budget, at least 1 ms: a spent budget still ends in a max-time result.
+    SolverOptions budgeted = so;
+    const double used =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    budgeted.max_wall_time_s =
+        std::min(so.max_wall_time_s, std::max(1e-3, options.time_budget_s - used));
+    report.result = solver->Solve(nlp, budgeted);
     report.total_iterations += report.result.iterations;
     report.total_solve_time_s += report.result.wall_time_s;
     report.total_eval_time_s += report.result.eval_time_s;

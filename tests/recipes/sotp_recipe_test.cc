@@ -1044,5 +1044,53 @@ TEST(SotpRecipe, ConvexHandlesFriction) {
   EXPECT_LT((convex - refined) / refined, 1e-3);
 }
 
+// --- Budgets (issue 14). --------------------------------------------------------------------
+
+// A trajectory that would need more samples than TrajectoryPlanningOptions::max_samples ends
+// unsolved with status sample-budget, naming the period, in every formulation; the one-joint
+// line lasts T* = L/v + v/a = 2.2 s, 550 output samples at 4 ms.
+TEST(SotpRecipe, SampleBudgetEndsTpUnsolvedInEveryFormulation) {
+  const double v = 0.1, a = 0.5, L_mm = 200.0;
+  const ModelPtr model = OneJointModel(v, a);
+  const PathPtr path = OneJointLine(*model, L_mm);
+  PathPlanningOptions po;
+  po.qmax = Eigen::VectorXd::Constant(1, 10.0);
+  const PathPlanningResult pp =
+      PlanPath(model, path, std::nullopt, Eigen::VectorXd::Zero(1),
+               Eigen::VectorXd::Constant(1, L_mm / 1000.0), po);
+  ASSERT_TRUE(pp.solved) << pp.message;
+  for (TpFormulation f : {TpFormulation::kConvex, TpFormulation::kReduced, TpFormulation::kFull}) {
+    TrajectoryPlanningOptions o;
+    o.formulation = f;
+    o.objective = TpObjective::kTime;
+    o.limits = OneJointLimits(v, a);
+    o.check_period_s = 0.004;  // the output grid's 550 samples are the first to exceed
+    o.max_samples = 100;
+    const TrajectoryPlanningResult tp = PlanTrajectory(model, path, std::nullopt, pp, o);
+    EXPECT_FALSE(tp.solved) << ToString(f);
+    EXPECT_EQ(tp.status, "sample-budget") << ToString(f) << ": " << tp.message;
+    EXPECT_NE(tp.message.find("would need 5"), std::string::npos) << tp.message;
+    EXPECT_EQ(tp.trajectory.samples(), 0) << ToString(f);
+    o.max_samples = 1e6;
+    EXPECT_TRUE(PlanTrajectory(model, path, std::nullopt, pp, o).solved) << ToString(f);
+  }
+}
+
+// A spent time budget ends PP's solve as max-time (the refinement with it).
+TEST(SotpRecipe, PathPlanningStopsAtItsTimeBudget) {
+  const ModelPtr model = OneJointModel(0.1, 0.5);
+  const PathPtr path = OneJointLine(*model, 200.0);
+  PathPlanningOptions po;
+  po.qmax = Eigen::VectorXd::Constant(1, 10.0);
+  po.initial_intervals = 1500;
+  po.max_nodes = 3000;
+  po.time_budget_s = 1e-6;
+  const PathPlanningResult pp = PlanPath(model, path, std::nullopt, Eigen::VectorXd::Zero(1),
+                                         Eigen::VectorXd::Constant(1, 0.2), po);
+  EXPECT_FALSE(pp.converged);
+  ASSERT_EQ(pp.iterations.size(), 1u) << pp.message;
+  EXPECT_EQ(pp.iterations[0].solver_status, "max-time") << pp.message;
+}
+
 }  // namespace
 }  // namespace sotp::recipes

@@ -1,6 +1,7 @@
 // Stage 1 of the SOTP scheme: path planning in arc length with mesh refinement (paper §2).
 #include "sotp/recipes/path_planning.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -119,6 +120,7 @@ std::string PathPlanningOptions::Validate() const {
   if (!(tol_joint_rad > 0)) return "pp.tol_joint_rad must be > 0";
   if (!(tol_cartesian_mm > 0)) return "pp.tol_cartesian_mm must be > 0";
   if (max_iterations < 1) return "pp.max_iterations must be >= 1";
+  if (!(time_budget_s > 0)) return "time_budget_s must be > 0 (or +inf)";
   if (max_nodes < initial_intervals + 1) return "pp.max_nodes must exceed the initial nodes";
   if (!(regularization >= 0)) return "pp.regularization must be >= 0";
   if (error_samples < 1) return "pp.error_samples must be >= 1";
@@ -275,7 +277,10 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
                                    [&](CollocationProblem& c, Nlp& nlp) {
                                      AddPathRows(c, nlp, pose, pose_names, L, qf.has_value());
                                    });
-    const SolveResult r = solver->Solve(cp->nlp(), solver_options);
+    SolverOptions budgeted = solver_options;  // at least 1 ms: a spent budget ends max-time
+    budgeted.max_wall_time_s = std::min(solver_options.max_wall_time_s,
+                                        std::max(1e-3, options.time_budget_s - Since(start)));
+    const SolveResult r = solver->Solve(cp->nlp(), budgeted);
     result.solve_time_s += r.wall_time_s;
     result.total_solver_iterations += r.iterations;
     result.solved = r.success();
@@ -319,6 +324,11 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
       result.converged = true;
       result.message = "converged in " + std::to_string(it) + " iterations with " +
                        std::to_string(rec.nodes) + " key nodes";
+      break;
+    }
+    if (Since(start) >= options.time_budget_s) {
+      result.message = "stopped: the time budget of " + std::to_string(options.time_budget_s) +
+                       " s is spent after " + std::to_string(it) + " iterations";
       break;
     }
     if (it == options.max_iterations) {

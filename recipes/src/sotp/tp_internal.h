@@ -6,7 +6,9 @@
 #include <initializer_list>
 #include <utility>
 #include <iosfwd>
+#include <chrono>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 #include <string>
 #include <vector>
@@ -88,6 +90,10 @@ struct TpContext {
   TpMultipliers* multipliers_out = nullptr;
   /// If set, receives the dense limit check of the solution (see LimitCheck).
   LimitCheck* check_out = nullptr;
+  /// When PlanTrajectory started (options.time_budget_s counts from here).
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  /// `o` with max_wall_time_s cut to what is left of options.time_budget_s.
+  SolverOptions Budgeted(const SolverOptions& o) const;
   /// The limits [tau, qd, qdd] (3n), unscaled.
   Eigen::VectorXd Limits() const;
   /// limit_scale at point `pt` of phase j (1 when empty).
@@ -150,6 +156,15 @@ using TpExtractor =
 
 /// Sample times of one phase: its collocation points, or every `period` s; the phase start is
 /// skipped for all but the first phase (it equals the previous phase's end).
+/// A sampled trajectory would exceed options.max_samples (PlanTrajectory reports it as an
+/// unsolved TP with status sample-budget).
+struct SampleBudgetExceeded : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+/// Throws SampleBudgetExceeded, naming `key` and the estimate, when duration_s / period_s
+/// exceeds c.options.max_samples (period_s <= 0: the collocation points, never).
+void CheckSamples(const TpContext& c, double duration_s, double period_s, const char* key);
+
 std::vector<double> PhaseSampleTimes(const PhaseSolution& ps, double period, bool first);
 /// The same for a time span [t0, tf] and period > 0: the global grid k * period inside it, then
 /// tf, and t0 first if `first`.

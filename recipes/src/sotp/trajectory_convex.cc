@@ -739,7 +739,7 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
       if (c.progress) *c.progress << "TP derivative check at the guess:\n" << check.ToString();
     }
     SetInitialMultipliers(last_multipliers, &nlp);
-    const SolveResult sr = solver->Solve(nlp, options.solver_options);
+    const SolveResult sr = solver->Solve(nlp, c.Budgeted(options.solver_options));
     if (TpMultipliers m = CaptureMultipliers(nlp, sr); m.nlp.z_lower.size() > 0) {
       last_multipliers = std::move(m);
     }
@@ -784,6 +784,7 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     // plan sampled every check_period_s, as the other forms' check and the controller see it).
     const bool may_add = round < c.options.limit_rounds;
     PointwiseCheck pw = CheckPointwise(cs, prof, ev, may_add, &pts);
+    CheckSamples(c, prof.t.back(), c.options.check_period_s, "tp.check_period_s");
     const LimitCertificate cert = Certify(sampler.Sample(prof, c.options.check_period_s),
                                           cs.limits, c.key_s, tool_check);
     if (const int i = g.SegmentOf(cert.s); cert.ratio > 1 + kLimitRatioSlack && may_add &&
@@ -851,6 +852,10 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     if (cost(z.data(), out)) r.energy += out[1];
   }
   if (!solved) r.objective = (c.minimize_time ? r.duration_s : 0.0) + c.energy_weight * r.energy;
+  if (!prof.t.empty() && std::isfinite(prof.t.back())) {
+    CheckSamples(c, prof.t.back(), c.options.sample_period_s,
+                 "sample_period_s (sotp plan: execution.servo_period_s)");
+  }
   r.trajectory = sampler.Sample(prof, c.options.sample_period_s);
   r.total_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -107,6 +107,10 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
     }
   }
   if (!(check_period_s > 0)) return "tp.check_period_s must be > 0";
+  if (!(time_budget_s > 0)) {
+    return "time_budget_s must be > 0 (or +inf), got " + std::to_string(time_budget_s);
+  }
+  if (!(max_samples >= 1)) return "max_samples must be >= 1, got " + std::to_string(max_samples);
   if (!(energy_weight >= 0)) return "tp.energy_weight must be >= 0";
   if (objective == TpObjective::kTimeEnergy && energy_weight == 0) {
     return "tp.energy_weight must be > 0 for objective time-energy (use objective: time)";
@@ -134,6 +138,28 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
 }
 
 namespace internal {
+
+SolverOptions TpContext::Budgeted(const SolverOptions& o) const {
+  SolverOptions b = o;
+  const double used =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // At least a millisecond: a spent budget still ends in a (failed, max-time) solve result.
+  b.max_wall_time_s = std::min(o.max_wall_time_s, std::max(1e-3, options.time_budget_s - used));
+  return b;
+}
+
+void CheckSamples(const TpContext& c, double duration_s, double period_s, const char* key) {
+  if (!(period_s > 0)) return;  // the collocation points only
+  const double samples = duration_s / period_s;
+  if (std::isfinite(samples) && samples <= c.options.max_samples) return;
+  char msg[400];
+  std::snprintf(msg, sizeof(msg),
+                "%s = %g s: the %.6g s trajectory would need %.3g samples, above the cap of %.3g "
+                "(a limit far too low for the path, e.g. tp.limits.velocity, makes the motion "
+                "this slow); nothing sampled",
+                key, period_s, duration_s, samples, c.options.max_samples);
+  throw SampleBudgetExceeded(msg);
+}
 
 std::vector<double> PhaseSampleTimes(const PhaseSolution& ps, double period, bool first) {
   std::vector<double> t;
@@ -289,7 +315,7 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   }
   if (c.warm_multipliers) SetInitialMultipliers(*c.warm_multipliers, &nlp);
   const auto solver = MakeSolver(c.options.solver);
-  const SolveResult sr = solver->Solve(nlp, c.options.solver_options);
+  const SolveResult sr = solver->Solve(nlp, c.Budgeted(c.options.solver_options));
   if (c.multipliers_out) *c.multipliers_out = CaptureMultipliers(nlp, sr);
   r.solved = sr.success();
   r.status = ToString(sr.status);
@@ -303,7 +329,9 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   const Eigen::VectorXd x = sr.x.size() == nlp.num_variables() ? sr.x : nlp.initial_point();
   const Solution sol = cp->Reconstruct(x);
   r.objective = cp->Objective(x);
+  const double duration = sol.phases.empty() ? 0.0 : sol.phases.back().tf - sol.phases[0].t0;
   if (c.check_out) {
+    CheckSamples(c, duration, c.options.check_period_s, "tp.check_period_s");
     PlannedTrajectory dense;
     std::vector<double> kt, kv;
     double cruise = 0.0;
@@ -313,6 +341,8 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   PlannedTrajectory tr;  // at the collocation points: node, midpoint, node, ...
   std::vector<double> key_times, key_speeds;
   extract(sol, 0.0, &tr, &key_times, &key_speeds, &r.cruise_speed_mm_s);
+  CheckSamples(c, duration, c.options.sample_period_s,
+               "sample_period_s (sotp plan: execution.servo_period_s)");
   extract(sol, c.options.sample_period_s, &r.trajectory, &r.key_times, &r.key_speeds,
           &r.cruise_speed_mm_s);
   r.duration_s = r.trajectory.duration();
@@ -529,6 +559,11 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
 
 }  // namespace internal
 
+namespace {
+// The formulation's solve (and the reduced warm start of the full one) on a prepared context.
+TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal::TpContext* cp);
+}  // namespace
+
 TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel> model,
                                         std::shared_ptr<const Path> path,
                                         const std::optional<OrientationProfile>& orientation,
@@ -616,6 +651,24 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
     c.guess_key_t.push_back(c.law.Time(s));
     c.guess_key_v.push_back(c.law.Speed(s));
   }
+  c.start = start;
+  TrajectoryPlanningResult r;
+  try {
+    r = PlanFormulation(pp, &c);
+  } catch (const internal::SampleBudgetExceeded& e) {
+    r = TrajectoryPlanningResult();
+    r.formulation = options.formulation;
+    r.status = "sample-budget";
+    r.message = e.what();
+  }
+  r.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+namespace {
+TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal::TpContext* cp) {
+  internal::TpContext& c = *cp;
+  const TrajectoryPlanningOptions& options = c.options;
   TrajectoryPlanningResult r;
   if (options.formulation == TpFormulation::kConvex) {
     r = internal::PlanConvex(c);
@@ -656,8 +709,8 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
     r = internal::SolveWithLimitCheck(c, internal::PlanFull);
     r.warm_start_time_s = warm_s;
   }
-  r.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
+}  // namespace
 
 }  // namespace sotp::recipes

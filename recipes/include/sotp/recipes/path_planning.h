@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include <iosfwd>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,6 +61,10 @@ struct PathPlanningOptions {
   int error_samples = 16;
   std::string solver = "ipopt";
   SolverOptions solver_options;
+  /// Wall time of the whole PlanPath call at most, s (> 0; +inf: none). Each NLP solve is
+  /// limited to what is left (SolverOptions::max_wall_time_s) and refinement stops, not
+  /// converged, once it is spent, with the iterations so far.
+  double time_budget_s = std::numeric_limits<double>::infinity();
   /// Empty if valid, otherwise a message naming the field.
   std::string Validate() const;
 };

@@ -31,6 +31,7 @@
 #include <Eigen/Core>
 
 #include <iosfwd>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -112,6 +113,15 @@ struct TrajectoryPlanningOptions {
   /// Check the TP NLP's derivatives against central differences at the initial guess and
   /// print the worst entries to the progress stream (slow; for diagnosis).
   bool check_derivatives = false;
+  /// Wall time of the whole PlanTrajectory call at most, s (> 0; +inf: none). Every NLP solve
+  /// is limited to what is left of it (SolverOptions::max_wall_time_s), so a spent budget ends
+  /// the TP as a failed solve (status max-time) with the plan so far.
+  double time_budget_s = std::numeric_limits<double>::infinity();
+  /// Samples of one sampled trajectory at most (the limit check every check_period_s, the
+  /// output every sample_period_s), >= 1: duration / period above it ends the TP unsolved with
+  /// status `sample-budget` and a message naming the period and the estimate, instead of
+  /// sampling a trajectory that does not fit in memory (a 1e9 s plan at 4 ms). Default 1e6.
+  double max_samples = 1e6;
   /// Empty if valid, otherwise a message naming the field.
   std::string Validate(int dof) const;
 };

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <iosfwd>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,10 @@ struct OcpSolveOptions {
   WarmStartMode warm_start = WarmStartMode::kNone;
   bool refine = false;
   MeshRefinementOptions refinement;
+  /// Wall time of the whole SolveOcp call at most, s (> 0; +inf: none). Each NLP solve is
+  /// limited to what is left (SolverOptions::max_wall_time_s), so a spent budget ends the
+  /// solve, or the refinement at its next solve, with status max-time and the point so far.
+  double time_budget_s = std::numeric_limits<double>::infinity();
   /// One line per mesh-refinement iteration (may be null).
   std::ostream* progress = nullptr;
   /// Warm start from a previous solution of the same problem shape (may be null).

@@ -1,0 +1,45 @@
+#include "cli/budget.h"
+
+#include <cmath>
+
+#include "cli/output.h"
+#include "sotp/core/errors.h"
+
+namespace sotp::cli {
+
+void CheckNlpBudget(const std::string& key, double value, double variables,
+                    const std::string& what) {
+  const double bytes = variables * kBytesPerVariable;
+  if (bytes <= kMaxNlpBytes) return;
+  throw InputError(key + " = " + MessageNumber(value, 6) + ": " + what + " would have about " +
+                   MessageNumber(variables, 3) + " variables (estimated " +
+                   MessageNumber(bytes / 1e9, 3) + " GB at " +
+                   MessageNumber(kBytesPerVariable, 4) + " bytes each, above the cap of " +
+                   MessageNumber(kMaxNlpBytes / 1e9, 3) + " GB; README.md, Resource budgets)");
+}
+
+std::string SampleBudgetMessage(const std::string& key, double value, double duration_s,
+                                double samples) {
+  if (std::isfinite(samples) && samples <= kMaxSamples) return "";
+  return key + " = " + MessageNumber(value, 6) + ": the " + MessageNumber(duration_s, 6) +
+         " s trajectory would need " + MessageNumber(samples, 3) + " samples, above the cap of " +
+         MessageNumber(kMaxSamples, 3) + " (README.md, Resource budgets)";
+}
+
+double LoadTimeBudget(const Config& cfg, double flag) {
+  if (flag != 0) {
+    if (!(flag > 0) || std::isnan(flag)) {
+      throw InputError("--max-time: must be a positive number of seconds, got " +
+                       FormatNumber(flag));
+    }
+    return flag;
+  }
+  const double v = cfg.GetDouble("time_budget_s", kDefaultTimeBudgetS);
+  if (!(v > 0)) {
+    throw InputError("time_budget_s: must be a positive number of seconds (or none), got " +
+                     FormatNumber(v));
+  }
+  return v;
+}
+
+}  // namespace sotp::cli
