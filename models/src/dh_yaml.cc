@@ -43,11 +43,14 @@ class Reader {
     if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf")
       return std::numeric_limits<double>::infinity();
     if (s == "-inf" || s == "-.inf") return -std::numeric_limits<double>::infinity();
+    double v = 0.0;
     try {
-      return node.as<double>();
+      v = node.as<double>();
     } catch (const YAML::Exception&) {
       Fail(path, "expected a number, got '" + s + "'");
     }
+    if (std::isnan(v)) Fail(path, "expected a number, got '" + s + "' (not a number)");
+    return v;
   }
 
   double Number(const YAML::Node& parent, const char* key, const std::string& path,

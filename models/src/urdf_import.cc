@@ -1,5 +1,7 @@
 // URDF -> RobotModel through urdfdom, plus the sotp extension element (see urdf.h).
 #include <cmath>
+#include <cstdlib>
+#include <initializer_list>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -42,6 +44,36 @@ double Attribute(const TiXmlElement* e, const char* key, double fallback, const 
   }
 }
 
+// Each of `keys` present on `e` (may be null) must be finite numbers separated by whitespace:
+// three for xyz and rpy, one otherwise.
+void RequireFiniteNumbers(const TiXmlElement* e, std::initializer_list<const char*> keys,
+                          const std::string& what) {
+  if (e == nullptr) return;
+  for (const char* key : keys) {
+    const char* s = e->Attribute(key);
+    if (s == nullptr) continue;
+    std::istringstream is(s);
+    std::string word;
+    int count = 0;
+    while (is >> word) {
+      ++count;
+      char* end = nullptr;
+      const double v = std::strtod(word.c_str(), &end);
+      if (end == word.c_str() || *end != '\0' || !std::isfinite(v)) {
+        throw InputError(what + ": attribute " + key + "='" + s + "': '" + word +
+                         "' is not a finite number (urdfdom would drop the element)");
+      }
+    }
+    const std::string k(key);
+    const int expected = k == "xyz" || k == "rpy" ? 3 : 1;
+    if (count != expected) {
+      throw InputError(what + ": attribute " + key + "='" + s + "': expected " +
+                       std::to_string(expected) + " number" + (expected > 1 ? "s" : "") +
+                       " (urdfdom would drop the element)");
+    }
+  }
+}
+
 struct Extension {
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
   std::string description;
@@ -74,8 +106,33 @@ Extension PreParse(const std::string& xml, const std::string& origin) {
                        "' (expected revolute, continuous, prismatic or fixed)");
     }
   }
+  // urdfdom logs a number it cannot parse and drops the element (a <mass value="nan"/> loses
+  // the link's inertia), and it takes "nan" and "inf" as numbers: every numeric attribute
+  // sotp reads must be finite numbers, named by element here.
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const std::string what =
+        origin + ": joint '" + (j->Attribute("name") ? j->Attribute("name") : "?") + "'";
+    RequireFiniteNumbers(j->FirstChildElement("origin"), {"xyz", "rpy"}, what + " <origin>");
+    RequireFiniteNumbers(j->FirstChildElement("axis"), {"xyz"}, what + " <axis>");
+    RequireFiniteNumbers(j->FirstChildElement("limit"), {"lower", "upper", "effort", "velocity"},
+                         what + " <limit>");
+    RequireFiniteNumbers(j->FirstChildElement("dynamics"), {"damping", "friction"},
+                         what + " <dynamics>");
+  }
   for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
     const TiXmlElement* inertial = l->FirstChildElement("inertial");
+    if (inertial) {
+      const std::string what =
+          origin + ": link '" + (l->Attribute("name") ? l->Attribute("name") : "?") + "'";
+      RequireFiniteNumbers(inertial->FirstChildElement("origin"), {"xyz", "rpy"},
+                           what + " <inertial><origin>");
+      RequireFiniteNumbers(inertial->FirstChildElement("mass"), {"value"},
+                           what + " <inertial><mass>");
+      RequireFiniteNumbers(inertial->FirstChildElement("inertia"),
+                           {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"},
+                           what + " <inertial><inertia>");
+    }
     const TiXmlElement* mass = inertial ? inertial->FirstChildElement("mass") : nullptr;
     if (mass) {
       const std::string what = origin + ": link '" + (l->Attribute("name") ? l->Attribute("name") : "?") + "'";

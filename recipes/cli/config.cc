@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -66,6 +67,10 @@ double ParseNumber(const std::string& key, const YAML::Node& n) {
   }
 }
 
+// More keys than any config of docs/plan.md or docs/framework.md has by far: a bound on YAML
+// alias expansion (aliases share nodes, so `b: {x: *a, y: *a}` chains double the keys per level).
+constexpr size_t kMaxConfigKeys = 100000;
+
 // Collects the dotted keys of every map below `n`. A map that contains itself (a YAML alias to
 // an enclosing anchor, `pp: &p {foo: *p}`) and a key given twice in one map are input errors:
 // the first would recurse forever, the second would silently keep one of the values.
@@ -82,13 +87,22 @@ void Walk(const YAML::Node& n, const std::string& prefix, std::vector<std::strin
   enclosing->push_back(n);
   std::vector<std::string> seen;
   for (const auto& kv : n) {
-    const std::string name = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {  // `{[1, 2]: x}` or `? {a: 1}`: YAML allows it, a config not
+      throw InputError("config: a key must be a plain name, got " + Show(kv.first) +
+                       (prefix.empty() ? "" : " in '" + prefix + "'"));
+    }
+    const std::string name = kv.first.Scalar();
     const std::string k = prefix.empty() ? name : prefix + "." + name;
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
       throw InputError("config: duplicate key '" + k + "' (each key may appear once)");
     }
     seen.push_back(name);
     keys->push_back(k);
+    if (keys->size() > kMaxConfigKeys) {
+      throw InputError("config: more than " + std::to_string(kMaxConfigKeys) +
+                       " keys after alias expansion (at '" + k + "'); aliases may not multiply "
+                       "the config");
+    }
     Walk(kv.second, k, keys, enclosing);
   }
   enclosing->pop_back();
@@ -147,6 +161,15 @@ Config Config::Parse(const std::string& text, const std::vector<std::string>& se
 }
 
 Config Config::Load(const std::string& path, const std::vector<std::string>& sets) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st)) {
+    throw InputError("config: '" + path + "' is a directory, expected a YAML file");
+  }
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw InputError("config: '" + path + "' is not a regular file (a device, socket or pipe), "
+                     "expected a YAML file");
+  }
   std::ifstream in(path);
   if (!in) throw InputError("config: cannot read '" + path + "'");
   std::stringstream ss;

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <sstream>
+#include <string>
 
 #include "internal/option_parsing.h"
 #include "sotp/core/errors.h"
@@ -59,6 +64,23 @@ std::string Bounds(const Ipopt::RegisteredOption& option, bool integer) {
   return lo_bracket + lo + ", " + hi + hi_bracket;
 }
 
+// Ipopt opens its output_file in Initialize and then fails without saying why: check that
+// the file can be opened for appending (removing it again if this made it).
+void CheckOutputFile(const std::string& key, const std::string& file) {
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(file, ec);
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError(Prefix(key, file) + "is a directory, expected a file name");
+  }
+  std::FILE* f = std::fopen(file.c_str(), "a");
+  if (!f) {
+    throw InputError(Prefix(key, file) + "cannot be opened for writing (" +
+                     std::strerror(errno) + ")");
+  }
+  std::fclose(f);
+  if (!existed) std::filesystem::remove(file, ec);
+}
+
 }  // namespace
 
 const std::vector<std::pair<std::string, std::string>>& UnavailableIpoptSettings() {
@@ -86,6 +108,11 @@ void CheckIpoptOption(Ipopt::RegisteredOptions& registered, const std::string& k
     throw InputError(Prefix(key, value) + "not supported: give the options in the solver's "
                      "options map instead, where they are checked");
   }
+  if (key == "nlp_scaling_method" && Lower(Trim(value)) == "user-scaling") {
+    throw InputError(Prefix(key, value) + "sotp's NLPs provide no user scaling factors, so "
+                     "Ipopt refuses it at the solve (status -12); use gradient-based or none");
+  }
+  if (key == "output_file") CheckOutputFile(key, Trim(value));
   switch (option->Type()) {
     case Ipopt::OT_String: {
       if (!option->IsValidStringSetting(Trim(value))) {

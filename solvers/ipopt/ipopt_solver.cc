@@ -6,6 +6,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
+#include <cstdarg>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -100,6 +101,46 @@ void FixedVariableMultipliers(Nlp& nlp, SolveResult* r) {
   }
 }
 
+// Ipopt's error messages (an option it refuses at Initialize or at the solve), kept for the
+// result's message: without a console journal they would be lost.
+class CaptureJournal final : public Ipopt::Journal {
+ public:
+  CaptureJournal() : Ipopt::Journal("sotp-capture", Ipopt::J_ERROR) {}
+  std::string text() const { return text_; }
+
+ protected:
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override {
+    if (text_.size() < 2000) text_ += str;
+  }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* format,
+                  va_list ap) override {
+    char buf[1024];
+    std::vsnprintf(buf, sizeof(buf), format, ap);
+    if (text_.size() < 2000) text_ += buf;
+  }
+  void FlushBufferImpl() override {}
+
+ private:
+  std::string text_;
+};
+
+// The captured text on one line, and the backend options the run was given.
+std::string IpoptSays(const CaptureJournal& journal, const SolverOptions& options) {
+  std::string said = journal.text();
+  for (char& c : said) {
+    if (c == '\n') c = ' ';
+  }
+  while (!said.empty() && said.back() == ' ') said.pop_back();
+  std::string given;
+  for (const auto& [k, v] : options.backend_options) {
+    given += (given.empty() ? "" : ", ") + k + "=" + v;
+  }
+  std::string out;
+  if (!said.empty()) out += "; Ipopt says: " + said;
+  out += given.empty() ? "; no backend options were given" : "; backend options: " + given;
+  return out;
+}
+
 bool HasKey(const SolverOptions& options, const std::string& key) {
   for (const auto& kv : options.backend_options) {
     if (kv.first == key) return true;
@@ -146,6 +187,8 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   // a print_level among the backend options asks for Ipopt's own output explicitly.
   const bool console = options.verbosity >= 2 || HasKey(options, "print_level");
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(console, false);
+  Ipopt::SmartPtr<CaptureJournal> journal = new CaptureJournal();
+  app->Jnlst()->AddJournal(Ipopt::GetRawPtr(journal));
   Ipopt::OptionsList& list = *app->Options();
   list.SetIntegerValue("print_level", options.verbosity >= 2 ? 5 : 0);
   list.SetStringValue("sb", options.verbosity >= 2 ? "no" : "yes");
@@ -177,7 +220,7 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
 
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     result.status = SolveStatus::kFailed;
-    result.message = "Ipopt failed to initialize (invalid option combination?)";
+    result.message = "Ipopt failed to initialize" + IpoptSays(*journal, options);
     return result;
   }
 
@@ -199,6 +242,9 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   result.status = MapStatus(status, *tnlp);
   result.message = std::string(Describe(status)) + " (Ipopt status " +
                    std::to_string(static_cast<int>(status)) + ")";
+  if (status == Ipopt::Invalid_Option || status == Ipopt::Invalid_Problem_Definition) {
+    result.message += IpoptSays(*journal, options);
+  }
   if (tnlp->time_limit_hit()) {
     result.message += " [wall-time limit of " + std::to_string(options.max_wall_time_s) +
                       " s reached]";

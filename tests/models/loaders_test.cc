@@ -120,6 +120,12 @@ TEST(Urdf, BadInputNamesTheItem) {
   ExpectInputError([] { ParseUrdf(TwoLink("1", "0.01", "floating"), "t.urdf"); }, "unsupported joint type");
   ExpectInputError([] { ParseUrdf(TwoLink("-2"), "t.urdf"); }, "link 'l1': negative mass");
   ExpectInputError([] { ParseUrdf(TwoLink("1", "-0.5"), "t.urdf"); }, "not positive definite");
+  // Issue 14: urdfdom logs a mass of "nan" and drops the inertial element; sotp refuses it.
+  ExpectInputError([] { ParseUrdf(TwoLink("nan"), "t.urdf"); },
+                   "link 'l1' <inertial><mass>: attribute value='nan'");
+  ExpectInputError([] { ParseUrdf(TwoLink("1", "inf"), "t.urdf"); },
+                   "link 'l1' <inertial><inertia>: attribute ixx='inf'");
+  ExpectInputError([] { ParseUrdf(TwoLink("1", "0.01 0.02"), "t.urdf"); }, "ixx='0.01 0.02'");
   ExpectInputError([] { LoadUrdfFile("/nonexistent/robot.urdf"); }, "/nonexistent/robot.urdf");
   std::string branching = TwoLink();
   branching.replace(branching.find("<link name=\"tool0\"/>"), 20,
@@ -201,6 +207,11 @@ TEST(DhYaml, BadInputNamesTheItem) {
   typo.replace(typo.find("alpha: 0"), 8, "alhpa: 0");
   ExpectInputError([&] { ParseDhYaml(typo, "a.yaml"); }, "joints[0] ('j1').alhpa");
   ExpectInputError([] { LoadDhYamlFile("/nonexistent/arm.yaml"); }, "/nonexistent/arm.yaml");
+  // Issue 14: a mass or inertia that is not a number, or infinite, is refused naming it.
+  ExpectInputError([] { ParseDhYaml(Yaml(".nan"), "a.yaml"); },
+                   "joints[0] ('j1').inertial.mass: expected a number, got '.nan'");
+  ExpectInputError([] { BuildFromDh(ParseDhYaml(Yaml("2.0", ".inf"), "a.yaml")); },
+                   "inertia is not finite");
   ExpectInputError([] { MakeModel("no_such_robot"); }, "registered: puma560, rocr6, ur5");
 }
 

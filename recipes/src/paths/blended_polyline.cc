@@ -67,7 +67,7 @@ std::unique_ptr<Path> MakeBlendedPolylinePath(const std::vector<Eigen::Vector3d>
   const size_t n = waypoints.size();
   if (n < 2) internal::Fail("waypoints", std::to_string(n) + " points", "need at least 2");
   for (size_t i = 0; i < n; ++i)
-    internal::RequireFinite("waypoints[" + std::to_string(i) + "]", waypoints[i]);
+    internal::RequirePoint("waypoints[" + std::to_string(i) + "]", waypoints[i]);
   internal::RequirePositive("blend_radius", blend_radius);
 
   std::vector<Eigen::Vector3d> dir(n - 1);

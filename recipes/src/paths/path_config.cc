@@ -107,6 +107,15 @@ std::unique_ptr<Path> MakePath(const PathConfig& config) {
 
 
 std::vector<Eigen::Vector3d> ReadWaypointsCsv(const std::string& filename) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(filename, ec);
+  if (std::filesystem::is_directory(st)) {
+    internal::Fail("path.file", "'" + filename + "'", "is a directory, expected a CSV file");
+  }
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    internal::Fail("path.file", "'" + filename + "'",
+                   "is not a regular file (a device, socket or pipe), expected a CSV file");
+  }
   std::ifstream in(filename);
   if (!in) internal::Fail("path.file", "'" + filename + "'", "cannot be opened");
   std::vector<Eigen::Vector3d> points;
@@ -138,6 +147,10 @@ std::vector<Eigen::Vector3d> ReadWaypointsCsv(const std::string& filename) {
     seen_data_or_header = true;
     const Eigen::Vector3d p(xyz[0], xyz[1], xyz[2]);
     if (!p.allFinite()) throw InputError(where + ": non-finite coordinate in '" + line + "'");
+    if (p.cwiseAbs().maxCoeff() > internal::kMaxCoordinateMm) {
+      throw InputError(where + ": coordinate beyond +-" + internal::Num(internal::kMaxCoordinateMm) +
+                       " mm in '" + line + "'");
+    }
     points.push_back(p);
   }
   if (points.size() < 2)

@@ -109,7 +109,7 @@ std::unique_ptr<Path> MakeSplinePath(const std::vector<Eigen::Vector3d>& waypoin
   if (n < 2) internal::Fail("waypoints", std::to_string(n) + " points", "need at least 2");
   double scale = 1.0;
   for (size_t i = 0; i < n; ++i) {
-    internal::RequireFinite("waypoints[" + std::to_string(i) + "]", waypoints[i]);
+    internal::RequirePoint("waypoints[" + std::to_string(i) + "]", waypoints[i]);
     scale = std::max(scale, waypoints[i].cwiseAbs().maxCoeff());
   }
   const bool closed = n >= 3 && (waypoints.back() - waypoints.front()).norm() <= 1e-9 * scale;

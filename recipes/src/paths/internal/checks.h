@@ -40,6 +40,18 @@ inline void RequireFinite(const std::string& field, const Eigen::Vector3d& v) {
   if (!v.allFinite()) Fail(field, Vec(v), "must have finite coordinates");
 }
 
+/// Coordinates beyond this (10 km) are no robot's workspace, and their differences and norms
+/// lose every digit of the path's geometry (or overflow, at 1e308).
+constexpr double kMaxCoordinateMm = 1e7;
+
+/// A path point: finite, within +-kMaxCoordinateMm.
+inline void RequirePoint(const std::string& field, const Eigen::Vector3d& v) {
+  RequireFinite(field, v);
+  if (v.cwiseAbs().maxCoeff() > kMaxCoordinateMm) {
+    Fail(field, Vec(v), "has a coordinate beyond +-" + Num(kMaxCoordinateMm) + " mm");
+  }
+}
+
 inline void RequirePositive(const std::string& field, double v) {
   RequireFinite(field, v);
   if (!(v > 0.0)) Fail(field, Num(v), "must be > 0");
