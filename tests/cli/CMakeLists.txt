@@ -11,7 +11,8 @@ if(TARGET sotp)
     sotp_target_defaults(sotp_test_${plugin}_plugin)
   endforeach()
 
-  add_executable(sotp_cli_tests solve_cli_test.cc bench_cli_test.cc plugin_cli_test.cc)
+  add_executable(sotp_cli_tests solve_cli_test.cc bench_cli_test.cc plugin_cli_test.cc
+                 hardening_cli_test.cc)
   target_link_libraries(sotp_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
   target_include_directories(sotp_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_compile_definitions(sotp_cli_tests PRIVATE
