@@ -13,6 +13,15 @@ option(SOTP_WITH_IPOPT "Build the Ipopt backend" ON)
 option(SOTP_WITH_NLOPT "Build the NLopt SLSQP backend" ON)
 option(SOTP_BUILD_TESTS "Build the tests" ON)
 option(SOTP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# `make sanitize`: AddressSanitizer + UndefinedBehaviorSanitizer on every target of the tree
+# (and on the install test's consumers, so they link against it); any report fails the run.
+option(SOTP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+set(SOTP_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+if(SOTP_SANITIZE)
+  add_compile_options(${SOTP_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)

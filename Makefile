@@ -4,7 +4,12 @@ JOBS ?= $(shell nproc)
 CONFIG ?= examples/rocr6_circle.yaml
 OUT ?= out/rocr6_circle
 
-.PHONY: all deps build run test bench clean
+SANITIZE_DIR ?= build-sanitize
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache,)
+
+.PHONY: all deps build run test bench clean sanitize fuzz
 
 all: build
 
@@ -25,6 +30,35 @@ test: build
 
 bench: build
 	@./benchmarks/run_all.sh $(BUILD_DIR)
+
+# The whole tree and its tests with AddressSanitizer + UndefinedBehaviorSanitizer (any report
+# fails the test that made it), in its own build folder; README.md "Sanitizers".
+sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DSOTP_SANITIZE=ON $(LAUNCHER)
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer on the config validation of plan and solve (tests/fuzz) for FUZZ_SECONDS, seeded
+# from examples/ and tests/fuzz/seeds; README.md "Sanitizers and fuzzing". The Release build
+# is installed into FUZZ_DIR/prefix and the fuzzer, a project of its own, built against it with
+# clang-14 (Debian's clang-14 and libclang-rt-14-dev, installed here when missing).
+fuzz: build
+	@dpkg-query -W -f='$${Status}\n' clang-14 libclang-rt-14-dev 2>/dev/null | \
+	  grep -c "ok installed" | grep -q 2 || \
+	  ($$( [ "$$(id -u)" -eq 0 ] || echo sudo ) apt-get install -y -qq --no-install-recommends \
+	  clang-14 libclang-rt-14-dev)
+	cmake --install $(BUILD_DIR) --prefix $(abspath $(FUZZ_DIR))/prefix > /dev/null
+	cmake -S tests/fuzz -B $(FUZZ_DIR)/build -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_COMPILER=clang++-14 \
+	  -DCMAKE_PREFIX_PATH=$(abspath $(FUZZ_DIR))/prefix -DSOTP_SOURCE_DIR=$(CURDIR) $(LAUNCHER)
+	cmake --build $(FUZZ_DIR)/build -j $(JOBS)
+	mkdir -p $(FUZZ_DIR)/corpus $(FUZZ_DIR)/crashes
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 $(FUZZ_DIR)/build/sotp_config_fuzzer \
+	  -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+	  -artifact_prefix=$(abspath $(FUZZ_DIR))/crashes/ -print_final_stats=1 \
+	  $(FUZZ_DIR)/corpus examples tests/fuzz/seeds
 
 clean:
 	rm -rf $(BUILD_DIR)

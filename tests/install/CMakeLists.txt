@@ -14,6 +14,7 @@ if(SOTP_WITH_IPOPT)
       -DCXX=${CMAKE_CXX_COMPILER}
       -DPLUGIN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/plugin
       -DPLUGIN_SOURCE=${PROJECT_SOURCE_DIR}/examples/plugin_problem/example_ocp.cc
+      -DSANITIZE=${SOTP_SANITIZE}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
   set_tests_properties(install_consumer PROPERTIES LABELS "install" TIMEOUT 180)
 endif()

@@ -26,6 +26,11 @@ set(compiler_args)
 if(DEFINED CXX)
   set(compiler_args -DCMAKE_CXX_COMPILER=${CXX})
 endif()
+if(SANITIZE)  # the package was built with the sanitizers: its consumers must link them too
+  set(san "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
+  list(APPEND compiler_args "-DCMAKE_CXX_FLAGS=${san}" "-DCMAKE_EXE_LINKER_FLAGS=${san}"
+       "-DCMAKE_SHARED_LINKER_FLAGS=${san}" "-DCMAKE_MODULE_LINKER_FLAGS=${san}")
+endif()
 run("configure consumer" ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} ${compiler_args})
 run("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
