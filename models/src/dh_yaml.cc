@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "internal/model_file.h"
 #include "sotp/core/errors.h"
 #include "sotp/models/dh.h"
 
@@ -188,6 +189,7 @@ DhTable ParseDhYaml(const std::string& yaml_text, const std::string& origin) {
 }
 
 RobotModel LoadDhYamlFile(const std::string& path) {
+  internal::RequireRegularFile(path, "model file");
   std::ifstream in(path);
   if (!in) throw InputError("cannot read model file '" + path + "'");
   std::stringstream ss;

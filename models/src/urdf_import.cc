@@ -12,6 +12,7 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "internal/model_file.h"
 #include "sotp/core/errors.h"
 #include "sotp/models/urdf.h"
 
@@ -257,6 +258,7 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& origin) {
 }
 
 RobotModel LoadUrdfFile(const std::string& path) {
+  internal::RequireRegularFile(path, "URDF file");
   std::ifstream in(path);
   if (!in) throw InputError("cannot read URDF file '" + path + "'");
   std::stringstream ss;

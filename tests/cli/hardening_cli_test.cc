@@ -192,6 +192,13 @@ TEST_F(Hardening, DirectoriesAndDevicesAsFiles) {
                  "csvdir': is a directory, expected a CSV file");
   ExpectBadInput("plan", WriteConfig("model: rocr6\npath: {type: csv, file: /dev/zero}\n"),
                  "is not a regular file");
+  for (const std::string& name : {std::string("arm.urdf"), std::string("arm.yaml")}) {
+    fs::create_directories(dir_ / name);
+    const RunResult r = RunSotp({"model", (dir_ / name).string(), "--info"});
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(name + "': is a directory, expected a file"), std::string::npos)
+        << r.output;
+  }
 }
 
 // A coordinate at 1e308 made an open path "closed" (differences overflow).

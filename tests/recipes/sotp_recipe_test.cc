@@ -510,19 +510,23 @@ TEST(SotpRecipe, OneJointPathPlanningSolves) {
   }
 }
 
+// PP of the one-joint line from q = 0 to q = L / 1000 rad, solved to 1e-9.
+PathPlanningResult OneJointPp(const ModelPtr& model, const PathPtr& path, double L_mm) {
+  PathPlanningOptions po;
+  po.qmax = Eigen::VectorXd::Constant(1, 10.0);
+  po.solver_options.tolerance = 1e-9;
+  po.solver_options.constraint_tolerance = 1e-9;
+  return PlanPath(model, path, std::nullopt, Eigen::VectorXd::Zero(1),
+                  Eigen::VectorXd::Constant(1, L_mm / 1000.0), po);
+}
+
 TEST(SotpRecipe, OneJointClosedFormThroughBothStages) {
   // The acceptance end to end: PlanPath, then minimum-time TP (reduced) with only
   // velocity and acceleration limits, against T* = L/v + v/a (L = 200 mm >= v^2/a).
   const double v = 0.1, a = 0.5, L_mm = 200.0;
   const ModelPtr model = OneJointModel(v, a);
   const PathPtr path = OneJointLine(*model, L_mm);
-  PathPlanningOptions po;
-  po.qmax = Eigen::VectorXd::Constant(1, 10.0);
-  po.solver_options.tolerance = 1e-9;
-  po.solver_options.constraint_tolerance = 1e-9;
-  const PathPlanningResult pp =
-      PlanPath(model, path, std::nullopt, Eigen::VectorXd::Zero(1),
-               Eigen::VectorXd::Constant(1, L_mm / 1000.0), po);
+  const PathPlanningResult pp = OneJointPp(model, path, L_mm);
   ASSERT_TRUE(pp.solved) << pp.message;
   TrajectoryPlanningOptions o;
   o.objective = TpObjective::kTime;
@@ -1053,11 +1057,7 @@ TEST(SotpRecipe, SampleBudgetEndsTpUnsolvedInEveryFormulation) {
   const double v = 0.1, a = 0.5, L_mm = 200.0;
   const ModelPtr model = OneJointModel(v, a);
   const PathPtr path = OneJointLine(*model, L_mm);
-  PathPlanningOptions po;
-  po.qmax = Eigen::VectorXd::Constant(1, 10.0);
-  const PathPlanningResult pp =
-      PlanPath(model, path, std::nullopt, Eigen::VectorXd::Zero(1),
-               Eigen::VectorXd::Constant(1, L_mm / 1000.0), po);
+  const PathPlanningResult pp = OneJointPp(model, path, L_mm);
   ASSERT_TRUE(pp.solved) << pp.message;
   for (TpFormulation f : {TpFormulation::kConvex, TpFormulation::kReduced, TpFormulation::kFull}) {
     TrajectoryPlanningOptions o;
