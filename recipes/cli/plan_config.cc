@@ -23,6 +23,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMinPeriodS = 1e-6;
 constexpr double kMaxServoPeriodS = 1.0;
 constexpr double kMaxSimulationRateHz = 1e6;
+// Counts that multiply the work of every interval or solve (docs/plan.md): far above any use.
+constexpr int kMaxErrorSamples = 1000;
+constexpr int kMaxLimitPointsBetween = 16;
+constexpr int kMaxLimitRounds = 100;
 
 Eigen::VectorXd ToEigen(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
@@ -217,6 +221,7 @@ void LoadPathPlanning(const Config& cfg, PlanSetup* s) {
   CheckNlpBudget("pp.max_nodes", o.max_nodes, PpVariables(o.max_nodes, n),
                  "the path-planning NLP at pp.max_nodes nodes");
   o.error_samples = PositiveInt(cfg, "pp.error_samples", o.error_samples);
+  InRange("pp.error_samples", o.error_samples, 1, kMaxErrorSamples, "samples per interval");
   const std::string guess = cfg.GetString("pp.guess", "ik");
   if (guess == "ik") {
     o.guess = recipes::PathPlanningOptions::Guess::kIk;
@@ -258,14 +263,10 @@ void LoadTrajectoryPlanning(const Config& cfg, PlanSetup* s) {
   o.intervals_per_phase = PositiveInt(cfg, "tp.intervals_per_phase", o.intervals_per_phase);
   o.grid_per_phase = PositiveInt(cfg, "tp.grid_per_phase", o.grid_per_phase);
   o.limit_points_between = cfg.GetInt("tp.limit_points_between", o.limit_points_between);
-  if (o.limit_points_between < 0) {
-    throw InputError("tp.limit_points_between: must be >= 0, got " +
-                     std::to_string(o.limit_points_between));
-  }
+  InRange("tp.limit_points_between", o.limit_points_between, 0, kMaxLimitPointsBetween,
+          "points per half-interval");
   o.limit_rounds = cfg.GetInt("tp.limit_rounds", o.limit_rounds);
-  if (o.limit_rounds < 0) {
-    throw InputError("tp.limit_rounds: must be >= 0, got " + std::to_string(o.limit_rounds));
-  }
+  InRange("tp.limit_rounds", o.limit_rounds, 0, kMaxLimitRounds, "re-solves");
   o.check_period_s = PositiveDouble(cfg, "tp.check_period_s", o.check_period_s);
   const bool drop_all = cfg.Has("tp.limits") && cfg.IsNone("tp.limits");
   const Eigen::VectorXd none = Eigen::VectorXd::Constant(n, kInf);

@@ -108,6 +108,10 @@ TEST_F(Hardening, PlanSamplingRanges) {
   PlanBad("at most execution.servo_period_s", {"tp.check_period_s=1e9"});
   PlanBad("execution.simulation_rate_hz: must be within [1, 1000000] Hz, got 1000000000",
           {"execution.simulation_rate_hz=1e9"});
+  // Counts that multiply the work of every interval or solve.
+  PlanBad("pp.error_samples: must be within [1, 1000]", {"pp.error_samples=1e8"});
+  PlanBad("tp.limit_points_between: must be within [0, 16]", {"tp.limit_points_between=-1"});
+  PlanBad("tp.limit_rounds: must be within [0, 100]", {"tp.limit_rounds=1e6"});
 }
 
 // The duration is only known after a solve: PP's key nodes bound it from below (a 1e9 s plan
