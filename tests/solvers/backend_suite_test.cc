@@ -170,9 +170,11 @@ TEST_P(BackendFailures, EqualityRowsAreRefusedOnlyByInequalityOnlyBackends) {
 }
 
 TEST_P(BackendFailures, WallTimeLimit) {
-  std::unique_ptr<Nlp> nlp = MakeSlowRosenbrock(5);
+  // 20 ms per evaluation and a 0.2 s limit: the backend's own set-up (about 35 ms for Ipopt
+  // under make sanitize) stays a small share of the time.
+  std::unique_ptr<Nlp> nlp = MakeSlowRosenbrock(20);
   SolverOptions options;
-  options.max_wall_time_s = 0.05;
+  options.max_wall_time_s = 0.2;
   const SolveResult r = MakeSolver(GetParam())->Solve(*nlp, options);
   SCOPED_TRACE(r.FullReport());
   EXPECT_EQ(r.status, SolveStatus::kMaxTime);
