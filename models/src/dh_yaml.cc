@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "internal/model_file.h"
 #include "sotp/core/errors.h"
 #include "sotp/models/dh.h"
 
@@ -43,11 +44,14 @@ class Reader {
     if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf")
       return std::numeric_limits<double>::infinity();
     if (s == "-inf" || s == "-.inf") return -std::numeric_limits<double>::infinity();
+    double v = 0.0;
     try {
-      return node.as<double>();
+      v = node.as<double>();
     } catch (const YAML::Exception&) {
       Fail(path, "expected a number, got '" + s + "'");
     }
+    if (std::isnan(v)) Fail(path, "expected a number, got '" + s + "' (not a number)");
+    return v;
   }
 
   double Number(const YAML::Node& parent, const char* key, const std::string& path,
@@ -185,6 +189,7 @@ DhTable ParseDhYaml(const std::string& yaml_text, const std::string& origin) {
 }
 
 RobotModel LoadDhYamlFile(const std::string& path) {
+  internal::RequireRegularFile(path, "model file");
   std::ifstream in(path);
   if (!in) throw InputError("cannot read model file '" + path + "'");
   std::stringstream ss;

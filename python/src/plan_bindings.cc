@@ -5,6 +5,7 @@
 #include <chrono>
 #include <memory>
 
+#include "cli/budget.h"
 #include "cli/config.h"
 #include "cli/output.h"
 #include "cli/plan_config.h"
@@ -27,6 +28,7 @@ std::shared_ptr<PlanOutcome> Plan(const std::string& source, bool is_path,
   const cli::Config cfg = is_path ? cli::Config::Load(source, sets) : cli::Config::Parse(source, sets);
   auto out = std::make_shared<PlanOutcome>();
   out->setup = cli::LoadPlanSetup(cfg, is_path ? source : std::string("<dict>"));
+  const double budget = cli::LoadTimeBudget(cfg, 0);
   Interrupt interrupt;
   const auto stop = [&interrupt] { return interrupt.Check(); };
   out->setup.pp.solver_options.stop_requested = stop;
@@ -34,7 +36,7 @@ std::shared_ptr<PlanOutcome> Plan(const std::string& source, bool is_path,
   {
     LineStream stream(std::move(log), &interrupt);
     py::gil_scoped_release release;
-    out->run = cli::RunPlan(out->setup, stream, start);
+    out->run = cli::RunPlan(out->setup, stream, start, budget);
   }
   interrupt.RaiseIfPending();
   // The hook refers to this frame's Interrupt: drop it so that nothing can call it later.

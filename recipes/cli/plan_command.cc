@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/budget.h"
 #include "cli/command.h"
 #include "cli/config.h"
 #include "cli/output.h"
@@ -35,6 +36,7 @@ struct PlanArgs {
   std::string out = "out/plan";
   std::vector<std::string> sets;
   bool no_plots = false;
+  double max_time = 0;  // --max-time, s; 0: time_budget_s or the default
 } args;
 
 std::string HeaderLine(const PlanSetup& s) {
@@ -57,12 +59,14 @@ int Run() {
   if (args.config.empty()) throw InputError("plan: a CONFIG.yaml argument is required");
   const Config cfg = Config::Load(args.config, args.sets);
   const PlanSetup setup = LoadPlanSetup(cfg, args.config);
+  const double budget = LoadTimeBudget(cfg, args.max_time);
+  const OutputDir out(args.out);
+  out.CheckWritable("--out");
   std::cout << HeaderLine(setup) << "\n" << std::flush;
 
-  const PlanRun run = RunPlan(setup, std::cout, start);
+  const PlanRun run = RunPlan(setup, std::cout, start, budget);
   std::cout << FormatTimingTable(run);
 
-  const OutputDir out(args.out);
   const std::vector<std::string> written = WritePlanOutputs(out, run);
   std::cout << "status: " << run.status << " (" << run.message << ")\nwrote " << out.path()
             << "/{";
@@ -81,6 +85,8 @@ const CommandRegistrar kRegistrar(Command{
       sub.add_option("--set", args.sets, "override a config key: key.path=value")
           ->allow_extra_args(false);
       sub.add_flag("--no-plots", args.no_plots, "do not run the plotting script");
+      sub.add_option("--max-time", args.max_time,
+                     "wall-time budget of the run, s (default: time_budget_s, else 3600)");
     },
     Run});
 

@@ -1,11 +1,15 @@
 // The `sotp plan` pipeline (plan_run.h): PP, TP, execution check, comparison, baseline, status.
 #include "cli/plan_run.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <ostream>
 #include <string>
 
+#include "cli/budget.h"
+#include "sotp/core/errors.h"
 #include "sotp/recipes/baseline.h"
 #include "sotp/recipes/execution.h"
 #include "sotp/recipes/path_planning.h"
@@ -46,7 +50,10 @@ void SetStatus(PlanRun* run) {
   if (!pp.solved) set("pp-failed", "path planning: " + pp.message);
   if (!pp.converged) set("pp-not-converged", "path planning: " + pp.message);
   if (run->tp && !run->tp->solved) set("tp-failed", "trajectory planning: " + run->tp->message);
-  if (!run->tp && run->status.empty()) set("tp-failed", "trajectory planning did not run");
+  if (!run->tp && run->status.empty()) {
+    set("tp-failed", run->tp_skipped.empty() ? "trajectory planning did not run"
+                                             : "trajectory planning: " + run->tp_skipped);
+  }
   if (run->execution) {
     const auto& e = *run->execution;
     if (!e.within_limits) set("limits-violated", "execution check: " + e.OneLine());
@@ -62,25 +69,96 @@ void SetStatus(PlanRun* run) {
   if (run->status.empty()) set("ok", "PP converged, TP solved, limits respected, within accuracy");
 }
 
+
+// Why TP must not run on these key nodes (its NLP or its sampled trajectories above the
+// budgets of cli/budget.h), or "". The duration is bounded below by each key-node step of the
+// slowest joint at its velocity limit and by the path at the tool-speed limit.
+std::string TpBudgetMessage(const PlanSetup& s, const recipes::PathPlanningResult& pp) {
+  const int phases = static_cast<int>(pp.key_s.size()) - 1;
+  try {
+    CheckNlpBudget("pp key nodes", phases + 1, TpVariables(s, phases),
+                   "the trajectory-planning NLP on the " + std::to_string(phases) + " PP phases");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  double t_min = s.path->length() / s.tp.limits.tool_speed_mm_s;
+  double t_joints = 0;
+  for (int k = 0; k < phases; ++k) {
+    const Eigen::VectorXd dq = (pp.key_q.row(k + 1) - pp.key_q.row(k)).transpose().cwiseAbs();
+    t_joints += dq.cwiseQuotient(s.tp.limits.velocity).maxCoeff();
+  }
+  t_min = std::max(t_min, t_joints);
+  std::string why = SampleBudgetMessage("tp.check_period_s", s.tp.check_period_s, t_min,
+                                        t_min / s.tp.check_period_s);
+  if (why.empty()) {
+    why = SampleBudgetMessage("execution.servo_period_s", s.execution.servo_period_s, t_min,
+                              t_min / s.execution.servo_period_s);
+  }
+  if (why.empty() && s.execution.simulate) {
+    why = SampleBudgetMessage("execution.simulation_rate_hz", s.execution.simulation_rate_hz,
+                              t_min, t_min * s.execution.simulation_rate_hz);
+  }
+  if (why.empty()) return "";
+  return why + "; the duration is at least " + FormatNumber(t_min) +
+         " s by tp.limits.velocity (and tool_speed_mm_s) along the PP key nodes";
+}
+
+// Why the execution check must not run on a trajectory of `duration_s`, or "".
+std::string ExecutionBudgetMessage(const PlanSetup& s, double duration_s) {
+  const double servo = duration_s / s.execution.servo_period_s;
+  if (servo < kMinServoSamples) {
+    return "execution.servo_period_s = " + FormatNumber(s.execution.servo_period_s) +
+           ": gives " + FormatNumber(std::floor(servo) + 1) + " samples of the " +
+           FormatNumber(duration_s) + " s trajectory; the servo check needs at least " +
+           FormatNumber(kMinServoSamples) + " to show anything between the key nodes";
+  }
+  std::string why =
+      SampleBudgetMessage("execution.servo_period_s", s.execution.servo_period_s, duration_s, servo);
+  if (why.empty() && s.execution.simulate) {
+    why = SampleBudgetMessage("execution.simulation_rate_hz", s.execution.simulation_rate_hz,
+                              duration_s, duration_s * s.execution.simulation_rate_hz);
+  }
+  return why;
+}
+
 }  // namespace
 
-PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point start) {
+PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point start,
+                double time_budget_s) {
+  // What is left of the run's wall-time budget (at least 1 ms: a spent budget ends the next
+  // solve as max-time rather than skipping it).
+  auto remaining = [&] { return std::max(1e-3, time_budget_s - Seconds(start)); };
   PlanRun run;
   run.setup = &setup;
+  recipes::PathPlanningOptions pp_options = setup.pp;
+  pp_options.time_budget_s = remaining();
   run.pp = recipes::PlanPath(setup.model, setup.path, setup.orientation, setup.q0, setup.qf,
-                             setup.pp, &log);
+                             pp_options, &log);
   log << FormatRefinementTable(setup, run.pp) << std::flush;
 
-  if (run.pp.solved && run.pp.key_s.size() >= 2) {
-    run.tp = recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp, setup.tp,
-                                     &log);
-    log << TpLine(setup, *run.tp) << "\n" << std::flush;
-  } else {
+  if (!run.pp.solved || run.pp.key_s.size() < 2) {
     log << "TP skipped: path planning failed\n";
+  } else if (!run.pp.converged) {
+    // Key nodes of an unconverged refinement are no plan to follow, and their number can be
+    // anything up to pp.max_nodes (a path that doubles back: 1532 phases, minutes of TP).
+    run.tp_skipped = "path planning did not converge (" + run.pp.message +
+                     "); TP is not run on its key nodes";
+    log << "TP skipped: " << run.tp_skipped << "\n";
+  } else if (run.tp_skipped = TpBudgetMessage(setup, run.pp); !run.tp_skipped.empty()) {
+    log << "TP skipped: " << run.tp_skipped << "\n";
+  } else {
+    recipes::TrajectoryPlanningOptions tp_options = setup.tp;
+    tp_options.time_budget_s = remaining();
+    run.tp = recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp,
+                                     tp_options, &log);
+    log << TpLine(setup, *run.tp) << "\n" << std::flush;
   }
 
   std::string execution_error;
-  if (run.tp && run.tp->solved) {
+  if (run.tp && run.tp->solved &&
+      !(execution_error = ExecutionBudgetMessage(setup, run.tp->duration_s)).empty()) {
+    log << "execution check skipped: " << execution_error << "\n";
+  } else if (run.tp && run.tp->solved) {
     const auto exec_start = Clock::now();
     try {
       run.execution = recipes::CheckExecution(*setup.model, *setup.path, run.tp->trajectory,
@@ -105,6 +183,7 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
   run.total_time_s = Seconds(start);
   if (setup.compare_formulations && run.tp) {
     recipes::TrajectoryPlanningOptions other = setup.tp;
+    other.time_budget_s = remaining();
     // The paper's full form against the plan's path-parameterized one, or the default
     // (convex) against a full plan.
     other.formulation = setup.tp.formulation != recipes::TpFormulation::kFull
@@ -128,6 +207,7 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
     bo.tol_cartesian_mm = setup.pp.tol_cartesian_mm;
     bo.error_samples = setup.pp.error_samples;  // the same error definition as PP
     bo.tp = setup.tp;
+    bo.tp.time_budget_s = remaining();
     bo.qmax = setup.qmax;
     log << "baseline: time-domain mesh refinement, re-solving TP (" 
               << recipes::ToString(setup.tp.formulation) << ") every iteration\n";

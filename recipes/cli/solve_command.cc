@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/budget.h"
 #include "cli/command.h"
 #include "cli/config.h"
 #include "cli/method_lists.h"
@@ -34,6 +35,7 @@ struct SolveArgs {
   bool check_derivatives = false;
   bool diagnose = false;
   double check_tolerance = 1e-6;
+  double max_time = 0;  // --max-time, s; 0: time_budget_s or the default
 } args;
 
 int Run() {
@@ -55,6 +57,9 @@ int Run() {
   const Config cfg = Config::Load(args.config, args.sets);
   SolveSetup s = LoadSolveSetup(cfg, std::filesystem::path(args.config).parent_path());
   s.options.progress = &std::cout;
+  s.options.time_budget_s = LoadTimeBudget(cfg, args.max_time);
+  const OutputDir out(args.out);
+  out.CheckWritable("--out");
 
   const TranscriptionChoice tc{s.options.transcription, s.options.transcription_degree};
   std::cout << "sotp solve: " << s.builtin.name << ", " << tc.Label()
@@ -93,7 +98,6 @@ int Run() {
     exit_code = ok ? kExitOk : kExitSolverFailed;
   }
 
-  const OutputDir out(args.out);
   out.Write("solution.csv", SolutionCsv(s.builtin, rep.solution));
   out.Write("summary.json", SolveSummaryJson(s, rep));
   std::cout << "wrote " << out.File("summary.json") << " and " << out.File("solution.csv") << "\n";
@@ -117,6 +121,9 @@ const CommandRegistrar kRegistrar(Command{
                    "compare derivatives with central differences at the guess and the solution");
       sub.add_option("--check-tolerance", args.check_tolerance,
                      "relative tolerance of --check-derivatives (default 1e-6)");
+      sub.add_option("--max-time", args.max_time,
+                     "wall-time budget of the solve and its refinement, s (default: "
+                     "time_budget_s, else 3600)");
       sub.add_flag("--diagnose", args.diagnose,
                    "rank of the equality Jacobian and the most violated constraints");
     },

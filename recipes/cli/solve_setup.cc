@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cli/budget.h"
 #include "cli/config.h"
 #include "cli/output.h"
 #include "cli/problem_source.h"
@@ -22,7 +23,35 @@ const std::vector<std::string> kKnownKeys = {
     "derivatives", "warm_start",
     "solver", "solver.name", "solver.options.*",
     "mesh_refinement", "mesh_refinement.tolerance", "mesh_refinement.max_iterations",
-    "mesh_refinement.max_intervals", "mesh_refinement.max_new_points_per_interval"};
+    "mesh_refinement.max_intervals", "mesh_refinement.max_new_points_per_interval",
+    "time_budget_s"};
+
+// Points with their own x and u per mesh interval (an upper bound for the compressed form,
+// whose midpoints have u only).
+double PointsPerInterval(TranscriptionKind kind, int degree) {
+  switch (kind) {
+    case TranscriptionKind::kTrapezoidal: return 1;
+    case TranscriptionKind::kHermiteSimpson:
+    case TranscriptionKind::kHermiteSimpsonCompressed: return 2;
+    case TranscriptionKind::kRadau: return degree > 0 ? degree : kDefaultRadauDegree;
+  }
+  return 2;
+}
+
+// The NLP of the largest mesh the run may build (refinement grows up to its max_intervals)
+// must fit the memory budget (cli/budget.h).
+void CheckSolveBudget(const SolveSetup& s) {
+  const OcpSolveOptions& o = s.options;
+  const bool refined_larger = o.refine && o.refinement.max_intervals > o.intervals;
+  const int intervals = refined_larger ? o.refinement.max_intervals : o.intervals;
+  double variables = 0;
+  for (const Phase& ph : s.builtin.problem.phases) {
+    variables += (intervals + 1.0) * PointsPerInterval(o.transcription, o.transcription_degree) *
+                     (ph.nx + ph.nu) + ph.np;
+  }
+  CheckNlpBudget(refined_larger ? "mesh_refinement.max_intervals" : "intervals", intervals,
+                 variables, "the NLP of " + s.builtin.name);
+}
 
 nlohmann::json Number(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(FormatNumber(v));
@@ -92,7 +121,12 @@ SolveSetup LoadSolveSetup(const Config& cfg, const std::filesystem::path& base_d
     if (o.refinement.max_iterations < 1) {
       throw InputError("mesh_refinement.max_iterations: must be at least 1");
     }
+    if (o.refinement.max_intervals < 1) {
+      throw InputError("mesh_refinement.max_intervals: must be a positive integer, got " +
+                       std::to_string(o.refinement.max_intervals));
+    }
   }
+  CheckSolveBudget(s);
   try {
     ValidateOcpSolveOptions(o);
   } catch (const InputError& e) {
@@ -101,6 +135,7 @@ SolveSetup LoadSolveSetup(const Config& cfg, const std::filesystem::path& base_d
     if (msg.rfind("solver.", 0) == 0) throw;
     throw InputError("solver.options: " + msg);
   }
+  o.time_budget_s = LoadTimeBudget(cfg, 0);
   return s;
 }
 

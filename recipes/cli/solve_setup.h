@@ -18,7 +18,7 @@ class Config;
 /// Everything a `sotp solve` run needs, validated before anything is written.
 struct SolveSetup {
   examples::BuiltinProblem builtin;
-  OcpSolveOptions options;
+  OcpSolveOptions options;  ///< time_budget_s from the config's time_budget_s (or the default)
 };
 
 /// Every key `sotp solve` accepts (dotted; ".*" subtrees are checked by their own parsers).

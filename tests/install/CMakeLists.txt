@@ -17,6 +17,7 @@ if(SOTP_WITH_IPOPT)
       -DPLUGIN_SOURCE=${PROJECT_SOURCE_DIR}/examples/plugin_problem/example_ocp.cc
       $<$<BOOL:${SOTP_BUILD_PYTHON}>:-DPYTHON=${Python3_EXECUTABLE}>
       $<$<BOOL:${SOTP_BUILD_PYTHON}>:-DPYTHON_INSTALL_DIR=${SOTP_PYTHON_INSTALL_DIR}>
+      -DSANITIZE=${SOTP_SANITIZE}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
   set_tests_properties(install_consumer PROPERTIES LABELS "install" TIMEOUT 180)
 endif()
