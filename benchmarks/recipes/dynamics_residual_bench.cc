@@ -24,7 +24,6 @@ namespace {
 using namespace sotp;
 using namespace sotp::recipes::internal;
 
-
 // Mean microseconds per call over about `seconds`, cycling through the inputs.
 double Time(double seconds, int count, const std::function<void(int)>& call) {
   using Clock = std::chrono::steady_clock;
@@ -69,15 +68,13 @@ int Run(const std::shared_ptr<const models::RobotModel>& model, double seconds) 
   const double old_j = Time(seconds, kPoints, [&](int k) {
     old.EvaluateJacobian(y[k].data(), out.data(), jac_y.data());
   });
-  const double new_j = Time(seconds, kPoints, [&](int k) {
-    f->EvaluateJacobian(z[k].data(), out.data(), jac.data());
-  });
+  const double new_j = Time(
+      seconds, kPoints, [&](int k) { f->EvaluateJacobian(z[k].data(), out.data(), jac.data()); });
   const double old_h = Time(seconds, kPoints, [&](int k) {
     old.EvaluateHessian(y[k].data(), w[k].data(), hess_y.data());
   });
-  const double new_h = Time(seconds, kPoints, [&](int k) {
-    f->EvaluateHessian(z[k].data(), w[k].data(), hess.data());
-  });
+  const double new_h = Time(
+      seconds, kPoints, [&](int k) { f->EvaluateHessian(z[k].data(), w[k].data(), hess.data()); });
   std::printf("dynamics residual of %s (n = %d), us per call\n", model->name().c_str(), n);
   std::printf("%-10s %12s %12s %8s\n", "", "nested AD", "new", "ratio");
   std::printf("%-10s %12.2f %12.2f %7.1fx\n", "Jacobian", old_j, new_j, old_j / new_j);

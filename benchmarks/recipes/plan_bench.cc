@@ -1,7 +1,8 @@
 // The whole `sotp plan` pipeline (PP with refinement, TP, execution check; no plots, no files)
-// on every example config, on the circle with each process limit of issue 13, on the ROCR6 circle with forced key-node counts, and with the full
-// TP formulation on the circle, in one process, as the tool runs them (the same config loader).
-// Prints one table and the fitted growth exponent of the TP time in the number of key nodes.
+// on every example config, on the circle with each process limit of issue 13, on the ROCR6 circle
+// with forced key-node counts, and with the full TP formulation on the circle, in one process, as
+// the tool runs them (the same config loader). Prints one table and the fitted growth exponent of
+// the TP time in the number of key nodes.
 //
 //   sotp_plan_bench [--reps R] [--no-full] [--nodes 20,40,80,160,320] [--set key=value ...]
 //
@@ -143,9 +144,9 @@ int main(int argc, char** argv) {
     cases.push_back({name, ex + name + ".yaml", extra, reps, false});
   }
   // The process limits of issue 13 on the circle, one at a time (convex TP).
-  for (const char* set : {"tp.limits.tool_speed_mm_s=200", "tp.limits.tool_acceleration_mm_s2=2000",
-                          "tp.cruise_speed_mm_s=100", "tp.cruise_speed_mm_s=300",
-                          "tp.limits.jerk=500"}) {
+  for (const char* set :
+       {"tp.limits.tool_speed_mm_s=200", "tp.limits.tool_acceleration_mm_s2=2000",
+        "tp.cruise_speed_mm_s=100", "tp.cruise_speed_mm_s=300", "tp.limits.jerk=500"}) {
     std::vector<std::string> sets = extra;
     sets.push_back(set);
     cases.push_back({std::string("circle, ") + set, ex + "rocr6_circle.yaml", sets, reps, false});
@@ -156,8 +157,8 @@ int main(int argc, char** argv) {
     sets.push_back("pp.intervals=" + std::to_string(k - 1));
     sets.push_back("pp.tol_joint_rad=10");
     sets.push_back("pp.tol_cartesian_mm=1e6");
-    cases.push_back({"circle, " + std::to_string(k) + " key nodes", ex + "rocr6_circle.yaml",
-                     sets, reps, true});
+    cases.push_back({"circle, " + std::to_string(k) + " key nodes", ex + "rocr6_circle.yaml", sets,
+                     reps, true});
   }
   if (full) {
     std::vector<std::string> sets = extra;

@@ -55,8 +55,8 @@ double TimePerCall(const std::function<bool()>& f, double min_seconds) {
 class DenseFiniteDifference {
  public:
   explicit DenseFiniteDifference(sotp::Nlp& nlp)
-      : nlp_(nlp), x_(nlp.num_variables()), gp_(nlp.num_constraints()),
-        gm_(nlp.num_constraints()) {}
+      : nlp_(nlp), x_(nlp.num_variables()), gp_(nlp.num_constraints()), gm_(nlp.num_constraints()) {
+  }
   bool Evaluate(const double* x, double* values) {
     const auto& p = nlp_.jacobian_pattern();
     std::copy(x, x + x_.size(), x_.begin());
@@ -115,20 +115,20 @@ int main(int argc, char** argv) {
     x2[0] += 1e-9;
     bool flip = false;
     auto next = [&]() -> const double* { return (flip = !flip) ? x.data() : x2.data(); };
-    const double g_s = TimePerCall([&] { return nlp.EvalConstraints(next(), g.data()); },
-                                   min_seconds);
-    const double ad_s = TimePerCall([&] { return nlp.EvalJacobianExact(next(), values.data()); },
-                                    min_seconds);
-    const double fd_s = TimePerCall([&] { return colored.Evaluate(next(), values.data()); },
-                                    min_seconds);
-    const double dense_s = TimePerCall([&] { return dense.Evaluate(next(), values.data()); },
-                                       min_seconds);
+    const double g_s =
+        TimePerCall([&] { return nlp.EvalConstraints(next(), g.data()); }, min_seconds);
+    const double ad_s =
+        TimePerCall([&] { return nlp.EvalJacobianExact(next(), values.data()); }, min_seconds);
+    const double fd_s =
+        TimePerCall([&] { return colored.Evaluate(next(), values.data()); }, min_seconds);
+    const double dense_s =
+        TimePerCall([&] { return dense.Evaluate(next(), values.data()); }, min_seconds);
     std::printf("| %d | %d | %d | %d | %d | %.2f ms | %.3f ms | %.3f ms | %.1f us | %.1f us | "
                 "%.1f us | %.2f ms | %.0fx |\n",
                 intervals, nlp.num_variables(), nlp.num_constraints(), pattern.nnz(),
                 colored.num_colors(), build_s * 1e3, pattern_s * 1e3,
-                colored.coloring_seconds() * 1e3, g_s * 1e6, ad_s * 1e6, fd_s * 1e6,
-                dense_s * 1e3, dense_s / fd_s);
+                colored.coloring_seconds() * 1e3, g_s * 1e6, ad_s * 1e6, fd_s * 1e6, dense_s * 1e3,
+                dense_s / fd_s);
   }
   return 0;
 }

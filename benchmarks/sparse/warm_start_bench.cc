@@ -78,8 +78,7 @@ int main() {
 
         const Outcome plain = Solve(nlp, guess, *ipopt);
         const auto t_proj = Clock::now();
-        const sotp::sparse::ProjectionResult proj =
-            sotp::sparse::ProjectOntoEqualities(nlp, guess);
+        const sotp::sparse::ProjectionResult proj = sotp::sparse::ProjectOntoEqualities(nlp, guess);
         const double proj_s = std::chrono::duration<double>(Clock::now() - t_proj).count();
         const Outcome projected = Solve(nlp, proj.x, *ipopt);
 
@@ -92,10 +91,10 @@ int main() {
         std::printf("| %s | %d | %s | %.3g | %s, %d, %.2f s | %s, %d, %.2f s [%d%s, %.1f ms] | "
                     "%.10g | %.10g | %d, %.1e |\n",
                     name.c_str(), intervals, poor ? "poor" : "linear", proj.initial_violation,
-                    plain.status.c_str(), plain.iterations, plain.seconds,
-                    projected.status.c_str(), projected.iterations, projected.seconds,
-                    proj.iterations, proj.converged ? "" : ", not converged", proj_s * 1e3,
-                    plain.objective, projected.objective, colored.iterations, rel);
+                    plain.status.c_str(), plain.iterations, plain.seconds, projected.status.c_str(),
+                    projected.iterations, projected.seconds, proj.iterations,
+                    proj.converged ? "" : ", not converged", proj_s * 1e3, plain.objective,
+                    projected.objective, colored.iterations, rel);
         std::fflush(stdout);
       }
     }

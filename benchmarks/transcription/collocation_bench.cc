@@ -166,9 +166,9 @@ int main(int argc, char** argv) {
         const int runs = is_slsqp ? 1 : config.repeats;
         std::vector<Row> rows;
         for (int r = 0; r < runs; ++r) {
-          rows.push_back(RunOnce(cart_pole.problem, kind, n, v,
-                                 is_slsqp ? config.slsqp_limit_s
-                                          : std::numeric_limits<double>::infinity()));
+          rows.push_back(
+              RunOnce(cart_pole.problem, kind, n, v,
+                      is_slsqp ? config.slsqp_limit_s : std::numeric_limits<double>::infinity()));
         }
         std::vector<double> walls, setups, shares;
         for (const Row& r : rows) {

@@ -41,8 +41,8 @@ int Nlp::AddVariables(const std::string& name, int n, const Eigen::VectorXd& low
                       const std::vector<std::string>& component_names) {
   CheckBuilding("AddVariables");
   if (n < 0 || lower.size() != n || upper.size() != n || initial.size() != n) {
-    throw InputError("Nlp::AddVariables('" + name + "'): bounds and initial values must have size " +
-                     std::to_string(n));
+    throw InputError("Nlp::AddVariables('" + name +
+                     "'): bounds and initial values must have size " + std::to_string(n));
   }
   if (!component_names.empty() && static_cast<int>(component_names.size()) != n) {
     throw InputError("Nlp::AddVariables('" + name + "'): component_names must have size " +
@@ -308,7 +308,7 @@ bool Nlp::NoteFailure(int fi, const double* out, int bad_output, const char* pas
   const FunctionEntry& f = functions_[fi];
   auto output_name = [&](int i) {
     return i < static_cast<int>(f.output_names.size()) ? f.output_names[i]
-                                                         : "#" + std::to_string(i);
+                                                       : "#" + std::to_string(i);
   };
   std::string m = "function '" + f.label + "'";
   if (bad_output < 0) {

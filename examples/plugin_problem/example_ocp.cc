@@ -36,8 +36,8 @@ struct DoubleIntegrator {  // x' = v, v' = u
 
 struct FinalTime {  // Mayer term tf
   template <typename T>
-  bool operator()(const T* /*x0*/, const T& /*t0*/, const T* /*xf*/, const T& tf,
-                  const T* /*p*/, T* out) const {
+  bool operator()(const T* /*x0*/, const T& /*t0*/, const T* /*xf*/, const T& tf, const T* /*p*/,
+                  T* out) const {
     out[0] = tf;
     return true;
   }

@@ -24,8 +24,8 @@ struct Dynamics {  // x' = v sin(theta), y' = -v cos(theta), v' = g cos(theta)
 
 struct FinalTime {
   template <typename T>
-  bool operator()(const T* /*x0*/, const T& /*t0*/, const T* /*xf*/, const T& tf,
-                  const T* /*p*/, T* out) const {
+  bool operator()(const T* /*x0*/, const T& /*t0*/, const T* /*xf*/, const T& tf, const T* /*p*/,
+                  T* out) const {
     out[0] = tf;
     return true;
   }

@@ -24,8 +24,9 @@ struct Dynamics {
     xdot[0] = x[2];
     xdot[1] = x[3];
     xdot[2] = (kPoleLength * kPoleMass * s * w2 + u[0] + kPoleMass * kG * c * s) / den;
-    xdot[3] = -(kPoleLength * kPoleMass * c * s * w2 + u[0] * c + (kCartMass + kPoleMass) * kG * s) /
-              (kPoleLength * den);
+    xdot[3] =
+        -(kPoleLength * kPoleMass * c * s * w2 + u[0] * c + (kCartMass + kPoleMass) * kG * s) /
+        (kPoleLength * den);
     return true;
   }
 };

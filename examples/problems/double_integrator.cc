@@ -17,8 +17,8 @@ struct Dynamics {
 
 struct FinalPosition {
   template <typename T>
-  bool operator()(const T* /*x0*/, const T& /*t0*/, const T* xf, const T& /*tf*/,
-                  const T* /*p*/, T* out) const {
+  bool operator()(const T* /*x0*/, const T& /*t0*/, const T* xf, const T& /*tf*/, const T* /*p*/,
+                  T* out) const {
     out[0] = xf[0];
     return true;
   }

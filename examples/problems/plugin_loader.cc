@@ -40,7 +40,7 @@ std::vector<BuiltinProblem> LoadAll(const std::string& path) {
   auto entry = reinterpret_cast<EntryPoint>(dlsym(handle, "sotp_problem_plugin"));
   if (entry == nullptr) {
     throw InputError(where + "not a problem plugin (no 'sotp_problem_plugin' entry point; see "
-                     "sotp/examples/problem_plugin.h)");
+                             "sotp/examples/problem_plugin.h)");
   }
   const SotpProblemPluginV1* table = entry();
   if (table == nullptr) throw InputError(where + "the entry point returned null");

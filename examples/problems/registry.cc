@@ -9,9 +9,12 @@ namespace {
 
 const std::vector<std::pair<std::string, std::function<BuiltinProblem()>>>& Registry() {
   static const std::vector<std::pair<std::string, std::function<BuiltinProblem()>>> r = {
-      {"block-move", MakeBlockMove},         {"lq-scalar", MakeLqScalar},
-      {"bryson-denham", MakeBrysonDenham},   {"brachistochrone", MakeBrachistochrone},
-      {"double-integrator", MakeDoubleIntegrator}, {"robot-arm", MakeRobotArm},
+      {"block-move", MakeBlockMove},
+      {"lq-scalar", MakeLqScalar},
+      {"bryson-denham", MakeBrysonDenham},
+      {"brachistochrone", MakeBrachistochrone},
+      {"double-integrator", MakeDoubleIntegrator},
+      {"robot-arm", MakeRobotArm},
       {"cart-pole", MakeCartPole},
   };
   return r;

@@ -33,8 +33,8 @@ struct Dynamics {
 
 struct FinalTime {
   template <typename T>
-  bool operator()(const T* /*x0*/, const T& /*t0*/, const T* /*xf*/, const T& tf,
-                  const T* /*p*/, T* out) const {
+  bool operator()(const T* /*x0*/, const T& /*t0*/, const T* /*xf*/, const T& tf, const T* /*p*/,
+                  T* out) const {
     out[0] = tf;
     return true;
   }

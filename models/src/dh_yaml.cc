@@ -116,8 +116,9 @@ DhTable ParseDhYaml(const std::string& yaml_text, const std::string& origin) {
   }
   const Reader r(origin);
   if (!root || !root.IsMap()) r.Fail("<root>", "expected a mapping with 'name' and 'joints'");
-  r.CheckKeys(root, "",
-              {"name", "description", "convention", "gravity", "base", "tool", "joints", "sources"});
+  r.CheckKeys(
+      root, "",
+      {"name", "description", "convention", "gravity", "base", "tool", "joints", "sources"});
   DhTable t;
   if (!root["name"]) r.Fail("name", "missing");
   t.name = r.String(root["name"], "name");
@@ -145,8 +146,9 @@ DhTable ParseDhYaml(const std::string& yaml_text, const std::string& origin) {
     DhLink row;
     row.name = j["name"] ? r.String(j["name"], path + ".name") : "joint" + std::to_string(i + 1);
     path += " ('" + row.name + "')";
-    r.CheckKeys(j, path,
-                {"name", "link", "type", "a", "alpha", "d", "theta", "limits", "inertial", "drive"});
+    r.CheckKeys(
+        j, path,
+        {"name", "link", "type", "a", "alpha", "d", "theta", "limits", "inertial", "drive"});
     if (j["link"]) row.link_name = r.String(j["link"], path + ".link");
     if (j["type"]) {
       row.type = JointTypeFromString(r.String(j["type"], path + ".type"), r.origin() + ": " + path);

@@ -26,7 +26,8 @@ struct Residual {
   double cost = 0.0;
 };
 
-Residual Evaluate(const Pose<double>& target, const Pose<double>& pose, double w, bool position_only) {
+Residual Evaluate(const Pose<double>& target, const Pose<double>& pose, double w,
+                  bool position_only) {
   Residual r;
   r.e.head<3>() = target.p - pose.p;
   r.pos = r.e.head<3>().norm();
@@ -89,7 +90,8 @@ double MinSingularValue(const Eigen::MatrixXd& Jw) {
 }  // namespace
 
 std::string IkOptions::Validate() const {
-  if (max_iterations < 1) return "max_iterations must be >= 1, got " + std::to_string(max_iterations);
+  if (max_iterations < 1)
+    return "max_iterations must be >= 1, got " + std::to_string(max_iterations);
   if (!(position_tolerance > 0)) return "position_tolerance must be > 0";
   if (!(rotation_tolerance > 0)) return "rotation_tolerance must be > 0";
   if (!(rotation_weight > 0)) return "rotation_weight must be > 0";
@@ -102,7 +104,8 @@ std::string IkOptions::Validate() const {
 IkResult SolveIk(const RobotModel& model, const Pose<double>& target, const Eigen::VectorXd& seed,
                  const IkOptions& options, bool position_only) {
   CheckSize(model, seed.size(), "IK seed");
-  if (const std::string err = options.Validate(); !err.empty()) throw InputError("IkOptions: " + err);
+  if (const std::string err = options.Validate(); !err.empty())
+    throw InputError("IkOptions: " + err);
   const int m = position_only ? 3 : 6;
   const double w = options.rotation_weight;
   const Eigen::VectorXd lo = model.position_lower(), hi = model.position_upper();
@@ -155,11 +158,12 @@ IkResult SolveIk(const RobotModel& model, const Pose<double>& target, const Eige
     os << what << " not reached after " << it << " iterations: position error " << r.pos * 1000
        << " mm, rotation error " << res.rotation_error_rad << " rad";
     if (res.min_singular_value < options.singular_value_threshold)
-      os << " at a singular configuration (smallest singular value " << res.min_singular_value << ")";
-    else if (options.respect_limits && ((res.q - lo).minCoeff() <= 0.0 || (hi - res.q).minCoeff() <= 0.0))
+      os << " at a singular configuration (smallest singular value " << res.min_singular_value
+         << ")";
+    else if (options.respect_limits &&
+             ((res.q - lo).minCoeff() <= 0.0 || (hi - res.q).minCoeff() <= 0.0))
       os << " with a joint at its position limit (target outside the limited workspace?)";
-    else
-      os << " (unreachable, or the seed is too far)";
+    else os << " (unreachable, or the seed is too far)";
     res.message = os.str();
     return res;
   }

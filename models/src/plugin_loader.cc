@@ -24,7 +24,8 @@ std::shared_ptr<const RobotModel> LoadModelPlugin(const std::string& path) {
     if (handle == nullptr) {
       const char* err = dlerror();
       handles.erase(path);
-      throw InputError("model plugin '" + path + "': cannot load: " + (err ? err : "unknown error"));
+      throw InputError("model plugin '" + path +
+                       "': cannot load: " + (err ? err : "unknown error"));
     }
   }
   using EntryPoint = const SotpModelPluginV1* (*)();
@@ -35,12 +36,14 @@ std::shared_ptr<const RobotModel> LoadModelPlugin(const std::string& path) {
   const SotpModelPluginV1* table = entry();
   if (table == nullptr) throw InputError("model plugin '" + path + "': entry point returned null");
   if (table->abi_version != SOTP_MODEL_PLUGIN_ABI_VERSION) {
-    throw InputError("model plugin '" + path + "': ABI version " + std::to_string(table->abi_version) +
-                     ", this sotp expects " + std::to_string(SOTP_MODEL_PLUGIN_ABI_VERSION));
+    throw InputError("model plugin '" + path + "': ABI version " +
+                     std::to_string(table->abi_version) + ", this sotp expects " +
+                     std::to_string(SOTP_MODEL_PLUGIN_ABI_VERSION));
   }
   if (table->model_size != sizeof(RobotModel)) {
     throw InputError("model plugin '" + path + "': built against a different RobotModel layout (" +
-                     std::to_string(table->model_size) + " vs " + std::to_string(sizeof(RobotModel)) +
+                     std::to_string(table->model_size) + " vs " +
+                     std::to_string(sizeof(RobotModel)) +
                      " bytes); rebuild it with these sotp headers");
   }
   RobotModel* raw = table->create();

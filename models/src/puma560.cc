@@ -20,7 +20,7 @@ DhTable Puma560DhTable() {
       "Unimation Puma 560, Armstrong-Khatib-Burdick 1986 parameters (Corke mdl_puma560), with "
       "motor armature and friction reflected to the links";
   t.convention = DhConvention::kStandard;
-  t.links = {Row("joint1", 0.0, h, 0.0, 0.0),        Row("joint2", 0.4318, 0.0, 0.0, 0.0),
+  t.links = {Row("joint1", 0.0, h, 0.0, 0.0),         Row("joint2", 0.4318, 0.0, 0.0, 0.0),
              Row("joint3", 0.0203, -h, 0.15005, 0.0), Row("joint4", 0.0, h, 0.4318, 0.0),
              Row("joint5", 0.0, -h, 0.0, 0.0),        Row("joint6", 0.0, 0.0, 0.0, 0.0)};
   // Link 1's mass is not identified (it does not matter: the link only turns about joint 1), and
@@ -55,13 +55,15 @@ DhTable Puma560DhTable() {
        "B. Armstrong, O. Khatib, J. Burdick, 'The explicit dynamic model and inertial parameters "
        "of the PUMA 560 arm', IEEE ICRA 1986, in the standard-DH form of P. Corke, Robotics "
        "Toolbox, mdl_puma560.m"},
-      {"link 1 inertia", "Corke: mass 0, diag(0, 0.35, 0) kg m^2 (only the axis term matters). Note "
-                         "that link 1's and link 3's published inertias violate the triangle "
-                         "inequality; sotp accepts them (it requires only positive semidefinite)"},
+      {"link 1 inertia",
+       "Corke: mass 0, diag(0, 0.35, 0) kg m^2 (only the axis term matters). Note "
+       "that link 1's and link 3's published inertias violate the triangle "
+       "inequality; sotp accepts them (it requires only positive semidefinite)"},
       {"armature", "G^2 Jm per joint (Corke's Jm and G)"},
       {"friction", "viscous G^2 B; Coulomb |G| (Tc+ - Tc-)/2, symmetric, smoothed by tanh(qd/0.01) "
                    "(Corke's B, Tc; symmetrisation is an assumption)"},
-      {"position limits", "Corke qlim: [-160 160; -45 225; -225 45; -110 170; -100 100; -266 266] deg"},
+      {"position limits",
+       "Corke qlim: [-160 160; -45 225; -225 45; -110 170; -100 100; -266 266] deg"},
       {"torque limits", "[97.6, 186.4, 89.4, 24.2, 20.1, 21.3] N m: values commonly used for the "
                         "Puma 560 in the trajectory-planning literature (not checked against a "
                         "primary source here)"},

@@ -22,7 +22,8 @@ struct Entry {
 // linker would drop.
 std::map<std::string, Entry>& Registry() {
   static std::map<std::string, Entry> registry = {
-      {"rocr6", {"Nominal ROCR6 (paper's arm; solved UR-class geometry, UR5-scaled dynamics)", MakeRocr6}},
+      {"rocr6",
+       {"Nominal ROCR6 (paper's arm; solved UR-class geometry, UR5-scaled dynamics)", MakeRocr6}},
       {"ur5", {"Universal Robots UR5 (CB3), published DH and dynamics", MakeUr5}},
       {"puma560", {"Unimation Puma 560, Armstrong-Khatib-Burdick / Corke parameters", MakePuma560}},
   };
@@ -35,14 +36,16 @@ std::mutex& RegistryMutex() {
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 }  // namespace
 
 std::shared_ptr<const RobotModel> MakeModel(const std::string& name_or_path) {
   if (name_or_path.empty()) throw InputError("model: empty name");
-  if (EndsWith(name_or_path, ".urdf")) return std::make_shared<const RobotModel>(LoadUrdfFile(name_or_path));
+  if (EndsWith(name_or_path, ".urdf"))
+    return std::make_shared<const RobotModel>(LoadUrdfFile(name_or_path));
   if (EndsWith(name_or_path, ".yaml") || EndsWith(name_or_path, ".yml"))
     return std::make_shared<const RobotModel>(LoadDhYamlFile(name_or_path));
   if (EndsWith(name_or_path, ".so") || name_or_path.find(".so.") != std::string::npos)

@@ -25,8 +25,8 @@ void ValidateTransform(const Transform& t, const std::string& what) {
   if (!AllFinite(t.R) || !AllFinite(t.p)) throw InputError(what + ": non-finite transform");
   const double ortho = (t.R * t.R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (ortho > 1e-9 || t.R.determinant() < 0.0)
-    throw InputError(what + ": rotation is not a proper orthonormal matrix (deviation " + Num(ortho) +
-                     ")");
+    throw InputError(what + ": rotation is not a proper orthonormal matrix (deviation " +
+                     Num(ortho) + ")");
 }
 
 void ValidateInertia(const Inertia& in, const std::string& what) {
@@ -77,12 +77,9 @@ void ValidateJoint(const Joint& j, const std::string& what) {
 
 std::string ToString(JointType type) {
   switch (type) {
-    case JointType::kRevolute:
-      return "revolute";
-    case JointType::kPrismatic:
-      return "prismatic";
-    case JointType::kFixed:
-      return "fixed";
+    case JointType::kRevolute: return "revolute";
+    case JointType::kPrismatic: return "prismatic";
+    case JointType::kFixed: return "fixed";
   }
   return "unknown";
 }
@@ -129,7 +126,8 @@ Inertia Inertia::operator+(const Inertia& o) const {
                            : Eigen::Vector3d::Zero().eval();
   auto shift = [&](const Inertia& b) {
     const Eigen::Vector3d d = b.com - out.com;
-    return (b.rotational + b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()))
+    return (b.rotational +
+            b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()))
         .eval();
   };
   out.rotational = shift(*this) + shift(o);
@@ -137,12 +135,9 @@ Inertia Inertia::operator+(const Inertia& o) const {
 }
 
 RobotModel::RobotModel(RobotModelSpec spec)
-    : name_(std::move(spec.name)),
-      description_(std::move(spec.description)),
-      tool_name_(std::move(spec.tool_name)),
-      base_name_(std::move(spec.base_name)),
-      gravity_(spec.gravity),
-      sources_(std::move(spec.sources)) {
+    : name_(std::move(spec.name)), description_(std::move(spec.description)),
+      tool_name_(std::move(spec.tool_name)), base_name_(std::move(spec.base_name)),
+      gravity_(spec.gravity), sources_(std::move(spec.sources)) {
   const std::string model = "model '" + name_ + "'";
   if (!AllFinite(gravity_)) throw InputError(model + ": gravity is not finite");
   ValidateTransform(spec.tool, model + " tool frame");
@@ -151,13 +146,15 @@ RobotModel::RobotModel(RobotModelSpec spec)
   for (size_t k = 0; k < spec.joints.size(); ++k) {
     Joint& j = spec.joints[k];
     const std::string what = model + " joint '" + j.name + "' (#" + std::to_string(k + 1) + ")";
-    if (j.name.empty()) throw InputError(model + ": joint #" + std::to_string(k + 1) + " has no name");
+    if (j.name.empty())
+      throw InputError(model + ": joint #" + std::to_string(k + 1) + " has no name");
     if (!names.insert(j.name).second) throw InputError(what + ": duplicate joint name");
     ValidateJoint(j, what);
     if (j.type == JointType::kFixed) {
       pending = pending * j.origin;
       // A fixed link rides on the previous moving link; before the first joint it is the base.
-      if (!joints_.empty()) joints_.back().inertia = joints_.back().inertia + j.inertia.Transformed(pending);
+      if (!joints_.empty())
+        joints_.back().inertia = joints_.back().inertia + j.inertia.Transformed(pending);
       continue;
     }
     j.axis.normalize();

@@ -14,9 +14,10 @@ DhTable Ur5DhTable() {
   t.name = "ur5";
   t.description = "Universal Robots UR5 (CB3), published DH and dynamic parameters";
   t.convention = DhConvention::kStandard;
-  t.links = {Row("shoulder_pan", 0.0, h, 0.089159, 0.0), Row("shoulder_lift", -0.425, 0.0, 0.0, 0.0),
-             Row("elbow", -0.39225, 0.0, 0.0, 0.0),      Row("wrist_1", 0.0, h, 0.10915, 0.0),
-             Row("wrist_2", 0.0, -h, 0.09465, 0.0),      Row("wrist_3", 0.0, 0.0, 0.0823, 0.0)};
+  t.links = {
+      Row("shoulder_pan", 0.0, h, 0.089159, 0.0), Row("shoulder_lift", -0.425, 0.0, 0.0, 0.0),
+      Row("elbow", -0.39225, 0.0, 0.0, 0.0),      Row("wrist_1", 0.0, h, 0.10915, 0.0),
+      Row("wrist_2", 0.0, -h, 0.09465, 0.0),      Row("wrist_3", 0.0, 0.0, 0.0823, 0.0)};
   t.links[0].inertia = CylinderInertia(3.7, {0.0, -0.02561, 0.00193}, 0.06, 0.15, 1);
   t.links[1].inertia = CylinderInertia(8.393, {0.2125, 0.0, 0.11336}, 0.06, 0.425, 0);
   t.links[2].inertia = CylinderInertia(2.33, {0.15, 0.0, 0.0265}, 0.06, 0.39225, 0);

@@ -20,7 +20,9 @@ std::string Num(double v) {
   return buf;
 }
 
-std::string Vec3(const Eigen::Vector3d& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
+std::string Vec3(const Eigen::Vector3d& v) {
+  return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z());
+}
 
 std::string Escape(const std::string& s) {
   std::string out;
@@ -76,9 +78,11 @@ std::string ExportUrdf(const RobotModel& model) {
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& j = model.joint(i);
     const std::string child = unique(j.link_name, "link" + std::to_string(i + 1));
-    const bool continuous = j.type == JointType::kRevolute && std::isinf(j.limits.lower) &&
-                            std::isinf(j.limits.upper);
-    const char* type = j.type == JointType::kPrismatic ? "prismatic" : continuous ? "continuous" : "revolute";
+    const bool continuous =
+        j.type == JointType::kRevolute && std::isinf(j.limits.lower) && std::isinf(j.limits.upper);
+    const char* type = j.type == JointType::kPrismatic ? "prismatic"
+                       : continuous                    ? "continuous"
+                                                       : "revolute";
     os << "  <joint name=\"" << Escape(j.name) << "\" type=\"" << type << "\">\n"
        << "    <parent link=\"" << Escape(parent) << "\"/>\n"
        << "    <child link=\"" << Escape(child) << "\"/>\n"
@@ -95,16 +99,15 @@ std::string ExportUrdf(const RobotModel& model) {
     }
     os << " effort=\"" << Num(effort) << "\" velocity=\"" << Num(velocity) << "\"/>\n";
     if (j.drive.viscous != 0.0 || j.drive.coulomb != 0.0) {
-      os << "    <dynamics damping=\"" << Num(j.drive.viscous) << "\" friction=\"" << Num(j.drive.coulomb)
-         << "\"/>\n";
+      os << "    <dynamics damping=\"" << Num(j.drive.viscous) << "\" friction=\""
+         << Num(j.drive.coulomb) << "\"/>\n";
     }
     os << "  </joint>\n";
     WriteLink(os, child, &j.inertia);
     parent = child;
   }
-  const bool tool_is_last_link = model.tool_name() == parent &&
-                                 model.tool().p.isZero(0.0) &&
-                                 model.tool().R.isIdentity(0.0);
+  const bool tool_is_last_link =
+      model.tool_name() == parent && model.tool().p.isZero(0.0) && model.tool().R.isIdentity(0.0);
   if (!tool_is_last_link) {
     const std::string tool = unique(model.tool_name(), "tool");
     os << "  <joint name=\"" << Escape(tool) << "_fixed\" type=\"fixed\">\n"

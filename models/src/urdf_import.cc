@@ -1,16 +1,16 @@
 // URDF -> RobotModel through urdfdom, plus the sotp extension element (see urdf.h).
 #include <cmath>
 #include <cstdlib>
-#include <initializer_list>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 
-#include <Eigen/Geometry>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Geometry>
 
 #include "internal/model_file.h"
 #include "sotp/core/errors.h"
@@ -91,13 +91,15 @@ Extension PreParse(const std::string& xml, const std::string& origin) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
-    throw InputError(origin + ": malformed URDF (XML error at line " + std::to_string(doc.ErrorRow()) +
-                     ", column " + std::to_string(doc.ErrorCol()) + "): " + doc.ErrorDesc());
+    throw InputError(origin + ": malformed URDF (XML error at line " +
+                     std::to_string(doc.ErrorRow()) + ", column " + std::to_string(doc.ErrorCol()) +
+                     "): " + doc.ErrorDesc());
   }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (robot == nullptr) throw InputError(origin + ": malformed URDF: no <robot> element");
   static const std::set<std::string> kTypes = {"revolute", "continuous", "prismatic", "fixed"};
-  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
     const char* name = j->Attribute("name");
     const char* type = j->Attribute("type");
     const std::string what = origin + ": joint '" + (name ? name : "?") + "'";
@@ -121,7 +123,8 @@ Extension PreParse(const std::string& xml, const std::string& origin) {
     RequireFiniteNumbers(j->FirstChildElement("dynamics"), {"damping", "friction"},
                          what + " <dynamics>");
   }
-  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link")) {
     const TiXmlElement* inertial = l->FirstChildElement("inertial");
     if (inertial) {
       const std::string what =
@@ -136,7 +139,8 @@ Extension PreParse(const std::string& xml, const std::string& origin) {
     }
     const TiXmlElement* mass = inertial ? inertial->FirstChildElement("mass") : nullptr;
     if (mass) {
-      const std::string what = origin + ": link '" + (l->Attribute("name") ? l->Attribute("name") : "?") + "'";
+      const std::string what =
+          origin + ": link '" + (l->Attribute("name") ? l->Attribute("name") : "?") + "'";
       const double m = Attribute(mass, "value", 0.0, what + " <mass>");
       if (m < 0.0) throw InputError(what + ": negative mass " + mass->Attribute("value") + " kg");
     }
@@ -153,11 +157,13 @@ Extension PreParse(const std::string& xml, const std::string& origin) {
   if (const TiXmlElement* d = e->FirstChildElement("description")) {
     if (d->GetText()) ext.description = d->GetText();
   }
-  for (const TiXmlElement* s = e->FirstChildElement("source"); s; s = s->NextSiblingElement("source")) {
+  for (const TiXmlElement* s = e->FirstChildElement("source"); s;
+       s = s->NextSiblingElement("source")) {
     ext.sources.push_back({s->Attribute("item") ? s->Attribute("item") : "",
                            s->Attribute("source") ? s->Attribute("source") : ""});
   }
-  for (const TiXmlElement* j = e->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+  for (const TiXmlElement* j = e->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
     const char* name = j->Attribute("name");
     if (name == nullptr) throw InputError(what + ": <joint> without name");
     const std::string w = what + " joint '" + name + "'";
@@ -189,7 +195,8 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& origin) {
   const Extension ext = PreParse(xml, origin);
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(xml);
   if (!urdf_model) {
-    throw InputError(origin + ": malformed URDF (urdfdom rejected it; its log above names the element)");
+    throw InputError(origin +
+                     ": malformed URDF (urdfdom rejected it; its log above names the element)");
   }
   RobotModelSpec spec;
   spec.name = urdf_model->getName();
@@ -213,17 +220,10 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& origin) {
     j.link_name = uj->child_link_name;
     switch (uj->type) {
       case urdf::Joint::REVOLUTE:
-      case urdf::Joint::CONTINUOUS:
-        j.type = JointType::kRevolute;
-        break;
-      case urdf::Joint::PRISMATIC:
-        j.type = JointType::kPrismatic;
-        break;
-      case urdf::Joint::FIXED:
-        j.type = JointType::kFixed;
-        break;
-      default:
-        throw InputError(what + ": unsupported joint type");
+      case urdf::Joint::CONTINUOUS: j.type = JointType::kRevolute; break;
+      case urdf::Joint::PRISMATIC: j.type = JointType::kPrismatic; break;
+      case urdf::Joint::FIXED: j.type = JointType::kFixed; break;
+      default: throw InputError(what + ": unsupported joint type");
     }
     j.origin = ToTransform(uj->parent_to_joint_origin_transform);
     j.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);

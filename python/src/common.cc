@@ -40,8 +40,8 @@ Eigen::VectorXd ToVector(py::handle obj, const std::string& what, Eigen::Index n
                          bool allow_infinite) {
   const Array a = AsArray(obj, what);
   if (a.ndim() != 1 || (n >= 0 && a.shape(0) != n)) {
-    throw InputError(what + ": expected shape (" + (n >= 0 ? std::to_string(n) : "n") +
-                     ",), got " + Shape(a));
+    throw InputError(what + ": expected shape (" + (n >= 0 ? std::to_string(n) : "n") + ",), got " +
+                     Shape(a));
   }
   CheckFinite(a.data(), a.size(), what, allow_infinite);
   return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
@@ -60,7 +60,8 @@ std::vector<Eigen::VectorXd> ToRows(py::handle obj, const std::string& what, Eig
   const py::ssize_t rows = *batched ? a.shape(0) : 1;
   std::vector<Eigen::VectorXd> out;
   out.reserve(static_cast<size_t>(rows));
-  for (py::ssize_t r = 0; r < rows; ++r) out.emplace_back(Eigen::Map<const Eigen::VectorXd>(a.data() + r * n, n));
+  for (py::ssize_t r = 0; r < rows; ++r)
+    out.emplace_back(Eigen::Map<const Eigen::VectorXd>(a.data() + r * n, n));
   return out;
 }
 
@@ -83,8 +84,8 @@ py::array_t<double> Stack(const std::vector<Eigen::MatrixXd>& ms, bool vectors) 
   const Eigen::Index cols = ms.empty() ? 0 : ms.front().cols();
   const auto count = static_cast<py::ssize_t>(ms.size());
   py::array_t<double> a = vectors ? py::array_t<double>({count, static_cast<py::ssize_t>(rows)})
-                                    : py::array_t<double>({count, static_cast<py::ssize_t>(rows),
-                                                           static_cast<py::ssize_t>(cols)});
+                                  : py::array_t<double>({count, static_cast<py::ssize_t>(rows),
+                                                         static_cast<py::ssize_t>(cols)});
   double* p = a.mutable_data();
   for (const Eigen::MatrixXd& m : ms)
     for (Eigen::Index i = 0; i < rows; ++i)
@@ -161,7 +162,8 @@ class LineStream::Buffer : public std::streambuf {
           sink_(line);
         } catch (py::error_already_set& e) {
           e.restore();
-          if (interrupt_) interrupt_->Record(); else PyErr_Clear();
+          if (interrupt_) interrupt_->Record();
+          else PyErr_Clear();
         }
       }
     }

@@ -29,8 +29,8 @@ class PyFunction final : public NlpFunction {
   /// packed order: (x, u, p, t) or (x0, t0, xf, tf, p).
   PyFunction(py::object f, py::object jacobian, Kind kind, int nx, int nu, int np, int m,
              std::string label, std::shared_ptr<Interrupt> interrupt)
-      : f_(std::move(f)), jacobian_(std::move(jacobian)), kind_(kind), nx_(nx), nu_(nu), np_(np), m_(m),
-        n_(kind == Kind::kPoint ? nx + nu + np + 1 : 2 * nx + 2 + np),
+      : f_(std::move(f)), jacobian_(std::move(jacobian)), kind_(kind), nx_(nx), nu_(nu), np_(np),
+        m_(m), n_(kind == Kind::kPoint ? nx + nu + np + 1 : 2 * nx + 2 + np),
         label_(std::move(label)), interrupt_(std::move(interrupt)) {}
 
   ~PyFunction() override {
@@ -79,7 +79,8 @@ class PyFunction final : public NlpFunction {
   // Central differences, step cbrt(eps) relative: error O(h^2) ~ 1e-11 relative.
   bool CentralDifferences(const double* z, double* out, double* jac) const {
     if (!Evaluate(z, out)) return false;
-    std::vector<double> zz(z, z + n_), plus(static_cast<size_t>(m_)), minus(static_cast<size_t>(m_));
+    std::vector<double> zz(z, z + n_), plus(static_cast<size_t>(m_)),
+        minus(static_cast<size_t>(m_));
     for (int j = 0; j < n_; ++j) {
       const double h = 6e-6 * std::max(1.0, std::abs(z[j]));
       zz[j] = z[j] + h;
@@ -196,7 +197,8 @@ std::vector<std::string> Names(py::handle phase, const char* name) {
 Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
                 std::vector<std::pair<std::shared_ptr<PyFunction>, std::vector<double>>>* checks) {
   const std::string name = p.attr("name").cast<std::string>();
-  const int nx = p.attr("nx").cast<int>(), nu = p.attr("nu").cast<int>(), np = p.attr("np").cast<int>();
+  const int nx = p.attr("nx").cast<int>(), nu = p.attr("nu").cast<int>(),
+            np = p.attr("np").cast<int>();
   const std::string where = "phase '" + name + "'";
   if (nx < 1 || nu < 0 || np < 0) {
     throw InputError(where + ": needs nx >= 1, nu >= 0, np >= 0 (got " + std::to_string(nx) + ", " +
@@ -232,10 +234,12 @@ Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
     return v;
   };
   // Default guess: the fixed (or bounded) ends, as the C++ Phase does for its defaults.
-  ph.x0_guess = p.attr("x0_guess").is_none() ? finite_or(ph.x0_lower, ph.x0_upper)
-                                             : ToVector(p.attr("x0_guess"), where + ".x0_guess", nx);
-  ph.xf_guess = p.attr("xf_guess").is_none() ? finite_or(ph.xf_lower, ph.xf_upper)
-                                             : ToVector(p.attr("xf_guess"), where + ".xf_guess", nx);
+  ph.x0_guess = p.attr("x0_guess").is_none()
+                    ? finite_or(ph.x0_lower, ph.x0_upper)
+                    : ToVector(p.attr("x0_guess"), where + ".x0_guess", nx);
+  ph.xf_guess = p.attr("xf_guess").is_none()
+                    ? finite_or(ph.xf_lower, ph.xf_upper)
+                    : ToVector(p.attr("xf_guess"), where + ".xf_guess", nx);
   ph.u_guess = p.attr("u_guess").is_none() ? Eigen::VectorXd::Zero(nu).eval()
                                            : ToVector(p.attr("u_guess"), where + ".u_guess", nu);
   ph.p_guess = p.attr("p_guess").is_none() ? Eigen::VectorXd::Zero(np).eval()
@@ -263,15 +267,15 @@ Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
     return fn;
   };
   if (p.attr("dynamics").is_none()) throw InputError(where + ".dynamics: required");
-  ph.dynamics = wrap(p.attr("dynamics"), p.attr("dynamics_jacobian"), PyFunction::Kind::kPoint,
-                     nx, "dynamics");
+  ph.dynamics = wrap(p.attr("dynamics"), p.attr("dynamics_jacobian"), PyFunction::Kind::kPoint, nx,
+                     "dynamics");
   if (!p.attr("lagrange").is_none()) {
-    ph.lagrange = wrap(p.attr("lagrange"), p.attr("lagrange_jacobian"), PyFunction::Kind::kPoint,
-                       1, "lagrange");
+    ph.lagrange = wrap(p.attr("lagrange"), p.attr("lagrange_jacobian"), PyFunction::Kind::kPoint, 1,
+                       "lagrange");
   }
   if (!p.attr("mayer").is_none()) {
-    ph.mayer = wrap(p.attr("mayer"), p.attr("mayer_jacobian"), PyFunction::Kind::kEvent, 1,
-                    "mayer");
+    ph.mayer =
+        wrap(p.attr("mayer"), p.attr("mayer_jacobian"), PyFunction::Kind::kEvent, 1, "mayer");
   }
   for (const char* list : {"path", "boundary"}) {
     const bool is_path = std::string(list) == "path";
@@ -293,23 +297,27 @@ Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
 }  // namespace
 
 void BindProblems(py::module_& m) {
-  m.def("_solve_problem", [](py::handle problem, const std::string& source, bool is_path,
-                             const std::vector<std::string>& sets, py::object log) {
-    auto interrupt = std::make_shared<Interrupt>();
-    examples::BuiltinProblem b;
-    b.name = problem.attr("name").cast<std::string>();
-    b.description = "written in Python";
-    b.problem.name = b.name;
-    b.problem.maximize = problem.attr("maximize").cast<bool>();
-    std::vector<std::pair<std::shared_ptr<PyFunction>, std::vector<double>>> checks;
-    for (py::handle p : problem.attr("phases")) b.problem.phases.push_back(MakePhase(p, interrupt, &checks));
-    if (b.problem.phases.empty()) throw InputError("problem '" + b.name + "': has no phase");
-    if (b.problem.phases.size() > 1) b.problem.LinkConsecutivePhases();
-    for (const auto& [fn, z] : checks) fn->CheckAt(z);
-    b.default_intervals = problem.attr("default_intervals").cast<int>();
-    return Solve(source, is_path, sets, std::move(log), &b, interrupt.get());
-  }, py::arg("problem"), py::arg("source"), py::arg("is_path"), py::arg("sets"), py::arg("log"),
-     "Solves a sotp.Problem with the method keys of a YAML file (is_path) or YAML text.");
+  m.def(
+      "_solve_problem",
+      [](py::handle problem, const std::string& source, bool is_path,
+         const std::vector<std::string>& sets, py::object log) {
+        auto interrupt = std::make_shared<Interrupt>();
+        examples::BuiltinProblem b;
+        b.name = problem.attr("name").cast<std::string>();
+        b.description = "written in Python";
+        b.problem.name = b.name;
+        b.problem.maximize = problem.attr("maximize").cast<bool>();
+        std::vector<std::pair<std::shared_ptr<PyFunction>, std::vector<double>>> checks;
+        for (py::handle p : problem.attr("phases"))
+          b.problem.phases.push_back(MakePhase(p, interrupt, &checks));
+        if (b.problem.phases.empty()) throw InputError("problem '" + b.name + "': has no phase");
+        if (b.problem.phases.size() > 1) b.problem.LinkConsecutivePhases();
+        for (const auto& [fn, z] : checks) fn->CheckAt(z);
+        b.default_intervals = problem.attr("default_intervals").cast<int>();
+        return Solve(source, is_path, sets, std::move(log), &b, interrupt.get());
+      },
+      py::arg("problem"), py::arg("source"), py::arg("is_path"), py::arg("sets"), py::arg("log"),
+      "Solves a sotp.Problem with the method keys of a YAML file (is_path) or YAML text.");
 }
 
 }  // namespace sotp::python

@@ -24,8 +24,8 @@ std::shared_ptr<SolveOutcome> Solve(const std::string& source, bool is_path,
     cfg = load(with_default);
   }
   auto out = std::make_shared<SolveOutcome>();
-  const std::filesystem::path base = is_path ? std::filesystem::path(source).parent_path()
-                                             : std::filesystem::path();
+  const std::filesystem::path base =
+      is_path ? std::filesystem::path(source).parent_path() : std::filesystem::path();
   out->setup = cli::LoadSolveSetup(cfg, base, given);
   out->setup.options.solver_options.stop_requested = [interrupt] { return interrupt->Check(); };
   {
@@ -62,26 +62,34 @@ py::list Phases(const SolveOutcome& o) {
 void BindSolve(py::module_& m) {
   py::class_<SolveOutcome, std::shared_ptr<SolveOutcome>>(
       m, "SolveOutcome", "A finished solve (wrapped by sotp.SolveResult).")
-      .def_property_readonly("status", [](const SolveOutcome& o) { return ToString(o.report.result.status); })
+      .def_property_readonly("status",
+                             [](const SolveOutcome& o) { return ToString(o.report.result.status); })
       .def_property_readonly("success", [](const SolveOutcome& o) { return o.report.success(); })
-      .def_property_readonly("message", [](const SolveOutcome& o) { return o.report.result.message; })
+      .def_property_readonly("message",
+                             [](const SolveOutcome& o) { return o.report.result.message; })
       .def_property_readonly("objective", [](const SolveOutcome& o) { return o.report.objective; })
-      .def_property_readonly("summary_json", [](const SolveOutcome& o) {
-        return cli::SolveSummaryJson(o.setup, o.report);
-      })
+      .def_property_readonly(
+          "summary_json",
+          [](const SolveOutcome& o) { return cli::SolveSummaryJson(o.setup, o.report); })
       .def_property_readonly("x", [](const SolveOutcome& o) { return ToNumpy(o.report.x); })
       .def_property_readonly("phases", &Phases)
-      .def("save", [](const SolveOutcome& o, const std::string& dir) {
-        const cli::OutputDir out(dir);
-        out.Write("solution.csv", cli::SolutionCsv(o.setup.builtin, o.report.solution));
-        out.Write("summary.json", cli::SolveSummaryJson(o.setup, o.report));
-        return std::vector<std::string>{"solution.csv", "summary.json"};
-      }, py::arg("dir"));
-  m.def("_solve", [](const std::string& source, bool is_path, const std::vector<std::string>& sets,
-                     py::object log) {
-    Interrupt interrupt;
-    return Solve(source, is_path, sets, std::move(log), nullptr, &interrupt);
-  }, py::arg("source"), py::arg("is_path"), py::arg("sets"), py::arg("log"));
+      .def(
+          "save",
+          [](const SolveOutcome& o, const std::string& dir) {
+            const cli::OutputDir out(dir);
+            out.Write("solution.csv", cli::SolutionCsv(o.setup.builtin, o.report.solution));
+            out.Write("summary.json", cli::SolveSummaryJson(o.setup, o.report));
+            return std::vector<std::string>{"solution.csv", "summary.json"};
+          },
+          py::arg("dir"));
+  m.def(
+      "_solve",
+      [](const std::string& source, bool is_path, const std::vector<std::string>& sets,
+         py::object log) {
+        Interrupt interrupt;
+        return Solve(source, is_path, sets, std::move(log), nullptr, &interrupt);
+      },
+      py::arg("source"), py::arg("is_path"), py::arg("sets"), py::arg("log"));
   m.def("problems", &examples::ProblemNames, "Names of the built-in problems.");
 }
 

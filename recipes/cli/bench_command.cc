@@ -89,8 +89,8 @@ Reference FindReference(const BenchConfig& cfg, const BenchProblem& p) {
   o.solver = cfg.reference_solver;
   o.solver_options.tolerance = 1e-10;
   o.solver_options.max_wall_time_s = cfg.cell_time_limit_s;
-  ref.source = "fine mesh: " + cfg.reference_transcription.Label() + " N=" +
-               std::to_string(o.intervals) + ", " + o.solver;
+  ref.source = "fine mesh: " + cfg.reference_transcription.Label() +
+               " N=" + std::to_string(o.intervals) + ", " + o.solver;
   try {
     const OcpSolveReport rep = SolveOcp(p.problem.problem, o);
     if (rep.success()) {
@@ -142,8 +142,8 @@ Row RunCell(const BenchConfig& cfg, const BenchProblem& p, const Reference& ref,
     row.error = RelativeError(rep.objective, ref.objective);
     row.solve_s = rep.total_solve_time_s;
     row.setup_s = std::max(0.0, wall - rep.total_solve_time_s);
-    row.eval_share = rep.total_solve_time_s > 0 ? rep.total_eval_time_s / rep.total_solve_time_s
-                                                : kNaN;
+    row.eval_share =
+        rep.total_solve_time_s > 0 ? rep.total_eval_time_s / rep.total_solve_time_s : kNaN;
     row.max_defect = rep.max_defect;
     row.status = ToString(rep.result.status);
     if (rep.refined && !rep.refinement_converged) row.status += " (refinement not converged)";
@@ -173,11 +173,11 @@ std::string Csv(const std::vector<Row>& rows) {
         "setup_s,solve_s,eval_share,max_defect,status,message\n";
   for (const Row& r : rows) {
     os << CsvField(r.problem) << "," << r.transcription << "," << CsvField(r.solver) << ","
-       << (std::isfinite(r.tolerance) ? FormatNumber(r.tolerance) : "") << "," << r.intervals
-       << "," << r.variables << "," << r.constraints << "," << r.jacobian_nonzeros << ","
+       << (std::isfinite(r.tolerance) ? FormatNumber(r.tolerance) : "") << "," << r.intervals << ","
+       << r.variables << "," << r.constraints << "," << r.jacobian_nonzeros << ","
        << FormatNumber(r.objective) << "," << FormatNumber(r.reference) << ","
-       << CsvField(r.reference_source) << "," << FormatNumber(r.error) << "," << r.iterations
-       << "," << FormatNumber(r.setup_s) << "," << FormatNumber(r.solve_s) << ","
+       << CsvField(r.reference_source) << "," << FormatNumber(r.error) << "," << r.iterations << ","
+       << FormatNumber(r.setup_s) << "," << FormatNumber(r.solve_s) << ","
        << FormatNumber(r.eval_share) << "," << FormatNumber(r.max_defect) << ","
        << CsvField(r.status) << "," << CsvField(r.message) << "\n";
   }
@@ -192,7 +192,8 @@ std::string Markdown(const BenchConfig& cfg, const std::vector<Row>& rows,
                      const std::map<std::string, Reference>& refs, double total_s) {
   std::ostringstream os;
   const bool refine = cfg.refinement_axis();
-  os << "# sotp bench\n\n" << rows.size() << " cells in " << Fixed(total_s, 1)
+  os << "# sotp bench\n\n"
+     << rows.size() << " cells in " << Fixed(total_s, 1)
      << " s. Error = |J - J_ref| / |J_ref|, the relative error of the objective.\n\n";
   os << "| problem | reference J | source |\n|---|---:|---|\n";
   for (const BenchProblem& p : cfg.problems) {
@@ -240,10 +241,10 @@ std::string Markdown(const BenchConfig& cfg, const std::vector<Row>& rows,
     if (std::isfinite(r.objective)) {
       std::snprintf(objective, sizeof(objective), "%.10g", r.objective);
     }
-    os << " " << r.intervals << " | " << r.variables << " | " << r.constraints << " | "
-       << objective << " | " << Sci(r.error) << " | " << r.iterations << " | "
-       << Fixed(1e3 * r.setup_s, 1) << " | " << Fixed(1e3 * r.solve_s, 1) << " | "
-       << Fixed(100.0 * r.eval_share, 0) << " | " << r.status << " |\n";
+    os << " " << r.intervals << " | " << r.variables << " | " << r.constraints << " | " << objective
+       << " | " << Sci(r.error) << " | " << r.iterations << " | " << Fixed(1e3 * r.setup_s, 1)
+       << " | " << Fixed(1e3 * r.solve_s, 1) << " | " << Fixed(100.0 * r.eval_share, 0) << " | "
+       << r.status << " |\n";
   }
   return os.str();
 }
@@ -252,8 +253,7 @@ int Run() {
   const auto start = Clock::now();
   if (args.config.empty()) throw InputError("bench: a CONFIG.yaml argument is required");
   const Config cfg = Config::Load(args.config, args.sets);
-  const BenchConfig bench =
-      LoadBenchConfig(cfg, std::filesystem::path(args.config).parent_path());
+  const BenchConfig bench = LoadBenchConfig(cfg, std::filesystem::path(args.config).parent_path());
   OutputDir(args.out).CheckWritable("--out");
   std::cout << "sotp bench: " << bench.problems.size() << " problem(s) x "
             << bench.transcriptions.size() << " transcription(s) x " << bench.solvers.size()
@@ -281,8 +281,8 @@ int Run() {
               << ref.source << ")\n";
     for (const TranscriptionChoice& t : bench.transcriptions) {
       for (const BenchSolver& s : bench.solvers) {
-        const size_t mesh = bench.refinement_axis() ? bench.refinement_tolerances.size()
-                                                    : bench.intervals.size();
+        const size_t mesh =
+            bench.refinement_axis() ? bench.refinement_tolerances.size() : bench.intervals.size();
         for (size_t m = 0; m < mesh; ++m) {
           const double tol = bench.refinement_axis() ? bench.refinement_tolerances[m] : kNaN;
           const int n = bench.refinement_axis() ? 0 : bench.intervals[m];
@@ -293,9 +293,9 @@ int Run() {
           std::snprintf(line, sizeof(line),
                         "[%*d/%d] %-18s %-16s %-13s N=%-5d %-10s J=%-14.9g err=%-8s %8.3f s",
                         static_cast<int>(std::to_string(bench.cells()).size()), ++cell,
-                        bench.cells(), r.problem.c_str(), r.transcription.c_str(),
-                        r.solver.c_str(), r.intervals, r.status.c_str(), r.objective,
-                        Sci(r.error).c_str(), std::isfinite(r.solve_s) ? r.solve_s : 0.0);
+                        bench.cells(), r.problem.c_str(), r.transcription.c_str(), r.solver.c_str(),
+                        r.intervals, r.status.c_str(), r.objective, Sci(r.error).c_str(),
+                        std::isfinite(r.solve_s) ? r.solve_s : 0.0);
           std::cout << line << (r.status == "refused" ? "  (" + r.message + ")" : "") << "\n"
                     << std::flush;
         }
@@ -311,16 +311,17 @@ int Run() {
   if (!args.no_plots) {
     RunPlotScript("bench", "plot_bench.py", {out.File("bench.csv"), "--dest", out.path()});
   }
-  std::cout << "sotp bench: " << rows.size() << " cells in " << Fixed(total, 1) << " s, "
-            << failed << " failed\n";
+  std::cout << "sotp bench: " << rows.size() << " cells in " << Fixed(total, 1) << " s, " << failed
+            << " failed\n";
   return failed == 0 ? kExitOk : kExitSolverFailed;
 }
 
 const CommandRegistrar kRegistrar(Command{
     "bench", "benchmark a matrix of problems x transcriptions x solvers x meshes",
     [](CLI::App& sub) {
-      sub.add_option("config", args.config, "YAML config (problems, transcriptions, solvers, "
-                                            "intervals | mesh_refinement, reference)");
+      sub.add_option("config", args.config,
+                     "YAML config (problems, transcriptions, solvers, "
+                     "intervals | mesh_refinement, reference)");
       sub.add_option("--out", args.out, "output directory (default out/bench)");
       sub.add_option("--set", args.sets, "override a config key: key.path=value")
           ->allow_extra_args(false);

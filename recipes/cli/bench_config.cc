@@ -14,14 +14,28 @@
 namespace sotp::cli {
 namespace {
 
-const std::vector<std::string> kKnownKeys = {
-    "problems", "problems.*", "transcriptions", "transcriptions.*", "solvers", "solvers.*",
-    "solver_options", "solver_options.*", "intervals", "intervals.*",
-    "mesh_refinement", "mesh_refinement.tolerances", "mesh_refinement.tolerances.*",
-    "mesh_refinement.intervals", "mesh_refinement.max_iterations",
-    "reference", "reference.source", "reference.intervals", "reference.transcription",
-    "reference.transcription.*",
-    "reference.solver", "cell_time_limit_s"};
+const std::vector<std::string> kKnownKeys = {"problems",
+                                             "problems.*",
+                                             "transcriptions",
+                                             "transcriptions.*",
+                                             "solvers",
+                                             "solvers.*",
+                                             "solver_options",
+                                             "solver_options.*",
+                                             "intervals",
+                                             "intervals.*",
+                                             "mesh_refinement",
+                                             "mesh_refinement.tolerances",
+                                             "mesh_refinement.tolerances.*",
+                                             "mesh_refinement.intervals",
+                                             "mesh_refinement.max_iterations",
+                                             "reference",
+                                             "reference.source",
+                                             "reference.intervals",
+                                             "reference.transcription",
+                                             "reference.transcription.*",
+                                             "reference.solver",
+                                             "cell_time_limit_s"};
 
 // The items of a list-valued key ("all"-style words and single scalars become one item).
 std::vector<YAML::Node> Items(const Config& cfg, const std::string& key) {
@@ -224,8 +238,9 @@ BenchConfig LoadBenchConfig(const Config& cfg, const std::filesystem::path& base
     }
   } else {
     const std::vector<YAML::Node> ns = Items(cfg, "intervals");
-    if (ns.empty()) throw InputError("intervals: required (a list of interval counts), or give "
-                                     "mesh_refinement.tolerances");
+    if (ns.empty())
+      throw InputError("intervals: required (a list of interval counts), or give "
+                       "mesh_refinement.tolerances");
     const bool list = YAML::Load(cfg.Dump("intervals")).IsSequence();
     for (size_t i = 0; i < ns.size(); ++i) {
       b.intervals.push_back(PositiveInt(list ? ItemKey("intervals", i) : "intervals", ns[i]));
@@ -243,9 +258,8 @@ BenchConfig LoadBenchConfig(const Config& cfg, const std::filesystem::path& base
                      std::to_string(b.reference_intervals));
   }
   if (b.reference_intervals == 0) {
-    const int largest = b.refinement_axis()
-                            ? 100
-                            : *std::max_element(b.intervals.begin(), b.intervals.end());
+    const int largest =
+        b.refinement_axis() ? 100 : *std::max_element(b.intervals.begin(), b.intervals.end());
     b.reference_intervals = 8 * largest;
   }
   b.reference_transcription =

@@ -19,8 +19,8 @@ namespace sotp::cli {
 class Config;
 
 struct BenchSolver {
-  std::string label;    ///< `label:` or the name
-  std::string name;     ///< registry name
+  std::string label;  ///< `label:` or the name
+  std::string name;   ///< registry name
   SolverOptions options;
 };
 

@@ -13,9 +13,9 @@ void CheckNlpBudget(const std::string& key, double value, double variables,
   if (bytes <= kMaxNlpBytes) return;
   throw InputError(key + " = " + MessageNumber(value, 6) + ": " + what + " would have about " +
                    MessageNumber(variables, 3) + " variables (estimated " +
-                   MessageNumber(bytes / 1e9, 3) + " GB at " +
-                   MessageNumber(kBytesPerVariable, 4) + " bytes each, above the cap of " +
-                   MessageNumber(kMaxNlpBytes / 1e9, 3) + " GB; README.md, Resource budgets)");
+                   MessageNumber(bytes / 1e9, 3) + " GB at " + MessageNumber(kBytesPerVariable, 4) +
+                   " bytes each, above the cap of " + MessageNumber(kMaxNlpBytes / 1e9, 3) +
+                   " GB; README.md, Resource budgets)");
 }
 
 std::string SampleBudgetMessage(const std::string& key, double value, double duration_s,

@@ -15,9 +15,9 @@ namespace sotp::cli {
 
 /// Exit codes shared by all subcommands.
 enum ExitCode : int {
-  kExitOk = 0,          ///< solved / done
+  kExitOk = 0,            ///< solved / done
   kExitSolverFailed = 1,  ///< the solver ran and failed; outputs describe why
-  kExitBadInput = 2,    ///< malformed input; nothing written
+  kExitBadInput = 2,      ///< malformed input; nothing written
 };
 
 /// One subcommand: `setup` declares its options on the CLI11 sub-app; `run` executes it after

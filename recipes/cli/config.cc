@@ -100,7 +100,8 @@ void Walk(const YAML::Node& n, const std::string& prefix, std::vector<std::strin
     keys->push_back(k);
     if (keys->size() > kMaxConfigKeys) {
       throw InputError("config: more than " + std::to_string(kMaxConfigKeys) +
-                       " keys after alias expansion (at '" + k + "'); aliases may not multiply "
+                       " keys after alias expansion (at '" + k +
+                       "'); aliases may not multiply "
                        "the config");
     }
     Walk(kv.second, k, keys, enclosing);
@@ -167,7 +168,8 @@ Config Config::Load(const std::string& path, const std::vector<std::string>& set
     throw InputError("config: '" + path + "' is a directory, expected a YAML file");
   }
   if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    throw InputError("config: '" + path + "' is not a regular file (a device, socket or pipe), "
+    throw InputError("config: '" + path +
+                     "' is not a regular file (a device, socket or pipe), "
                      "expected a YAML file");
   }
   std::ifstream in(path);

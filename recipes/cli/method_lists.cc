@@ -28,9 +28,8 @@ std::vector<std::pair<std::string, std::string>> TranscriptionList() {
   for (const auto& [kind, description] : kinds) {
     list.emplace_back(ToString(kind),
                       description + ", order " +
-                          (kind == TranscriptionKind::kRadau
-                               ? "2K-1 at the nodes"
-                               : std::to_string(MethodOrder(kind))));
+                          (kind == TranscriptionKind::kRadau ? "2K-1 at the nodes"
+                                                             : std::to_string(MethodOrder(kind))));
   }
   return list;
 }

@@ -1,5 +1,6 @@
 // `sotp model NAME ...`: look at a robot model from the command line.
-//   --fk q1,...,qn                 tool pose as JSON {"position_mm": [3], "rotation": [9, row-major]}
+//   --fk q1,...,qn                 tool pose as JSON {"position_mm": [3], "rotation": [9,
+//   row-major]}
 //   --id --q ... --qd ... --qdd ...  joint torques as JSON {"tau": [n]} (N·m)
 //   --urdf OUT.urdf                export (written to a temporary file, then renamed)
 //   --info                         dof, limits (null = unlimited) and parameter sources as JSON
@@ -72,7 +73,9 @@ Eigen::VectorXd ToVector(const models::RobotModel& model, const std::string& tex
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-nlohmann::json Limit(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json Limit(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 nlohmann::json Info(const models::RobotModel& m) {
   nlohmann::json j;
@@ -103,7 +106,8 @@ nlohmann::json Info(const models::RobotModel& m) {
 
 int Run() {
   const ModelArgs& a = Args();
-  const int actions = (a.fk.empty() ? 0 : 1) + (a.id ? 1 : 0) + (a.urdf.empty() ? 0 : 1) + (a.info ? 1 : 0);
+  const int actions =
+      (a.fk.empty() ? 0 : 1) + (a.id ? 1 : 0) + (a.urdf.empty() ? 0 : 1) + (a.info ? 1 : 0);
   if (actions != 1) throw InputError("give exactly one of --fk, --id, --urdf, --info");
   const std::shared_ptr<const models::RobotModel> model = models::MakeModel(a.name);
   if (!a.fk.empty()) {
@@ -121,8 +125,8 @@ int Run() {
     const Eigen::VectorXd q = ToVector(*model, a.q, "--q");
     const Eigen::VectorXd qd =
         a.qd.empty() ? Eigen::VectorXd::Zero(model->dof()).eval() : ToVector(*model, a.qd, "--qd");
-    const Eigen::VectorXd qdd =
-        a.qdd.empty() ? Eigen::VectorXd::Zero(model->dof()).eval() : ToVector(*model, a.qdd, "--qdd");
+    const Eigen::VectorXd qdd = a.qdd.empty() ? Eigen::VectorXd::Zero(model->dof()).eval()
+                                              : ToVector(*model, a.qdd, "--qdd");
     const Eigen::VectorXd tau = models::inverse_dynamics(*model, q, qd, qdd);
     nlohmann::json j;
     j["tau"] = std::vector<double>(tau.data(), tau.data() + tau.size());
@@ -149,8 +153,8 @@ void Setup(CLI::App& sub) {
 }
 
 const CommandRegistrar kModelCommand(Command{
-    "model", "inspect a robot model: forward kinematics, inverse dynamics, URDF export, info", Setup,
-    Run});
+    "model", "inspect a robot model: forward kinematics, inverse dynamics, URDF export, info",
+    Setup, Run});
 
 }  // namespace
 }  // namespace sotp::cli

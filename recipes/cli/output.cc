@@ -1,11 +1,11 @@
 #include "cli/output.h"
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 #include <vector>
 
 #include "sotp/core/errors.h"
@@ -15,7 +15,8 @@ namespace sotp::cli {
 void OutputDir::Create() const {
   std::error_code ec;
   std::filesystem::create_directories(path_, ec);
-  if (ec) throw std::runtime_error("cannot create output directory '" + path_ + "': " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot create output directory '" + path_ + "': " + ec.message());
 }
 
 void OutputDir::Write(const std::string& name, const std::string& content) const {

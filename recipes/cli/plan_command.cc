@@ -44,12 +44,13 @@ std::string HeaderLine(const PlanSetup& s) {
   os.precision(4);
   os << "sotp plan: " << s.model->name() << " (" << s.model->dof() << " joints) on "
      << s.path->Describe() << ", L = " << s.path->length() << " mm"
-     << (s.path->closed() ? " (closed)" : "") << ", orientation " << s.orientation_type
-     << "; PP " << s.pp.initial_intervals << " intervals, tol " << s.pp.tol_joint_rad << " rad / "
+     << (s.path->closed() ? " (closed)" : "") << ", orientation " << s.orientation_type << "; PP "
+     << s.pp.initial_intervals << " intervals, tol " << s.pp.tol_joint_rad << " rad / "
      << s.pp.tol_cartesian_mm << " mm, guess "
      << (s.pp.guess == recipes::PathPlanningOptions::Guess::kIk ? "ik" : "zero") << "; TP "
      << recipes::ToString(s.tp.formulation) << ", " << recipes::ToString(s.tp.objective);
-  if (s.tp.objective == recipes::TpObjective::kTimeEnergy) os << " (w = " << s.tp.energy_weight << ")";
+  if (s.tp.objective == recipes::TpObjective::kTimeEnergy)
+    os << " (w = " << s.tp.energy_weight << ")";
   os << ", speed " << recipes::ToString(s.tp.speed_profile) << "; solver " << s.pp.solver;
   return os.str();
 }
@@ -68,8 +69,7 @@ int Run() {
   std::cout << FormatTimingTable(run);
 
   const std::vector<std::string> written = WritePlanOutputs(out, run);
-  std::cout << "status: " << run.status << " (" << run.message << ")\nwrote " << out.path()
-            << "/{";
+  std::cout << "status: " << run.status << " (" << run.message << ")\nwrote " << out.path() << "/{";
   for (size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : "") << written[i];
   std::cout << "}\n";
   if (!args.no_plots) RunPlotScript("plan", "plot_plan.py", {out.path()});
@@ -77,8 +77,9 @@ int Run() {
 }
 
 const CommandRegistrar kRegistrar(Command{
-    "plan", "plan a path-following trajectory (SOTP: path planning, trajectory planning, "
-            "execution check) from a YAML config",
+    "plan",
+    "plan a path-following trajectory (SOTP: path planning, trajectory planning, "
+    "execution check) from a YAML config",
     [](CLI::App& sub) {
       sub.add_option("config", args.config, "YAML config (docs/plan.md)");
       sub.add_option("--out", args.out, "output directory (default out/plan)");

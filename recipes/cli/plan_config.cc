@@ -215,8 +215,8 @@ void LoadPathPlanning(const Config& cfg, PlanSetup* s) {
   o.max_nodes = PositiveInt(cfg, "pp.max_nodes", o.max_nodes);
   if (o.max_nodes < o.initial_intervals + 1) {
     throw InputError("pp.max_nodes = " + std::to_string(o.max_nodes) + ": must exceed the " +
-                     std::to_string(o.initial_intervals + 1) + " initial nodes of pp.intervals = " +
-                     std::to_string(o.initial_intervals));
+                     std::to_string(o.initial_intervals + 1) +
+                     " initial nodes of pp.intervals = " + std::to_string(o.initial_intervals));
   }
   CheckNlpBudget("pp.max_nodes", o.max_nodes, PpVariables(o.max_nodes, n),
                  "the path-planning NLP at pp.max_nodes nodes");
@@ -257,7 +257,8 @@ void LoadTrajectoryPlanning(const Config& cfg, PlanSetup* s) {
   if (!std::isfinite(o.ramp_length_mm) || o.ramp_length_mm < 0 ||
       o.ramp_length_mm >= s->path->length()) {
     throw InputError("tp.ramp_length_mm: must be >= 0 (0: 10 % of the path) and shorter than the "
-                     "path (" + FormatNumber(s->path->length()) + " mm), got " +
+                     "path (" +
+                     FormatNumber(s->path->length()) + " mm), got " +
                      FormatNumber(o.ramp_length_mm));
   }
   o.intervals_per_phase = PositiveInt(cfg, "tp.intervals_per_phase", o.intervals_per_phase);
@@ -270,8 +271,7 @@ void LoadTrajectoryPlanning(const Config& cfg, PlanSetup* s) {
   o.check_period_s = PositiveDouble(cfg, "tp.check_period_s", o.check_period_s);
   const bool drop_all = cfg.Has("tp.limits") && cfg.IsNone("tp.limits");
   const Eigen::VectorXd none = Eigen::VectorXd::Constant(n, kInf);
-  o.limits.torque =
-      drop_all ? none : Bound(cfg, "tp.limits.torque", n, s->model->torque_limit());
+  o.limits.torque = drop_all ? none : Bound(cfg, "tp.limits.torque", n, s->model->torque_limit());
   o.limits.velocity =
       drop_all ? none : Bound(cfg, "tp.limits.velocity", n, s->model->velocity_limit());
   o.limits.acceleration =
@@ -339,22 +339,60 @@ bool IsPaperCircle(const PlanSetup& s) {
 }  // namespace
 
 const std::vector<std::string>& PlanKnownKeys() {
-  static const std::vector<std::string> keys = {
-      "model", "model.plugin", "path", "path.*", "orientation", "orientation.*",
-      "q0", "qf", "qmax",
-      "pp", "pp.intervals", "pp.tol_joint_rad", "pp.tol_cartesian_mm", "pp.max_iterations",
-      "pp.max_nodes", "pp.guess", "pp.regularization", "pp.umax", "pp.error_samples",
-      "tp", "tp.formulation", "tp.objective", "tp.energy_weight", "tp.speed_profile",
-      "tp.ramp_length_mm", "tp.intervals_per_phase", "tp.grid_per_phase", "tp.limit_points_between",
-      "tp.limit_rounds", "tp.check_period_s", "tp.limits", "tp.limits.torque",
-      "tp.limits.velocity", "tp.limits.acceleration", "tp.limits.jerk",
-      "tp.limits.tool_speed_mm_s", "tp.limits.tool_acceleration_mm_s2", "tp.cruise_speed_mm_s",
-      "execution", "execution.servo_period_s", "execution.simulate",
-      "execution.simulation_rate_hz", "execution.controller", "execution.torque_update",
-      "execution.natural_frequency_rad_s", "execution.damping_ratio", "execution.mass_scale",
-      "execution.accuracy_mm",
-      "solver", "solver.name", "solver.options.*", "baseline",
-      "compare_formulations", "time_budget_s"};
+  static const std::vector<std::string> keys = {"model",
+                                                "model.plugin",
+                                                "path",
+                                                "path.*",
+                                                "orientation",
+                                                "orientation.*",
+                                                "q0",
+                                                "qf",
+                                                "qmax",
+                                                "pp",
+                                                "pp.intervals",
+                                                "pp.tol_joint_rad",
+                                                "pp.tol_cartesian_mm",
+                                                "pp.max_iterations",
+                                                "pp.max_nodes",
+                                                "pp.guess",
+                                                "pp.regularization",
+                                                "pp.umax",
+                                                "pp.error_samples",
+                                                "tp",
+                                                "tp.formulation",
+                                                "tp.objective",
+                                                "tp.energy_weight",
+                                                "tp.speed_profile",
+                                                "tp.ramp_length_mm",
+                                                "tp.intervals_per_phase",
+                                                "tp.grid_per_phase",
+                                                "tp.limit_points_between",
+                                                "tp.limit_rounds",
+                                                "tp.check_period_s",
+                                                "tp.limits",
+                                                "tp.limits.torque",
+                                                "tp.limits.velocity",
+                                                "tp.limits.acceleration",
+                                                "tp.limits.jerk",
+                                                "tp.limits.tool_speed_mm_s",
+                                                "tp.limits.tool_acceleration_mm_s2",
+                                                "tp.cruise_speed_mm_s",
+                                                "execution",
+                                                "execution.servo_period_s",
+                                                "execution.simulate",
+                                                "execution.simulation_rate_hz",
+                                                "execution.controller",
+                                                "execution.torque_update",
+                                                "execution.natural_frequency_rad_s",
+                                                "execution.damping_ratio",
+                                                "execution.mass_scale",
+                                                "execution.accuracy_mm",
+                                                "solver",
+                                                "solver.name",
+                                                "solver.options.*",
+                                                "baseline",
+                                                "compare_formulations",
+                                                "time_budget_s"};
   return keys;
 }
 
@@ -369,7 +407,8 @@ double TpVariables(const PlanSetup& s, int phases) {
     case recipes::TpFormulation::kConvex:
       // b and s'' per grid point (the jerk form doubles the grid).
       return 2.0 * phases * s.tp.grid_per_phase *
-                 (s.tp.limits.jerk.array().isFinite().any() ? 2 : 1) + 2;
+                 (s.tp.limits.jerk.array().isFinite().any() ? 2 : 1) +
+             2;
     case recipes::TpFormulation::kReduced:
       // (s, sd) and sdd at every node and midpoint, plus the phase times.
       return phases * (2.0 * s.tp.intervals_per_phase * 3 + 1);
@@ -413,9 +452,9 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
   // TP on the initial mesh must fit (a finer PP mesh is checked again before TP runs).
   const int phases0 = s.pp.initial_intervals;
   CheckNlpBudget(s.tp.formulation == recipes::TpFormulation::kConvex ? "tp.grid_per_phase"
-                                                                      : "tp.intervals_per_phase",
+                                                                     : "tp.intervals_per_phase",
                  s.tp.formulation == recipes::TpFormulation::kConvex ? s.tp.grid_per_phase
-                                                                      : s.tp.intervals_per_phase,
+                                                                     : s.tp.intervals_per_phase,
                  TpVariables(s, phases0),
                  "the trajectory-planning NLP on the " + std::to_string(phases0) +
                      " phases of the initial PP mesh");

@@ -43,16 +43,16 @@ constexpr double kPaperDurationS = 5.494;
 
 /// Everything a `sotp plan` run needs, validated.
 struct PlanSetup {
-  std::string config_file;   ///< as given on the command line
-  std::string model_spec;    ///< the `model` value (name or resolved file path)
+  std::string config_file;  ///< as given on the command line
+  std::string model_spec;   ///< the `model` value (name or resolved file path)
   std::shared_ptr<const models::RobotModel> model;
-  std::string path_type;     ///< path.type
+  std::string path_type;  ///< path.type
   std::shared_ptr<const recipes::Path> path;
   std::string orientation_type;  ///< constant | slerp | none
   std::optional<recipes::OrientationProfile> orientation;
   Eigen::VectorXd q0;
   std::optional<Eigen::VectorXd> qf;
-  Eigen::VectorXd qmax;      ///< |q| <= qmax (rad, n); +inf entries where unbounded
+  Eigen::VectorXd qmax;  ///< |q| <= qmax (rad, n); +inf entries where unbounded
   recipes::PathPlanningOptions pp;
   recipes::TrajectoryPlanningOptions tp;
   recipes::ExecutionOptions execution;

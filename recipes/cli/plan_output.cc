@@ -20,7 +20,8 @@ json Number(double v) { return std::isfinite(v) ? json(v) : json(FormatNumber(v)
 // A limit vector: +inf (no limit) as null.
 json LimitList(const Eigen::VectorXd& v) {
   json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(std::isfinite(v[i]) ? json(v[i]) : json());
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    a.push_back(std::isfinite(v[i]) ? json(v[i]) : json());
   return a;
 }
 
@@ -347,28 +348,29 @@ std::string SummaryJson(const PlanRun& run) {
     const recipes::BaselineResult& b = *run.baseline;
     nlohmann::json its = nlohmann::json::array();
     for (const auto& it : b.iterations) {
-      its.push_back({{"nodes", it.nodes}, {"tp_status", it.tp_status},
-                     {"duration_s", it.duration_s}, {"tp_time_s", it.tp_time_s},
+      its.push_back({{"nodes", it.nodes},
+                     {"tp_status", it.tp_status},
+                     {"duration_s", it.duration_s},
+                     {"tp_time_s", it.tp_time_s},
                      {"max_joint_error_rad", it.max_joint_error_rad},
                      {"max_cartesian_error_mm", it.max_cartesian_error_mm}});
     }
     const double sotp_s = run.pp.total_time_s + (run.tp ? run.tp->total_time_s : 0.0);
-    j["baseline"] = {
-        {"converged", b.converged},
-        {"message", b.message},
-        {"total_time_s", b.total_time_s},
-        {"nodes", b.nodes},
-        {"duration_s", b.duration_s},
-        {"iterations", its},
-        {"sotp_pp_plus_tp_s", sotp_s},
-        {"speedup", sotp_s > 0 ? b.total_time_s / sotp_s : 0.0},
-        {"uniform",
-         {{"nodes", b.uniform.nodes},
-          {"tp_status", b.uniform.tp_status},
-          {"duration_s", b.uniform.duration_s},
-          {"time_s", b.uniform_time_s},
-          {"max_joint_error_rad", b.uniform.max_joint_error_rad},
-          {"max_cartesian_error_mm", b.uniform.max_cartesian_error_mm}}}};
+    j["baseline"] = {{"converged", b.converged},
+                     {"message", b.message},
+                     {"total_time_s", b.total_time_s},
+                     {"nodes", b.nodes},
+                     {"duration_s", b.duration_s},
+                     {"iterations", its},
+                     {"sotp_pp_plus_tp_s", sotp_s},
+                     {"speedup", sotp_s > 0 ? b.total_time_s / sotp_s : 0.0},
+                     {"uniform",
+                      {{"nodes", b.uniform.nodes},
+                       {"tp_status", b.uniform.tp_status},
+                       {"duration_s", b.uniform.duration_s},
+                       {"time_s", b.uniform_time_s},
+                       {"max_joint_error_rad", b.uniform.max_joint_error_rad},
+                       {"max_cartesian_error_mm", b.uniform.max_cartesian_error_mm}}}};
   }
   return j.dump(2) + "\n";
 }

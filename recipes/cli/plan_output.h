@@ -30,7 +30,7 @@ struct PlanRun {
   /// "ok", or the first part that failed: pp-failed, pp-not-converged, tp-failed,
   /// limits-violated, accuracy-exceeded, simulation-failed.
   std::string status;
-  std::string message;          ///< one sentence on the status
+  std::string message;  ///< one sentence on the status
   /// Why TP did not run (PP not converged, a resource budget), "" when it ran.
   std::string tp_skipped;
 };

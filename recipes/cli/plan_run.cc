@@ -69,7 +69,6 @@ void SetStatus(PlanRun* run) {
   if (run->status.empty()) set("ok", "PP converged, TP solved, limits respected, within accuracy");
 }
 
-
 // Why TP must not run on these key nodes (its NLP or its sampled trajectories above the
 // budgets of cli/budget.h), or "". The duration is bounded below by each key-node step of the
 // slowest joint at its velocity limit and by the path at the tool-speed limit.
@@ -95,8 +94,8 @@ std::string TpBudgetMessage(const PlanSetup& s, const recipes::PathPlanningResul
                               t_min / s.execution.servo_period_s);
   }
   if (why.empty() && s.execution.simulate) {
-    why = SampleBudgetMessage("execution.simulation_rate_hz", s.execution.simulation_rate_hz,
-                              t_min, t_min * s.execution.simulation_rate_hz);
+    why = SampleBudgetMessage("execution.simulation_rate_hz", s.execution.simulation_rate_hz, t_min,
+                              t_min * s.execution.simulation_rate_hz);
   }
   if (why.empty()) return "";
   return why + "; the duration is at least " + FormatNumber(t_min) +
@@ -107,13 +106,13 @@ std::string TpBudgetMessage(const PlanSetup& s, const recipes::PathPlanningResul
 std::string ExecutionBudgetMessage(const PlanSetup& s, double duration_s) {
   const double servo = duration_s / s.execution.servo_period_s;
   if (servo < kMinServoSamples) {
-    return "execution.servo_period_s = " + FormatNumber(s.execution.servo_period_s) +
-           ": gives " + FormatNumber(std::floor(servo) + 1) + " samples of the " +
-           FormatNumber(duration_s) + " s trajectory; the servo check needs at least " +
-           FormatNumber(kMinServoSamples) + " to show anything between the key nodes";
+    return "execution.servo_period_s = " + FormatNumber(s.execution.servo_period_s) + ": gives " +
+           FormatNumber(std::floor(servo) + 1) + " samples of the " + FormatNumber(duration_s) +
+           " s trajectory; the servo check needs at least " + FormatNumber(kMinServoSamples) +
+           " to show anything between the key nodes";
   }
-  std::string why =
-      SampleBudgetMessage("execution.servo_period_s", s.execution.servo_period_s, duration_s, servo);
+  std::string why = SampleBudgetMessage("execution.servo_period_s", s.execution.servo_period_s,
+                                        duration_s, servo);
   if (why.empty() && s.execution.simulate) {
     why = SampleBudgetMessage("execution.simulation_rate_hz", s.execution.simulation_rate_hz,
                               duration_s, duration_s * s.execution.simulation_rate_hz);
@@ -141,16 +140,16 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
   } else if (!run.pp.converged) {
     // Key nodes of an unconverged refinement are no plan to follow, and their number can be
     // anything up to pp.max_nodes (a path that doubles back: 1532 phases, minutes of TP).
-    run.tp_skipped = "path planning did not converge (" + run.pp.message +
-                     "); TP is not run on its key nodes";
+    run.tp_skipped =
+        "path planning did not converge (" + run.pp.message + "); TP is not run on its key nodes";
     log << "TP skipped: " << run.tp_skipped << "\n";
   } else if (run.tp_skipped = TpBudgetMessage(setup, run.pp); !run.tp_skipped.empty()) {
     log << "TP skipped: " << run.tp_skipped << "\n";
   } else {
     recipes::TrajectoryPlanningOptions tp_options = setup.tp;
     tp_options.time_budget_s = remaining();
-    run.tp = recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp,
-                                     tp_options, &log);
+    run.tp = recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp, tp_options,
+                                     &log);
     log << TpLine(setup, *run.tp) << "\n" << std::flush;
   }
 
@@ -166,11 +165,11 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
       log << "execution: " << run.execution->OneLine() << "\n";
       if (run.execution->max_mean_acceleration_ratio > 1 + kRatioSlack) {
         log << "note: acceleration exceeds its limit between TP collocation points: "
-                  << FormatNumber(run.execution->max_mean_acceleration_ratio)
-                  << " x the limit (joint " << run.execution->mean_acceleration_ratio_joint + 1
-                  << ", mean over a servo period) after " << run.tp->solves
-                  << " TP solve(s) of the a-posteriori limit check (raise tp.limit_rounds or "
-                     "tp.intervals_per_phase; docs/plan.md)\n";
+            << FormatNumber(run.execution->max_mean_acceleration_ratio) << " x the limit (joint "
+            << run.execution->mean_acceleration_ratio_joint + 1
+            << ", mean over a servo period) after " << run.tp->solves
+            << " TP solve(s) of the a-posteriori limit check (raise tp.limit_rounds or "
+               "tp.intervals_per_phase; docs/plan.md)\n";
       }
     } catch (const std::exception& e) {
       execution_error = e.what();
@@ -190,14 +189,14 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
                             ? recipes::TpFormulation::kFull
                             : recipes::TpFormulation::kConvex;
     log << "comparison: TP again with the " << recipes::ToString(other.formulation)
-              << " formulation\n";
-    run.tp_other = recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp,
-                                           other, &log);
+        << " formulation\n";
+    run.tp_other =
+        recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp, other, &log);
     for (const auto* r : {&*run.tp, &*run.tp_other}) {
       log << "comparison: " << recipes::ToString(r->formulation) << " " << r->status
-                << ", duration " << FormatNumber(r->duration_s) << " s, objective "
-                << FormatNumber(r->objective) << ", TP " << FormatNumber(r->total_time_s) << " s ("
-                << r->solves << " solves, " << r->iterations << " iterations)\n";
+          << ", duration " << FormatNumber(r->duration_s) << " s, objective "
+          << FormatNumber(r->objective) << ", TP " << FormatNumber(r->total_time_s) << " s ("
+          << r->solves << " solves, " << r->iterations << " iterations)\n";
     }
   }
   if (setup.baseline) {
@@ -209,19 +208,19 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
     bo.tp = setup.tp;
     bo.tp.time_budget_s = remaining();
     bo.qmax = setup.qmax;
-    log << "baseline: time-domain mesh refinement, re-solving TP (" 
-              << recipes::ToString(setup.tp.formulation) << ") every iteration\n";
-    run.baseline = recipes::RunBaseline(setup.model, setup.path, setup.orientation, setup.q0, bo,
-                                        &log);
+    log << "baseline: time-domain mesh refinement, re-solving TP ("
+        << recipes::ToString(setup.tp.formulation) << ") every iteration\n";
+    run.baseline =
+        recipes::RunBaseline(setup.model, setup.path, setup.orientation, setup.q0, bo, &log);
     const double sotp_s = run.pp.total_time_s + (run.tp ? run.tp->total_time_s : 0.0);
-    log << "baseline (a): " << run.baseline->message << ", " << run.baseline->nodes
-              << " nodes, " << FormatNumber(run.baseline->total_time_s) << " s vs SOTP PP+TP "
-              << FormatNumber(sotp_s) << " s (ratio "
-              << FormatNumber(sotp_s > 0 ? run.baseline->total_time_s / sotp_s : 0.0) << ")\n"
-              << "baseline (b): uniform " << run.baseline->uniform.nodes << " nodes, duration "
-              << FormatNumber(run.baseline->uniform.duration_s) << " s, max Cartesian error "
-              << FormatNumber(run.baseline->uniform.max_cartesian_error_mm) << " mm (tolerance "
-              << FormatNumber(setup.pp.tol_cartesian_mm) << ")\n";
+    log << "baseline (a): " << run.baseline->message << ", " << run.baseline->nodes << " nodes, "
+        << FormatNumber(run.baseline->total_time_s) << " s vs SOTP PP+TP " << FormatNumber(sotp_s)
+        << " s (ratio " << FormatNumber(sotp_s > 0 ? run.baseline->total_time_s / sotp_s : 0.0)
+        << ")\n"
+        << "baseline (b): uniform " << run.baseline->uniform.nodes << " nodes, duration "
+        << FormatNumber(run.baseline->uniform.duration_s) << " s, max Cartesian error "
+        << FormatNumber(run.baseline->uniform.max_cartesian_error_mm) << " mm (tolerance "
+        << FormatNumber(setup.pp.tol_cartesian_mm) << ")\n";
   }
   SetStatus(&run);
   if (!execution_error.empty() && run.status == "ok") {

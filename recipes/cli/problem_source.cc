@@ -21,7 +21,8 @@ ProblemSpec ProblemSpecFromConfig(const Config& cfg, const std::string& key,
   }
   for (const std::string& child : cfg.Children(key)) {
     if (child != "plugin" && child != "name") {
-      throw InputError(key + "." + child + ": unknown key (a problem map has 'plugin' and "
+      throw InputError(key + "." + child +
+                       ": unknown key (a problem map has 'plugin' and "
                        "'name')");
     }
   }

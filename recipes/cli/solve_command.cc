@@ -62,9 +62,9 @@ int Run() {
   out.CheckWritable("--out");
 
   const TranscriptionChoice tc{s.options.transcription, s.options.transcription_degree};
-  std::cout << "sotp solve: " << s.builtin.name << ", " << tc.Label()
-            << ", " << s.options.intervals << " intervals, solver " << s.options.solver
-            << ", derivatives " << ToString(s.options.derivatives) << "\n";
+  std::cout << "sotp solve: " << s.builtin.name << ", " << tc.Label() << ", " << s.options.intervals
+            << " intervals, solver " << s.options.solver << ", derivatives "
+            << ToString(s.options.derivatives) << "\n";
   OcpSolveReport rep = RunSolve(s);
   const SolveResult& r = rep.result;
   std::cout << r.BriefReport() << "\n";
@@ -90,8 +90,10 @@ int Run() {
     Nlp& nlp = rep.problem->nlp();
     const auto at_guess = sparse::CheckDerivatives(nlp, nlp.initial_point(), dco);
     const auto at_solution = sparse::CheckDerivatives(nlp, rep.x, dco);
-    std::cout << "derivative check at the initial guess:\n" << at_guess.ToString() << "\n"
-              << "derivative check at the solution:\n" << at_solution.ToString() << "\n";
+    std::cout << "derivative check at the initial guess:\n"
+              << at_guess.ToString() << "\n"
+              << "derivative check at the solution:\n"
+              << at_solution.ToString() << "\n";
     const bool ok = at_guess.passed(dco.tolerance) && at_solution.passed(dco.tolerance);
     std::cout << "derivative check " << (ok ? "passed" : "FAILED") << " (tolerance "
               << dco.tolerance << ")\n";

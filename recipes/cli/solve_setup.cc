@@ -18,13 +18,23 @@
 namespace sotp::cli {
 namespace {
 
-const std::vector<std::string> kKnownKeys = {
-    "problem", "problem.plugin", "problem.name", "transcription", "transcription.*", "intervals",
-    "derivatives", "warm_start",
-    "solver", "solver.name", "solver.options.*",
-    "mesh_refinement", "mesh_refinement.tolerance", "mesh_refinement.max_iterations",
-    "mesh_refinement.max_intervals", "mesh_refinement.max_new_points_per_interval",
-    "time_budget_s"};
+const std::vector<std::string> kKnownKeys = {"problem",
+                                             "problem.plugin",
+                                             "problem.name",
+                                             "transcription",
+                                             "transcription.*",
+                                             "intervals",
+                                             "derivatives",
+                                             "warm_start",
+                                             "solver",
+                                             "solver.name",
+                                             "solver.options.*",
+                                             "mesh_refinement",
+                                             "mesh_refinement.tolerance",
+                                             "mesh_refinement.max_iterations",
+                                             "mesh_refinement.max_intervals",
+                                             "mesh_refinement.max_new_points_per_interval",
+                                             "time_budget_s"};
 
 // Points with their own x and u per mesh interval (an upper bound for the compressed form,
 // whose midpoints have u only).
@@ -47,7 +57,8 @@ void CheckSolveBudget(const SolveSetup& s) {
   double variables = 0;
   for (const Phase& ph : s.builtin.problem.phases) {
     variables += (intervals + 1.0) * PointsPerInterval(o.transcription, o.transcription_degree) *
-                     (ph.nx + ph.nu) + ph.np;
+                     (ph.nx + ph.nu) +
+                 ph.np;
   }
   CheckNlpBudget(refined_larger ? "mesh_refinement.max_intervals" : "intervals", intervals,
                  variables, "the NLP of " + s.builtin.name);
@@ -70,8 +81,9 @@ SolveSetup LoadSolveSetup(const Config& cfg, const std::filesystem::path& base_d
   for (const char* section : {"solver", "mesh_refinement"}) {
     const bool off = std::string(section) == "mesh_refinement" && cfg.IsNone(section);
     if (cfg.Has(section) && !off && !cfg.IsMap(section)) {
-      throw InputError(std::string(section) + ": expected a map of keys (docs/framework.md), got '" +
-                       cfg.Dump(section) + "'");
+      throw InputError(std::string(section) +
+                       ": expected a map of keys (docs/framework.md), got '" + cfg.Dump(section) +
+                       "'");
     }
   }
   SolveSetup s;
@@ -194,7 +206,8 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
   if (rep.refined) {
     nlohmann::json its = nlohmann::json::array();
     for (const auto& it : rep.refinement) {
-      its.push_back({{"iteration", it.iteration}, {"intervals", it.intervals},
+      its.push_back({{"iteration", it.iteration},
+                     {"intervals", it.intervals},
                      {"max_error", Number(it.max_error)},
                      {"estimated_error", Number(it.estimated_error)},
                      {"solver_status", it.solver_status},

@@ -56,8 +56,7 @@ OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) 
   ValidateOcpSolveOptions(options);
   problem.Validate();
   const auto solver = MakeSolver(options.solver);
-  const auto transcription =
-      MakeTranscription(options.transcription, options.transcription_degree);
+  const auto transcription = MakeTranscription(options.transcription, options.transcription_degree);
   std::vector<Mesh> meshes = options.meshes;
   if (meshes.empty()) meshes.assign(problem.phases.size(), Mesh::Uniform(options.intervals));
 
@@ -101,9 +100,8 @@ OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) 
   };
 
   if (options.refine) {
-    MeshRefinementResult mr = RefineMesh(problem, *transcription, meshes, solve,
-                                         options.refinement, nullptr, options.progress,
-                                         options.initial_solution);
+    MeshRefinementResult mr = RefineMesh(problem, *transcription, meshes, solve, options.refinement,
+                                         nullptr, options.progress, options.initial_solution);
     report.refined = true;
     report.refinement_converged = mr.converged;
     report.refinement_message = mr.message;

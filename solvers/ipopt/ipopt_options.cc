@@ -74,8 +74,8 @@ void CheckOutputFile(const std::string& key, const std::string& file) {
   }
   std::FILE* f = std::fopen(file.c_str(), "a");
   if (!f) {
-    throw InputError(Prefix(key, file) + "cannot be opened for writing (" +
-                     std::strerror(errno) + ")");
+    throw InputError(Prefix(key, file) + "cannot be opened for writing (" + std::strerror(errno) +
+                     ")");
   }
   std::fclose(f);
   if (!existed) std::filesystem::remove(file, ec);
@@ -106,10 +106,11 @@ void CheckIpoptOption(Ipopt::RegisteredOptions& registered, const std::string& k
     // Options read from a file would bypass these checks (an HSL linear_solver there can abort
     // the process); sotp never reads ipopt.opt either.
     throw InputError(Prefix(key, value) + "not supported: give the options in the solver's "
-                     "options map instead, where they are checked");
+                                          "options map instead, where they are checked");
   }
   if (key == "nlp_scaling_method" && Lower(Trim(value)) == "user-scaling") {
-    throw InputError(Prefix(key, value) + "sotp's NLPs provide no user scaling factors, so "
+    throw InputError(Prefix(key, value) +
+                     "sotp's NLPs provide no user scaling factors, so "
                      "Ipopt refuses it at the solve (status -12); use gradient-based or none");
   }
   if (key == "output_file") CheckOutputFile(key, Trim(value));
@@ -149,8 +150,7 @@ void CheckIpoptOption(Ipopt::RegisteredOptions& registered, const std::string& k
       }
       break;
     }
-    default:
-      throw InputError(Prefix(key, value) + "option of unknown type");
+    default: throw InputError(Prefix(key, value) + "option of unknown type");
   }
 }
 
@@ -159,8 +159,7 @@ bool ApplyIpoptOption(Ipopt::IpoptApplication& app, const std::string& key,
   const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app.RegOptions()->GetOption(key);
   if (!Ipopt::IsValid(option)) return false;
   switch (option->Type()) {
-    case Ipopt::OT_String:
-      return app.Options()->SetStringValue(key, Trim(value));
+    case Ipopt::OT_String: return app.Options()->SetStringValue(key, Trim(value));
     case Ipopt::OT_Number: {
       double v = 0.0;
       return ParseDouble(value, &v) && app.Options()->SetNumericValue(key, v);
@@ -169,8 +168,7 @@ bool ApplyIpoptOption(Ipopt::IpoptApplication& app, const std::string& key,
       int v = 0;
       return ParseInt(value, &v) && app.Options()->SetIntegerValue(key, v);
     }
-    default:
-      return false;
+    default: return false;
   }
 }
 

@@ -37,11 +37,13 @@ const char* Describe(Ipopt::ApplicationReturnStatus status) {
     case Ipopt::Error_In_Step_Computation: return "Error in step computation";
     case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum CPU time exceeded";
     case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Problem has too few degrees of freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Problem has inconsistent variable bounds or "
-                                                   "constraint sides";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Problem has inconsistent variable bounds or "
+             "constraint sides";
     case Ipopt::Invalid_Option: return "Invalid option encountered";
-    case Ipopt::Invalid_Number_Detected: return "Invalid number in NLP function or derivative "
-                                                "detected";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid number in NLP function or derivative "
+             "detected";
     case Ipopt::Unrecoverable_Exception: return "Some uncaught Ipopt exception encountered";
     case Ipopt::NonIpopt_Exception_Thrown: return "Unknown Exception caught in Ipopt";
     case Ipopt::Insufficient_Memory: return "Not enough memory";
@@ -196,11 +198,11 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   list.SetNumericValue("tol", options.tolerance);
   list.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   list.SetStringValue("linear_solver", "mumps");
-  list.SetStringValue("hessian_approximation",
-                      !lbfgs_preset_ && options.hessian == SolverOptions::Hessian::kExact &&
-                              nlp.has_hessian()
-                          ? "exact"
-                          : "limited-memory");
+  list.SetStringValue(
+      "hessian_approximation",
+      !lbfgs_preset_ && options.hessian == SolverOptions::Hessian::kExact && nlp.has_hessian()
+          ? "exact"
+          : "limited-memory");
   // A multiplier guess on the Nlp means a warm start from (initial point, multipliers); the
   // backend options below can still turn it off.
   if (nlp.has_initial_multipliers()) list.SetStringValue("warm_start_init_point", "yes");
@@ -224,9 +226,8 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     return result;
   }
 
-  Ipopt::SmartPtr<NlpTnlp> tnlp =
-      new NlpTnlp(nlp, exact, options.verbosity, options.max_wall_time_s, start,
-                  options.stop_requested);
+  Ipopt::SmartPtr<NlpTnlp> tnlp = new NlpTnlp(
+      nlp, exact, options.verbosity, options.max_wall_time_s, start, options.stop_requested);
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   try {
     status = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
@@ -247,16 +248,16 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     result.message += IpoptSays(*journal, options);
   }
   if (tnlp->time_limit_hit()) {
-    result.message += " [wall-time limit of " + std::to_string(options.max_wall_time_s) +
-                      " s reached]";
+    result.message +=
+        " [wall-time limit of " + std::to_string(options.max_wall_time_s) + " s reached]";
   }
   if (tnlp->caller_stopped()) result.message += " [stopped by the caller]";
   if (!tnlp->callback_exception().empty()) {
     result.message += " [an evaluation callback threw: " + tnlp->callback_exception() + "]";
   }
   if (tnlp->failed_evaluations() > 0) {
-    result.message += " [" + std::to_string(tnlp->failed_evaluations()) +
-                      " evaluation(s) returned false]";
+    result.message +=
+        " [" + std::to_string(tnlp->failed_evaluations()) + " evaluation(s) returned false]";
   }
   result.message += " [Hessian: " + hessian + "]" + notes;
   result.iterations = tnlp->iterations();
@@ -272,8 +273,8 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     result.x = nlp.initial_point();  // Ipopt stopped before it had an iterate.
   }
   if (options.verbosity >= 1) {
-    std::printf("%s: %s, objective %.10g, %d iterations\n", name().c_str(),
-                result.message.c_str(), result.objective, result.iterations);
+    std::printf("%s: %s, objective %.10g, %d iterations\n", name().c_str(), result.message.c_str(),
+                result.objective, result.iterations);
     std::fflush(stdout);
   }
   return result;

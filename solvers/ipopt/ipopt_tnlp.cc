@@ -10,12 +10,9 @@ namespace sotp::internal {
 
 NlpTnlp::NlpTnlp(Nlp& nlp, bool exact_hessian, int verbosity, double max_wall_time_s,
                  Clock::time_point start, std::function<bool()> stop_requested)
-    : nlp_(nlp),
-      exact_hessian_(exact_hessian && nlp.has_hessian()),
-      verbosity_(verbosity),
-      max_wall_time_s_(max_wall_time_s),
-      start_(start),
-      stop_requested_(std::move(stop_requested)) {}
+    : nlp_(nlp), exact_hessian_(exact_hessian && nlp.has_hessian()), verbosity_(verbosity),
+      max_wall_time_s_(max_wall_time_s), start_(start), stop_requested_(std::move(stop_requested)) {
+}
 
 template <typename F>
 bool NlpTnlp::Guard(F&& evaluate) {
@@ -88,14 +85,12 @@ bool NlpTnlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Num
   return Guard([&] { return nlp_.EvalGradient(x, grad_f); });
 }
 
-bool NlpTnlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
-                     Ipopt::Number* g) {
+bool NlpTnlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
   return Guard([&] { return nlp_.EvalConstraints(x, g); });
 }
 
-bool NlpTnlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
-                         Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
-                         Ipopt::Number* values) {
+bool NlpTnlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
+                         Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
   if (values == nullptr) {
     sparse::SlotTriplets(nlp_.jacobian_pattern(), iRow, jCol, 0);
     return true;
@@ -115,11 +110,11 @@ bool NlpTnlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number o
   return Guard([&] { return nlp_.EvalHessian(x, obj_factor, lambda, values); });
 }
 
-void NlpTnlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n,
-                                const Ipopt::Number* x, const Ipopt::Number* z_L,
-                                const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number*,
-                                const Ipopt::Number* lambda, Ipopt::Number obj_value,
-                                const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+void NlpTnlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
+                                const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                                const Ipopt::Number*, const Ipopt::Number* lambda,
+                                Ipopt::Number obj_value, const Ipopt::IpoptData*,
+                                Ipopt::IpoptCalculatedQuantities*) {
   finalized_ = true;
   solver_return_ = status;
   objective_ = obj_value;
@@ -138,8 +133,8 @@ bool NlpTnlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter
   iterations_ = iter;
   if (verbosity_ == 1) {
     if (iter == 0) {
-      std::printf("%5s %16s %10s %10s %9s %9s %3s\n", "iter", "objective", "inf_pr", "inf_du",
-                  "mu", "alpha_pr", "ls");
+      std::printf("%5s %16s %10s %10s %9s %9s %3s\n", "iter", "objective", "inf_pr", "inf_du", "mu",
+                  "alpha_pr", "ls");
     }
     std::printf("%4d%c %16.9e %10.3e %10.3e %9.2e %9.2e %3d\n", static_cast<int>(iter),
                 mode == Ipopt::RestorationPhaseMode ? 'r' : ' ', obj_value, inf_pr, inf_du, mu,

@@ -54,8 +54,8 @@ NloptProblem::NloptProblem(Nlp& nlp, int verbosity)
       ineq_.push_back({r, lo[r], -1.0});
     }
   }
-  eq_scatter_ = sparse::DenseRowMajorScatter(pattern, eq_targets, column_map, num_equalities(),
-                                             num_free());
+  eq_scatter_ =
+      sparse::DenseRowMajorScatter(pattern, eq_targets, column_map, num_equalities(), num_free());
   ineq_scatter_ = sparse::DenseRowMajorScatter(pattern, ineq_targets, column_map,
                                                num_inequalities(), num_free());
   g_.assign(nlp.num_constraints(), 0.0);
@@ -85,8 +85,7 @@ std::vector<double> NloptProblem::start() const {
   std::vector<double> v(free_.size());
   for (size_t i = 0; i < free_.size(); ++i) {
     const int j = free_[i];
-    v[i] = std::clamp(nlp_.initial_point()[j], nlp_.variable_lower()[j],
-                      nlp_.variable_upper()[j]);
+    v[i] = std::clamp(nlp_.initial_point()[j], nlp_.variable_lower()[j], nlp_.variable_upper()[j]);
   }
   return v;
 }
@@ -158,7 +157,8 @@ void NloptProblem::Equalities(const double* y, double* result, double* grad) {
     bool ok = Constraints(y);
     if (ok && grad) ok = Jacobian(y);
     if (ok) {
-      for (int i = 0; i < m; ++i) result[i] = g_[eq_rows_[i]] - nlp_.constraint_lower()[eq_rows_[i]];
+      for (int i = 0; i < m; ++i)
+        result[i] = g_[eq_rows_[i]] - nlp_.constraint_lower()[eq_rows_[i]];
       if (grad) eq_scatter_.Apply(jac_.data(), grad);
       return;
     }

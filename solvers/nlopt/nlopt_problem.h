@@ -14,8 +14,8 @@
 // sparse Jacobian through sparse::DenseRowMajorScatter, as dense row-major m x n blocks, which is
 // the layout of nlopt_mfunc.
 
-#include <functional>
 #include <Eigen/Core>
+#include <functional>
 
 #include <string>
 #include <vector>

@@ -101,8 +101,7 @@ double ObjectiveThunk(unsigned, const double* y, double* grad, void* data) {
   return f;
 }
 
-void EqualityThunk(unsigned, double* result, unsigned, const double* y, double* grad,
-                   void* data) {
+void EqualityThunk(unsigned, double* result, unsigned, const double* y, double* grad, void* data) {
   auto* problem = static_cast<NloptProblem*>(data);
   problem->Equalities(y, result, grad);
   if (problem->stop_requested()) throw nlopt::forced_stop();
@@ -134,8 +133,7 @@ class NloptSolver final : public NlpSolver {
           candidates.push_back(common);
         }
         throw InputError("unknown " + name() + " option '" + key + "' (value '" + value +
-                         "'; known options: " + Join(keys) + ")" +
-                         SimilarNames(key, candidates));
+                         "'; known options: " + Join(keys) + ")" + SimilarNames(key, candidates));
       }
       const std::string prefix = name() + " option '" + key + "' = '" + value + "': ";
       if (key == "inner") {
@@ -194,7 +192,7 @@ SolveResult NloptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     // Nothing to optimize: the point is determined by the bounds.
     result.x = problem.Expand(nullptr);
     result.status = nlp.MaxViolation(result.x.data()).max <= tol_ok ? SolveStatus::kSolved
-                                                                     : SolveStatus::kInfeasible;
+                                                                    : SolveStatus::kInfeasible;
     result.message = "all variables are fixed by their bounds; no optimization needed" + notes;
     return result;
   }
@@ -226,14 +224,12 @@ SolveResult NloptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     opt.set_upper_bounds(problem.upper());
     opt.set_min_objective(ObjectiveThunk, &problem);
     if (problem.num_equalities() > 0) {
-      opt.add_equality_mconstraint(
-          EqualityThunk, &problem,
-          std::vector<double>(problem.num_equalities(), nlopt_tol));
+      opt.add_equality_mconstraint(EqualityThunk, &problem,
+                                   std::vector<double>(problem.num_equalities(), nlopt_tol));
     }
     if (problem.num_inequalities() > 0) {
-      opt.add_inequality_mconstraint(
-          InequalityThunk, &problem,
-          std::vector<double>(problem.num_inequalities(), nlopt_tol));
+      opt.add_inequality_mconstraint(InequalityThunk, &problem,
+                                     std::vector<double>(problem.num_inequalities(), nlopt_tol));
     }
     // NLopt reads maxeval 0 as "no limit"; max_iterations 0 means "evaluate the start only".
     opt.set_maxeval(options.max_iterations > 0 ? options.max_iterations : 1);
@@ -304,13 +300,15 @@ SolveResult NloptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
   const Nlp::Violation v = nlp.MaxViolation(result.x.data());
   const bool feasible = v.max <= tol_ok;
   char feasibility[160];
-  std::snprintf(feasibility, sizeof(feasibility), " [max violation %.3e %s %.1e = 10 x "
-                "constraint_tolerance]", v.max, feasible ? "<=" : ">", tol_ok);
+  std::snprintf(feasibility, sizeof(feasibility),
+                " [max violation %.3e %s %.1e = 10 x "
+                "constraint_tolerance]",
+                v.max, feasible ? "<=" : ">", tol_ok);
 
   // Like Ipopt's diverging_iterates_tol: NLopt on an unbounded problem stops "roundoff limited"
   // (or even converged) at an enormous point, which must not pass for a solution.
-  const bool diverged = !(std::abs(f) < kDivergence) ||
-                        !(result.x.lpNorm<Eigen::Infinity>() < kDivergence);
+  const bool diverged =
+      !(std::abs(f) < kDivergence) || !(result.x.lpNorm<Eigen::Infinity>() < kDivergence);
   switch (code) {
     case nlopt::SUCCESS:
     case nlopt::STOPVAL_REACHED:
@@ -326,8 +324,8 @@ SolveResult NloptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     case nlopt::MAXEVAL_REACHED: result.status = SolveStatus::kMaxIterations; break;
     case nlopt::MAXTIME_REACHED: result.status = SolveStatus::kMaxTime; break;
     case nlopt::FORCED_STOP:
-      result.status = problem.stop_requested() ? SolveStatus::kEvaluationError
-                                               : SolveStatus::kFailed;
+      result.status =
+          problem.stop_requested() ? SolveStatus::kEvaluationError : SolveStatus::kFailed;
       if (problem.stop_requested()) outcome += ": " + problem.stop_reason();
       if (problem.caller_stopped()) outcome += ": stopped by the caller";
       break;
@@ -355,24 +353,24 @@ SolveResult NloptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
 }  // namespace
 
 std::unique_ptr<NlpSolver> MakeNloptSlsqpSolver() {
-  return std::make_unique<NloptSolver>(
-      Method{"nlopt-slsqp", nlopt::LD_SLSQP, /*equalities=*/true, /*inner=*/false,
-             /*ftol_from_tolerance=*/true});
+  return std::make_unique<NloptSolver>(Method{"nlopt-slsqp", nlopt::LD_SLSQP, /*equalities=*/true,
+                                              /*inner=*/false,
+                                              /*ftol_from_tolerance=*/true});
 }
 std::unique_ptr<NlpSolver> MakeNloptAuglagSolver() {
-  return std::make_unique<NloptSolver>(
-      Method{"nlopt-auglag", nlopt::AUGLAG, /*equalities=*/true, /*inner=*/true,
-             /*ftol_from_tolerance=*/false});
+  return std::make_unique<NloptSolver>(Method{"nlopt-auglag", nlopt::AUGLAG, /*equalities=*/true,
+                                              /*inner=*/true,
+                                              /*ftol_from_tolerance=*/false});
 }
 std::unique_ptr<NlpSolver> MakeNloptMmaSolver() {
-  return std::make_unique<NloptSolver>(
-      Method{"nlopt-mma", nlopt::LD_MMA, /*equalities=*/false, /*inner=*/false,
-             /*ftol_from_tolerance=*/false});
+  return std::make_unique<NloptSolver>(Method{"nlopt-mma", nlopt::LD_MMA, /*equalities=*/false,
+                                              /*inner=*/false,
+                                              /*ftol_from_tolerance=*/false});
 }
 std::unique_ptr<NlpSolver> MakeNloptCcsaqSolver() {
-  return std::make_unique<NloptSolver>(
-      Method{"nlopt-ccsaq", nlopt::LD_CCSAQ, /*equalities=*/false, /*inner=*/false,
-             /*ftol_from_tolerance=*/false});
+  return std::make_unique<NloptSolver>(Method{"nlopt-ccsaq", nlopt::LD_CCSAQ, /*equalities=*/false,
+                                              /*inner=*/false,
+                                              /*ftol_from_tolerance=*/false});
 }
 
 }  // namespace sotp::internal

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "sotp/core/errors.h"
 #include "internal/option_parsing.h"
+#include "sotp/core/errors.h"
 #include "sotp/solvers/solver.h"
 
 namespace sotp {

@@ -56,15 +56,15 @@ const std::vector<Entry>& Entries() {
   static const std::vector<Entry> kEntries = {
       {"ipopt", "Ipopt interior point, sparse, exact Hessian (falls back to L-BFGS without one)",
        true},
-      {"ipopt-lbfgs", "Ipopt interior point, sparse, limited-memory (L-BFGS) Hessian always",
-       true},
+      {"ipopt-lbfgs", "Ipopt interior point, sparse, limited-memory (L-BFGS) Hessian always", true},
       {"nlopt-slsqp", "NLopt SLSQP, dense sequential quadratic programming, BFGS Hessian", false},
       {"nlopt-auglag",
-       "NLopt augmented Lagrangian; inner optimizer `inner`: slsqp (default), lbfgs or mma",
-       false},
+       "NLopt augmented Lagrangian; inner optimizer `inner`: slsqp (default), lbfgs or mma", false},
       {"nlopt-mma", "NLopt MMA (method of moving asymptotes); inequality constraints only", false},
-      {"nlopt-ccsaq", "NLopt CCSAQ (conservative quadratic approximations); inequality "
-       "constraints only", false},
+      {"nlopt-ccsaq",
+       "NLopt CCSAQ (conservative quadratic approximations); inequality "
+       "constraints only",
+       false},
   };
   return kEntries;
 }

@@ -67,13 +67,13 @@ double Num(const std::map<std::string, std::string>& row, const std::string& key
 }
 
 TEST_F(BenchCli, RadauDegreesAndCompressedHermiteSimpsonAreColumnsOfTheirOwn) {
-  const RunResult r = Bench(
-      "problems: [lq-scalar]\n"
-      "transcriptions: [hermite-simpson-compressed, radau, {name: radau, degree: 5}]\n"
-      "solvers: [ipopt]\n"
-      "solver_options: {tolerance: 1e-12}\n"
-      "intervals: [4]\n",
-      {"--no-plots"});
+  const RunResult r =
+      Bench("problems: [lq-scalar]\n"
+            "transcriptions: [hermite-simpson-compressed, radau, {name: radau, degree: 5}]\n"
+            "solvers: [ipopt]\n"
+            "solver_options: {tolerance: 1e-12}\n"
+            "intervals: [4]\n",
+            {"--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto rows = ReadCsv(dir_ / "out" / "bench.csv");
   ASSERT_EQ(rows.size(), 3u);
@@ -91,13 +91,12 @@ TEST_F(BenchCli, RadauDegreesAndCompressedHermiteSimpsonAreColumnsOfTheirOwn) {
 }
 
 TEST_F(BenchCli, MatrixRowsErrorsAndTrapezoidalOrder) {
-  const RunResult r = Bench(
-      "problems: [block-move, lq-scalar]\n"
-      "transcriptions: [trapezoidal, hermite-simpson]\n"
-      "solvers: [ipopt, nlopt-mma]\n"
-      "solver_options: {tolerance: 1e-10}\n"
-      "intervals: [10, 20]\n",
-      {"--no-plots"});
+  const RunResult r = Bench("problems: [block-move, lq-scalar]\n"
+                            "transcriptions: [trapezoidal, hermite-simpson]\n"
+                            "solvers: [ipopt, nlopt-mma]\n"
+                            "solver_options: {tolerance: 1e-10}\n"
+                            "intervals: [10, 20]\n",
+                            {"--no-plots"});
   // nlopt-mma refuses the collocation NLPs (their defects are equality rows): refused cells
   // are rows, not failures, so the run exits 0.
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -107,10 +106,10 @@ TEST_F(BenchCli, MatrixRowsErrorsAndTrapezoidalOrder) {
   ASSERT_EQ(rows.size(), 16u);
   std::map<std::string, double> err;
   for (const auto& row : rows) {
-    for (const char* col : {"problem", "transcription", "solver", "intervals", "variables",
-                            "constraints", "objective", "reference", "reference_source",
-                            "relative_error", "iterations", "setup_s", "solve_s", "eval_share",
-                            "status"}) {
+    for (const char* col :
+         {"problem", "transcription", "solver", "intervals", "variables", "constraints",
+          "objective", "reference", "reference_source", "relative_error", "iterations", "setup_s",
+          "solve_s", "eval_share", "status"}) {
       ASSERT_TRUE(row.count(col)) << col;
     }
     if (row.at("solver") == "nlopt-mma") {
@@ -130,8 +129,8 @@ TEST_F(BenchCli, MatrixRowsErrorsAndTrapezoidalOrder) {
   // trapezoidal converges with order 2 (error ratio 4 from 10 to 20 intervals).
   EXPECT_LT(err["block-move/hermite-simpson/10"], 1e-12);
   for (const char* p : {"block-move", "lq-scalar"}) {
-    const double ratio = err[std::string(p) + "/trapezoidal/10"] /
-                         err[std::string(p) + "/trapezoidal/20"];
+    const double ratio =
+        err[std::string(p) + "/trapezoidal/10"] / err[std::string(p) + "/trapezoidal/20"];
     EXPECT_NEAR(ratio, 4.0, 0.3) << p;
   }
   EXPECT_LT(err["lq-scalar/hermite-simpson/20"], err["lq-scalar/trapezoidal/20"] * 1e-3);
@@ -145,10 +144,10 @@ TEST_F(BenchCli, MatrixRowsErrorsAndTrapezoidalOrder) {
 // Without a known optimum (or with `reference.source: fine-mesh`) the reference is a solve on a
 // fine mesh; for lq-scalar it must agree with the analytic optimum (coth(1)/2).
 TEST_F(BenchCli, FineMeshReferenceAgreesWithTheAnalyticOptimum) {
-  const RunResult r = Bench(
-      "problems: [lq-scalar]\ntranscriptions: [hermite-simpson]\nintervals: [8]\n"
-      "reference: {source: fine-mesh, intervals: 200}\n",
-      {"--no-plots"});
+  const RunResult r =
+      Bench("problems: [lq-scalar]\ntranscriptions: [hermite-simpson]\nintervals: [8]\n"
+            "reference: {source: fine-mesh, intervals: 200}\n",
+            {"--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto rows = ReadCsv(dir_ / "out" / "bench.csv");
   ASSERT_EQ(rows.size(), 1u);
@@ -159,10 +158,9 @@ TEST_F(BenchCli, FineMeshReferenceAgreesWithTheAnalyticOptimum) {
 // The mesh axis as refinement tolerances: a tighter tolerance refines further and gets closer
 // to the published optimum (brachistochrone, trapezoidal, from 5 intervals).
 TEST_F(BenchCli, RefinementAxis) {
-  const RunResult r = Bench(
-      "problems: [brachistochrone]\ntranscriptions: [trapezoidal]\n"
-      "mesh_refinement: {tolerances: [1e-3, 1e-6], intervals: 5}\n",
-      {"--no-plots"});
+  const RunResult r = Bench("problems: [brachistochrone]\ntranscriptions: [trapezoidal]\n"
+                            "mesh_refinement: {tolerances: [1e-3, 1e-6], intervals: 5}\n",
+                            {"--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto rows = ReadCsv(dir_ / "out" / "bench.csv");
   ASSERT_EQ(rows.size(), 2u);
@@ -174,11 +172,11 @@ TEST_F(BenchCli, RefinementAxis) {
 
 // A cell whose solve fails is a row with its status; the others still run; exit 1.
 TEST_F(BenchCli, FailedCellIsARowNotAnAbort) {
-  const RunResult r = Bench(
-      "problems: [brachistochrone]\ntranscriptions: [hermite-simpson]\n"
-      "solvers: [{name: ipopt, label: starved, options: {max_iterations: 2}}, ipopt]\n"
-      "intervals: [10]\n",
-      {"--no-plots"});
+  const RunResult r =
+      Bench("problems: [brachistochrone]\ntranscriptions: [hermite-simpson]\n"
+            "solvers: [{name: ipopt, label: starved, options: {max_iterations: 2}}, ipopt]\n"
+            "intervals: [10]\n",
+            {"--no-plots"});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   const auto rows = ReadCsv(dir_ / "out" / "bench.csv");
   ASSERT_EQ(rows.size(), 2u);
@@ -226,9 +224,11 @@ const std::string kMesh = "intervals: [10]\n";
 INSTANTIATE_TEST_SUITE_P(
     Cases, BenchCliBadInput,
     ::testing::Values(
-        BadBench{"UnknownTranscription", "transcriptions: [trapezoidal, gauss]\n" + kMesh,
+        BadBench{"UnknownTranscription",
+                 "transcriptions: [trapezoidal, gauss]\n" + kMesh,
                  {"transcriptions[1]", "'gauss'"}},
-        BadBench{"RadauDegreeZero", "transcriptions: [radau, {name: radau, degree: 0}]\n" + kMesh,
+        BadBench{"RadauDegreeZero",
+                 "transcriptions: [radau, {name: radau, degree: 0}]\n" + kMesh,
                  {"transcriptions[1].degree", "0"}},
         BadBench{"RadauDegreeNotAnInteger",
                  "transcriptions: [{name: radau, degree: 2.5}]\n" + kMesh,
@@ -237,30 +237,38 @@ INSTANTIATE_TEST_SUITE_P(
                  "transcriptions: [{name: hermite-simpson, degree: 3}]\n" + kMesh,
                  {"transcriptions[0].degree", "only radau"}},
         BadBench{"UnknownSolver", "solvers: [snopt]\n" + kMesh, {"solvers[0]", "'snopt'"}},
-        BadBench{"UnknownSolverOption", "solvers: [{name: nlopt-mma, options: {ftol_rell: 1}}]\n" +
-                                            kMesh,
+        BadBench{"UnknownSolverOption",
+                 "solvers: [{name: nlopt-mma, options: {ftol_rell: 1}}]\n" + kMesh,
                  {"solvers[0].options", "ftol_rell", "similar options: ftol_rel"}},
-        BadBench{"UnknownCommonOption", "solver_options: {mu_strategi: adaptive}\n" + kMesh,
+        BadBench{"UnknownCommonOption",
+                 "solver_options: {mu_strategi: adaptive}\n" + kMesh,
                  {"solver_options", "mu_strategi", "mu_strategy"}},
-        BadBench{"UnknownProblem", "problems: [block-move, nope]\n" + kMesh,
-                 {"problems[1]", "'nope'"}},
-        BadBench{"PluginNotFound", "problems: [{plugin: missing.so}]\n" + kMesh,
+        BadBench{
+            "UnknownProblem", "problems: [block-move, nope]\n" + kMesh, {"problems[1]", "'nope'"}},
+        BadBench{"PluginNotFound",
+                 "problems: [{plugin: missing.so}]\n" + kMesh,
                  {"problems[0].plugin", "missing.so", "no such file"}},
         BadBench{"IntervalsZero", "intervals: [10, 0]\n", {"intervals[1]", "'0'"}},
         BadBench{"IntervalsNotANumber", "intervals: ten\n", {"intervals", "'ten'"}},
         BadBench{"NoMeshAxis", "problems: [block-move]\n", {"intervals", "required"}},
-        BadBench{"BothMeshAxes", kMesh + "mesh_refinement: {tolerances: [1e-3]}\n",
+        BadBench{"BothMeshAxes",
+                 kMesh + "mesh_refinement: {tolerances: [1e-3]}\n",
                  {"intervals", "mesh_refinement", "not both"}},
-        BadBench{"RefinementToleranceNegative", "mesh_refinement: {tolerances: [1e-3, -1]}\n",
+        BadBench{"RefinementToleranceNegative",
+                 "mesh_refinement: {tolerances: [1e-3, -1]}\n",
                  {"mesh_refinement.tolerances[1]", "'-1'"}},
-        BadBench{"ReferenceSource", kMesh + "reference: {source: guess}\n",
+        BadBench{"ReferenceSource",
+                 kMesh + "reference: {source: guess}\n",
                  {"reference.source", "'guess'"}},
-        BadBench{"ReferenceIntervalsZero", kMesh + "reference: {intervals: 0}\n",
+        BadBench{"ReferenceIntervalsZero",
+                 kMesh + "reference: {intervals: 0}\n",
                  {"reference.intervals", "0"}},
         BadBench{"UnknownKey", kMesh + "solverz: [ipopt]\n", {"solverz"}},
-        BadBench{"UnknownSolverKey", "solvers: [{name: ipopt, option: {}}]\n" + kMesh,
+        BadBench{"UnknownSolverKey",
+                 "solvers: [{name: ipopt, option: {}}]\n" + kMesh,
                  {"solvers[0].option"}},
-        BadBench{"DuplicateLabel", "solvers: [ipopt, ipopt]\n" + kMesh,
+        BadBench{"DuplicateLabel",
+                 "solvers: [ipopt, ipopt]\n" + kMesh,
                  {"solvers[1]", "'ipopt'", "twice"}},
         BadBench{"CellTimeLimit", kMesh + "cell_time_limit_s: 0\n", {"cell_time_limit_s", "0"}}),
     [](const ::testing::TestParamInfo<BadBench>& param_info) { return param_info.param.name; });

@@ -44,8 +44,8 @@ class Hardening : public sotp::testing::CliTest {
     a.insert(a.end(), extra.begin(), extra.end());
     const RunResult r = RunSotp(a);
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find(needle), std::string::npos)
-        << "expected '" << needle << "' in:\n" << r.output;
+    EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in:\n"
+                                                        << r.output;
     EXPECT_FALSE(fs::exists(Out())) << "bad input must not write anything";
     return r;
   }
@@ -80,8 +80,7 @@ TEST_F(Hardening, SolveSizesAboveTheMemoryBudget) {
            {"intervals=1000000000"});
   SolveBad("intervals = 1e+07", {"intervals=10000000"});
   SolveBad("GB", {"intervals=10000000"});
-  SolveBad("mesh_refinement.max_intervals = 1e+08",
-           {"mesh_refinement.max_intervals=100000000"});
+  SolveBad("mesh_refinement.max_intervals = 1e+08", {"mesh_refinement.max_intervals=100000000"});
   SolveBad("mesh_refinement.max_intervals: must be a positive integer",
            {"mesh_refinement.max_intervals=0"});
 }
@@ -94,8 +93,7 @@ TEST_F(Hardening, PlanSizesAboveTheMemoryBudget) {
   PlanBad("pp.max_nodes = 10: must exceed the 20 initial nodes of pp.intervals = 19",
           {"pp.max_nodes=10"});
   PlanBad("tp.grid_per_phase = 1e+08: the trajectory-planning NLP", {"tp.grid_per_phase=1e8"});
-  PlanBad("tp.intervals_per_phase = 1e+08",
-          {"tp.formulation=full", "tp.intervals_per_phase=1e8"});
+  PlanBad("tp.intervals_per_phase = 1e+08", {"tp.formulation=full", "tp.intervals_per_phase=1e8"});
 }
 
 // Sampling keys have documented ranges; the limit check may not be coarser than the servo.
@@ -133,9 +131,9 @@ TEST_F(Hardening, DurationBudgetsAfterTheSolve) {
 
 // An unconverged PP hands no mesh to TP (a path doubling back: 1531 phases, minutes of TP).
 TEST_F(Hardening, UnconvergedPathPlanningSkipsTp) {
-  const auto j = ExpectFailedRun({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots",
-                                  "--set", "pp.max_iterations=1"},
-                                 "pp-not-converged", "not converged after 1 iterations");
+  const auto j = ExpectFailedRun(
+      {"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--set", "pp.max_iterations=1"},
+      "pp-not-converged", "not converged after 1 iterations");
   EXPECT_EQ(j["tp"]["status"], "not-run");
   EXPECT_NE(j["tp"]["message"].get<std::string>().find("TP is not run"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "out" / "key_nodes.csv"));
@@ -144,8 +142,8 @@ TEST_F(Hardening, UnconvergedPathPlanningSkipsTp) {
 // --max-time / time_budget_s stop the solve and the refinement with the exit-1 outputs.
 TEST_F(Hardening, WallTimeBudget) {
   // 400 intervals: the first PP solve takes longer than the budget and stops at it.
-  ExpectFailedRun({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--max-time",
-                   "0.01", "--set", "pp.intervals=400"},
+  ExpectFailedRun({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--max-time", "0.01",
+                   "--set", "pp.intervals=400"},
                   "pp-failed", "wall-time limit");
   fs::remove_all(Out());
   const nlohmann::json j = ExpectFailedRun(
@@ -170,8 +168,7 @@ TEST_F(Hardening, OutputDirectoryCheckedFirst) {
     const std::string cfg = WriteConfig(command == "plan" ? kCircle : kBlockMove);
     ExpectBadInput(command, cfg, "--out '" + file.string() + "': exists and is not a directory",
                    {"--out", file.string()});
-    ExpectBadInput(command, cfg, "which is not a directory",
-                   {"--out", (file / "sub").string()});
+    ExpectBadInput(command, cfg, "which is not a directory", {"--out", (file / "sub").string()});
     ExpectBadInput(command, cfg, "--out: an empty output directory name", {"--out", ""});
     ExpectBadInput(command, cfg, "--out '/proc/x/y': cannot create", {"--out", "/proc/x/y"});
     ExpectBadInput(command, cfg, "--out '/proc': the output directory is not writable",
@@ -180,9 +177,9 @@ TEST_F(Hardening, OutputDirectoryCheckedFirst) {
   EXPECT_EQ(ReadFile(file), "keep me\n");
   // The probe leaves no directory behind, also when the input is refused after it (a backend
   // that cannot take the problem's equality rows says so when the solve is set up).
-  const RunResult r = RunSotp({"solve", WriteConfig(kBlockMove), "--out",
-                               (dir_ / "new" / "deeper").string(), "--set",
-                               "solver.name=nlopt-mma"});
+  const RunResult r =
+      RunSotp({"solve", WriteConfig(kBlockMove), "--out", (dir_ / "new" / "deeper").string(),
+               "--set", "solver.name=nlopt-mma"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "new")) << r.output;
 }
@@ -231,7 +228,8 @@ TEST_F(Hardening, UrdfWithNonFiniteNumbers) {
   const RunResult r = RunSotp({"model", nan_mass, "--info"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("link 'joint1_link' <inertial><mass>: attribute value='nan'"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   ExpectBadInput("plan", WriteConfig(std::string("model: nan_mass.urdf\n") + (kCircle + 13)),
                  "model: " + nan_mass + ": link 'joint1_link' <inertial><mass>");
   const RunResult inf = RunSotp({"model", with("ixx", "inf", "inf_inertia.urdf"), "--info"});
@@ -240,8 +238,7 @@ TEST_F(Hardening, UrdfWithNonFiniteNumbers) {
       << inf.output;
   const RunResult lim = RunSotp({"model", with("velocity", "nan", "nan_limit.urdf"), "--info"});
   EXPECT_EQ(lim.exit_code, 2) << lim.output;
-  EXPECT_NE(lim.output.find("<limit>: attribute velocity='nan'"), std::string::npos)
-      << lim.output;
+  EXPECT_NE(lim.output.find("<limit>: attribute velocity='nan'"), std::string::npos) << lim.output;
 }
 
 // Ipopt options that fail only at the solve are named before it.

@@ -34,7 +34,8 @@ class PluginCli : public sotp::testing::CliTest {
 const std::string kExample = SOTP_EXAMPLE_PLUGIN;
 
 TEST_F(PluginCli, ExamplePluginProblemsReachTheirOptima) {
-  RunResult r = Solve("problem: {plugin: " + kExample + ", name: min-time-double-integrator}\n"
+  RunResult r = Solve("problem: {plugin: " + kExample +
+                      ", name: min-time-double-integrator}\n"
                       "intervals: 40\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   nlohmann::json j = Summary();
@@ -47,7 +48,7 @@ TEST_F(PluginCli, ExamplePluginProblemsReachTheirOptima) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   j = Summary();
   EXPECT_NEAR(j["objective"].get<double>(), 1.0, 1e-8);  // u* = 1
-  EXPECT_EQ(j["intervals"], 10);                          // the plugin's default mesh
+  EXPECT_EQ(j["intervals"], 10);                         // the plugin's default mesh
 }
 
 TEST_F(PluginCli, RelativePathIsTakenFromTheConfigsFolder) {
@@ -88,11 +89,11 @@ TEST_F(PluginCli, PluginThatThrowsAtLoad) {
 }
 
 TEST_F(PluginCli, BenchTakesPluginProblems) {
-  const RunResult r = RunSotp(
-      {"bench",
-       WriteConfig("problems: [{plugin: " + kExample + ", name: scalar-effort}, block-move]\n"
-                   "transcriptions: [hermite-simpson]\nintervals: [4]\n"),
-       "--out", Out(), "--no-plots"});
+  const RunResult r = RunSotp({"bench",
+                               WriteConfig("problems: [{plugin: " + kExample +
+                                           ", name: scalar-effort}, block-move]\n"
+                                           "transcriptions: [hermite-simpson]\nintervals: [4]\n"),
+                               "--out", Out(), "--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("plugin:" + fs::path(kExample).filename().string() + ":scalar-effort"),
             std::string::npos)

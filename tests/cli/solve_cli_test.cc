@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli_runner.h"
 #include <sys/wait.h>
+#include "cli_runner.h"
 
 #include <algorithm>
 #include <array>
@@ -28,19 +28,18 @@ using sotp::testing::RunSotp;
 // A fresh directory per test, removed afterwards.
 class SolveCli : public sotp::testing::CliTest {};
 
-constexpr const char* kBlockMove =
-    "problem: block-move\n"
-    "transcription: hermite-simpson\n"
-    "intervals: 20\n"
-    "solver: {name: ipopt}\n";
+constexpr const char* kBlockMove = "problem: block-move\n"
+                                   "transcription: hermite-simpson\n"
+                                   "intervals: 20\n"
+                                   "solver: {name: ipopt}\n";
 
 TEST_F(SolveCli, BlockMoveWritesSummaryAndSolution) {
   const RunResult r = RunSotp({"solve", WriteConfig(kBlockMove), "--out", Out()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = Summary();
-  for (const char* key : {"status", "objective", "final_time", "intervals", "transcription",
-                          "solver", "iterations", "solve_time_s", "max_constraint_violation",
-                          "max_defect"}) {
+  for (const char* key :
+       {"status", "objective", "final_time", "intervals", "transcription", "solver", "iterations",
+        "solve_time_s", "max_constraint_violation", "max_defect"}) {
     EXPECT_TRUE(j.contains(key)) << "summary.json lacks '" << key << "':\n" << j.dump(2);
   }
   EXPECT_EQ(j["status"], "solved");
@@ -67,7 +66,7 @@ TEST_F(SolveCli, BlockMoveWritesSummaryAndSolution) {
     last = line;
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), 3) << line;
   }
-  EXPECT_EQ(rows, 2 * 20 + 1);  // Hermite–Simpson: nodes and midpoints
+  EXPECT_EQ(rows, 2 * 20 + 1);         // Hermite–Simpson: nodes and midpoints
   EXPECT_EQ(last.substr(0, 2), "1,");  // ends at t = 1
   // Written whole (write then rename): no temporary file left beside the outputs.
   std::vector<std::string> files;
@@ -77,8 +76,8 @@ TEST_F(SolveCli, BlockMoveWritesSummaryAndSolution) {
 }
 
 TEST_F(SolveCli, MaximizationReportsTheMaximizedValue) {
-  const RunResult r = RunSotp({"solve", WriteConfig("problem: double-integrator\nintervals: 20\n"),
-                               "--out", Out()});
+  const RunResult r = RunSotp(
+      {"solve", WriteConfig("problem: double-integrator\nintervals: 20\n"), "--out", Out()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = Summary();
   EXPECT_NEAR(j["objective"].get<double>(), 0.25, 0.25 * 1e-3) << j.dump(2);
@@ -125,9 +124,8 @@ TEST_F(SolveCli, RadauWithADegreeAndCompressedHermiteSimpson) {
   const std::string csv = ReadFile(dir_ / "out" / "solution.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 9 + 8 * 3);  // nodes + LGR points
 
-  const RunResult c =
-      RunSotp({"solve", WriteConfig("problem: lq-scalar\nintervals: 8\n"), "--out", Out(),
-               "--set", "transcription=hermite-simpson-compressed"});
+  const RunResult c = RunSotp({"solve", WriteConfig("problem: lq-scalar\nintervals: 8\n"), "--out",
+                               Out(), "--set", "transcription=hermite-simpson-compressed"});
   ASSERT_EQ(c.exit_code, 0) << c.output;
   EXPECT_EQ(Summary()["transcription"], "hermite-simpson-compressed");
   const std::string csv2 = ReadFile(dir_ / "out" / "solution.csv");
@@ -135,11 +133,11 @@ TEST_F(SolveCli, RadauWithADegreeAndCompressedHermiteSimpson) {
 }
 
 TEST_F(SolveCli, MeshRefinementReportsEachIteration) {
-  const RunResult r = RunSotp(
-      {"solve",
-       WriteConfig("problem: bryson-denham\nintervals: 10\n"
-                   "mesh_refinement: {tolerance: 1e-5, max_iterations: 4}\n"),
-       "--out", Out()});
+  const RunResult r =
+      RunSotp({"solve",
+               WriteConfig("problem: bryson-denham\nintervals: 10\n"
+                           "mesh_refinement: {tolerance: 1e-5, max_iterations: 4}\n"),
+               "--out", Out()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = Summary();
   ASSERT_TRUE(j.contains("mesh_refinement")) << j.dump(2);
@@ -156,8 +154,8 @@ TEST_F(SolveCli, MeshRefinementReportsEachIteration) {
 }
 
 TEST_F(SolveCli, SolverFailureExitsOneAndStillWritesTheSummary) {
-  const RunResult r = RunSotp({"solve", WriteConfig("problem: robot-arm\nintervals: 20\n"),
-                               "--out", Out(), "--set", "solver.options.max_iterations=2"});
+  const RunResult r = RunSotp({"solve", WriteConfig("problem: robot-arm\nintervals: 20\n"), "--out",
+                               Out(), "--set", "solver.options.max_iterations=2"});
   ASSERT_EQ(r.exit_code, 1) << r.output;
   const nlohmann::json j = Summary();
   EXPECT_EQ(j["status"], "max-iterations") << j.dump(2);
@@ -169,12 +167,13 @@ TEST_F(SolveCli, SolverFailureExitsOneAndStillWritesTheSummary) {
 TEST_F(SolveCli, ListPrintsEveryProblemTranscriptionAndSolver) {
   const RunResult r = RunSotp({"solve", "--list"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* name : {"problems:", "block-move\t", "lq-scalar\t", "bryson-denham\t",
-                           "brachistochrone\t", "double-integrator\t", "robot-arm\t",
-                           "cart-pole\t", "transcriptions:", "trapezoidal\t",
-                           "hermite-simpson\t", "hermite-simpson-compressed\t", "radau\t",
-                           "solvers:", "ipopt\t", "ipopt-lbfgs\t",
-                           "nlopt-slsqp\t", "nlopt-auglag\t", "nlopt-mma\t", "nlopt-ccsaq\t"}) {
+  for (const char* name : {"problems:",       "block-move\t",      "lq-scalar\t",
+                           "bryson-denham\t", "brachistochrone\t", "double-integrator\t",
+                           "robot-arm\t",     "cart-pole\t",       "transcriptions:",
+                           "trapezoidal\t",   "hermite-simpson\t", "hermite-simpson-compressed\t",
+                           "radau\t",         "solvers:",          "ipopt\t",
+                           "ipopt-lbfgs\t",   "nlopt-slsqp\t",     "nlopt-auglag\t",
+                           "nlopt-mma\t",     "nlopt-ccsaq\t"}) {
     EXPECT_NE(r.output.find(name), std::string::npos) << name << " missing from:\n" << r.output;
   }
 }
@@ -186,8 +185,9 @@ TEST_F(SolveCli, ListOfOneKindHasOneLinePerMethod) {
        {"ipopt", "ipopt-lbfgs", "nlopt-slsqp", "nlopt-auglag", "nlopt-mma", "nlopt-ccsaq"}},
       {"--list-transcriptions",
        {"trapezoidal", "hermite-simpson", "hermite-simpson-compressed", "radau"}},
-      {"--list-problems", {"block-move", "lq-scalar", "bryson-denham", "brachistochrone",
-                           "double-integrator", "robot-arm", "cart-pole"}}};
+      {"--list-problems",
+       {"block-move", "lq-scalar", "bryson-denham", "brachistochrone", "double-integrator",
+        "robot-arm", "cart-pole"}}};
   for (const auto& [flag, names] : kinds) {
     const RunResult r = RunSotp({"solve", flag});
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -252,84 +252,134 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"TopLevelNotAMap", "- block-move\n", {}, {"top level"}},
         // A YAML alias to its own anchor used to overflow the stack in the key checker.
         BadInput{"SelfReferencingAlias",
-                 kBase + "mesh_refinement: &m {tolerance: 1e-6, foo: *m}\n", {},
+                 kBase + "mesh_refinement: &m {tolerance: 1e-6, foo: *m}\n",
+                 {},
                  {"mesh_refinement.foo", "refers to a map that encloses it"}},
-        BadInput{"DuplicateKey", kBase + "problem: lq-scalar\n", {},
-                 {"duplicate key 'problem'"}},
+        BadInput{"DuplicateKey", kBase + "problem: lq-scalar\n", {}, {"duplicate key 'problem'"}},
         BadInput{"MissingProblem", "intervals: 10\n", {}, {"problem", "missing"}},
-        BadInput{"UnknownProblem", "problem: no-such-problem\n", {}, {"problem", "no-such-problem"}},
+        BadInput{
+            "UnknownProblem", "problem: no-such-problem\n", {}, {"problem", "no-such-problem"}},
         BadInput{"UnknownSolver", kBase + "solver: {name: cplex}\n", {}, {"solver.name", "cplex"}},
-        BadInput{"UnknownTranscription", kBase + "transcription: euler\n", {},
+        BadInput{"UnknownTranscription",
+                 kBase + "transcription: euler\n",
+                 {},
                  {"transcription", "euler"}},
-        BadInput{"UnknownTranscriptionInMap", kBase + "transcription: {name: gauss}\n", {},
+        BadInput{"UnknownTranscriptionInMap",
+                 kBase + "transcription: {name: gauss}\n",
+                 {},
                  {"transcription.name", "gauss"}},
-        BadInput{"RadauDegreeZero", kBase + "transcription: {name: radau, degree: 0}\n", {},
+        BadInput{"RadauDegreeZero",
+                 kBase + "transcription: {name: radau, degree: 0}\n",
+                 {},
                  {"transcription.degree", "0"}},
-        BadInput{"RadauDegreeNegative", kBase + "transcription: {name: radau, degree: -2}\n", {},
+        BadInput{"RadauDegreeNegative",
+                 kBase + "transcription: {name: radau, degree: -2}\n",
+                 {},
                  {"transcription.degree", "-2"}},
         BadInput{"RadauDegreeNotAnInteger",
-                 kBase + "transcription: {name: radau, degree: 3.5}\n", {},
+                 kBase + "transcription: {name: radau, degree: 3.5}\n",
+                 {},
                  {"transcription.degree", "3.5"}},
-        BadInput{"RadauDegreeNotANumber", kBase + "transcription: {name: radau, degree: four}\n",
-                 {}, {"transcription.degree", "four"}},
-        BadInput{"RadauDegreeSet", kBase + "transcription: {name: radau}\n",
-                 {"transcription.degree=0"}, {"transcription.degree", "0"}},
+        BadInput{"RadauDegreeNotANumber",
+                 kBase + "transcription: {name: radau, degree: four}\n",
+                 {},
+                 {"transcription.degree", "four"}},
+        BadInput{"RadauDegreeSet",
+                 kBase + "transcription: {name: radau}\n",
+                 {"transcription.degree=0"},
+                 {"transcription.degree", "0"}},
         BadInput{"DegreeOnTrapezoidal",
-                 kBase + "transcription: {name: trapezoidal, degree: 2}\n", {},
+                 kBase + "transcription: {name: trapezoidal, degree: 2}\n",
+                 {},
                  {"transcription.degree", "only radau"}},
         BadInput{"UnknownTranscriptionKey",
-                 kBase + "transcription: {name: radau, order: 2}\n", {},
+                 kBase + "transcription: {name: radau, order: 2}\n",
+                 {},
                  {"transcription", "order"}},
         BadInput{"UnknownTopLevelKey", kBase + "intervalz: 10\n", {}, {"intervalz"}},
-        BadInput{"UnknownSectionKey", kBase + "mesh_refinement: {tolerance: 1e-6, tol: 2}\n", {},
+        BadInput{"UnknownSectionKey",
+                 kBase + "mesh_refinement: {tolerance: 1e-6, tol: 2}\n",
+                 {},
                  {"mesh_refinement.tol"}},
-        BadInput{"UnknownSolverOptionIpopt", kBase + "solver: {options: {no_such_option: 3}}\n",
-                 {}, {"solver.options", "no_such_option", "3"}},
-        BadInput{"UnknownSolverOptionSlsqp",
-                 kBase + "solver: {name: nlopt-slsqp, options: {no_such_option: 3}}\n", {},
+        BadInput{"UnknownSolverOptionIpopt",
+                 kBase + "solver: {options: {no_such_option: 3}}\n",
+                 {},
                  {"solver.options", "no_such_option", "3"}},
-        BadInput{"IntervalsNotANumber", "problem: block-move\nintervals: abc\n", {},
+        BadInput{"UnknownSolverOptionSlsqp",
+                 kBase + "solver: {name: nlopt-slsqp, options: {no_such_option: 3}}\n",
+                 {},
+                 {"solver.options", "no_such_option", "3"}},
+        BadInput{"IntervalsNotANumber",
+                 "problem: block-move\nintervals: abc\n",
+                 {},
                  {"intervals", "abc"}},
-        BadInput{"IntervalsNotAnInteger", "problem: block-move\nintervals: 2.5\n", {},
+        BadInput{"IntervalsNotAnInteger",
+                 "problem: block-move\nintervals: 2.5\n",
+                 {},
                  {"intervals", "2.5"}},
         BadInput{"IntervalsZero", "problem: block-move\nintervals: 0\n", {}, {"intervals", "0"}},
-        BadInput{"IntervalsNegative", "problem: block-move\nintervals: -4\n", {},
-                 {"intervals", "-4"}},
+        BadInput{
+            "IntervalsNegative", "problem: block-move\nintervals: -4\n", {}, {"intervals", "-4"}},
         BadInput{"IntervalsSetAbc", kBase, {"intervals=abc"}, {"intervals", "abc"}},
-        BadInput{"HslLinearSolver", kBase + "solver: {options: {linear_solver: ma57}}\n", {},
+        BadInput{"HslLinearSolver",
+                 kBase + "solver: {options: {linear_solver: ma57}}\n",
+                 {},
                  {"solver.options", "linear_solver", "ma57"}},
-        BadInput{"SolverOptionWrongType", kBase + "solver: {options: {tolerance: abc}}\n", {},
+        BadInput{"SolverOptionWrongType",
+                 kBase + "solver: {options: {tolerance: abc}}\n",
+                 {},
                  {"solver.options", "tolerance", "abc"}},
-        BadInput{"IpoptOptionWrongType", kBase + "solver: {options: {mu_init: fast}}\n", {},
+        BadInput{"IpoptOptionWrongType",
+                 kBase + "solver: {options: {mu_init: fast}}\n",
+                 {},
                  {"solver.options", "mu_init", "fast"}},
-        BadInput{"HessianWrongValue", kBase + "solver: {options: {hessian: sometimes}}\n", {},
+        BadInput{"HessianWrongValue",
+                 kBase + "solver: {options: {hessian: sometimes}}\n",
+                 {},
                  {"solver.options", "hessian", "sometimes"}},
-        BadInput{"RefinementTolerance", kBase + "mesh_refinement: {tolerance: -1}\n", {},
+        BadInput{"RefinementTolerance",
+                 kBase + "mesh_refinement: {tolerance: -1}\n",
+                 {},
                  {"mesh_refinement.tolerance", "-1"}},
-        BadInput{"DerivativesWrongValue", kBase + "derivatives: symbolic\n", {},
+        BadInput{"DerivativesWrongValue",
+                 kBase + "derivatives: symbolic\n",
+                 {},
                  {"derivatives", "symbolic"}},
         BadInput{"SetWithoutEquals", kBase, {"intervals"}, {"--set", "intervals"}},
         BadInput{"SetUnknownKey", kBase, {"solver.nam=ipopt"}, {"solver.nam"}},
         BadInput{"SolverNotAMap", kBase + "solver: nlopt-slsqp\n", {}, {"solver", "nlopt-slsqp"}},
-        BadInput{"RefinementNotAMap", kBase + "mesh_refinement: 1e-3\n", {},
+        BadInput{"RefinementNotAMap",
+                 kBase + "mesh_refinement: 1e-3\n",
+                 {},
                  {"mesh_refinement", "1e-3"}},
-        BadInput{"SolverOptionsNotAMap", kBase + "solver: {options: 5}\n", {},
-                 {"solver.options", "5"}},
+        BadInput{
+            "SolverOptionsNotAMap", kBase + "solver: {options: 5}\n", {}, {"solver.options", "5"}},
         BadInput{"RefinementIterationsNotAnInteger",
-                 kBase + "mesh_refinement: {max_iterations: 2.5}\n", {},
+                 kBase + "mesh_refinement: {max_iterations: 2.5}\n",
+                 {},
                  {"mesh_refinement.max_iterations", "2.5"}},
-        BadInput{"IntervalsSequence", "problem: block-move\nintervals: [10]\n", {},
+        BadInput{"IntervalsSequence",
+                 "problem: block-move\nintervals: [10]\n",
+                 {},
                  {"intervals", "[10]"}},
-        BadInput{"ProblemMapWithoutPlugin", "problem: {name: block-move}\n", {},
+        BadInput{"ProblemMapWithoutPlugin",
+                 "problem: {name: block-move}\n",
+                 {},
                  {"problem.plugin", "missing"}},
-        BadInput{"ProblemMapUnknownKey", "problem: {plugin: x.so, nam: y}\n", {},
-                 {"problem.nam"}},
-        BadInput{"PluginNotFound", "problem: {plugin: no_such_lib.so}\n", {},
+        BadInput{"ProblemMapUnknownKey", "problem: {plugin: x.so, nam: y}\n", {}, {"problem.nam"}},
+        BadInput{"PluginNotFound",
+                 "problem: {plugin: no_such_lib.so}\n",
+                 {},
                  {"problem.plugin", "no_such_lib.so", "no such file"}},
-        BadInput{"MmaOnEqualities", kBase + "solver: {name: nlopt-mma}\n", {},
+        BadInput{"MmaOnEqualities",
+                 kBase + "solver: {name: nlopt-mma}\n",
+                 {},
                  {"solver.name", "nlopt-mma", "equality", "nlopt-auglag"}},
-        BadInput{"UnknownAuglagInner", kBase + "solver: {name: nlopt-auglag, options: "
-                 "{inner: newton}}\n", {}, {"solver.options", "inner", "newton"}},
+        BadInput{"UnknownAuglagInner",
+                 kBase + "solver: {name: nlopt-auglag, options: "
+                         "{inner: newton}}\n",
+                 {},
+                 {"solver.options", "inner", "newton"}},
         BadInput{"SetUnknownSolver", kBase, {"solver.name=snopt"}, {"solver.name", "snopt"}}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) { return param_info.param.name; });
 

@@ -2,8 +2,8 @@
 // Test helper: runs the built `sotp` binary (SOTP_CLI_PATH, a compile definition of the test)
 // in a child process and captures its exit code and output.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cstdio>

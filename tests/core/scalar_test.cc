@@ -57,7 +57,8 @@ struct Powers {
   template <typename T>
   bool operator()(const T* z, T* out) const {
     using std::pow;
-    out[0] = pow(2.0, z[0]) + pow(z[1], 2) + pow(z[1], 2.5) + pow(z[0] * z[0] + 0.5, z[1]) + pow(3, z[2]);
+    out[0] = pow(2.0, z[0]) + pow(z[1], 2) + pow(z[1], 2.5) + pow(z[0] * z[0] + 0.5, z[1]) +
+             pow(3, z[2]);
     out[1] = std::pow(z[1], 3) + std::sqrt(z[1] * z[1] + 1.0) + std::exp(z[0]) * std::sin(z[2]) +
              std::log(z[1]) + std::cos(z[0]) + std::atan2(z[2], 2.0) + atan2(1, z[0]) +
              std::hypot(z[0], 3.0);

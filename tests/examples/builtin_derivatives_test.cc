@@ -120,13 +120,13 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 
 INSTANTIATE_TEST_SUITE_P(AllBuiltins, BuiltinDerivatives, ::testing::ValuesIn(AllCases()),
                          CaseName);
-INSTANTIATE_TEST_SUITE_P(
-    FreeFinalTime, FreeFinalTimeDerivatives,
-    ::testing::Values(Case{"brachistochrone", TranscriptionKind::kHermiteSimpson},
-                      Case{"brachistochrone", TranscriptionKind::kTrapezoidal},
-                      Case{"robot-arm", TranscriptionKind::kHermiteSimpson},
-                      Case{"robot-arm", TranscriptionKind::kTrapezoidal}),
-    CaseName);
+INSTANTIATE_TEST_SUITE_P(FreeFinalTime, FreeFinalTimeDerivatives,
+                         ::testing::Values(Case{"brachistochrone",
+                                                TranscriptionKind::kHermiteSimpson},
+                                           Case{"brachistochrone", TranscriptionKind::kTrapezoidal},
+                                           Case{"robot-arm", TranscriptionKind::kHermiteSimpson},
+                                           Case{"robot-arm", TranscriptionKind::kTrapezoidal}),
+                         CaseName);
 
 }  // namespace
 }  // namespace sotp

@@ -1,6 +1,6 @@
 // Known-answer suite: every built-in problem with a reference value, under every transcription
-// and the backends that take it where the size allows, solved through the one-call driver (SolveOcp), and
-// the two backends against each other on the same NLP.
+// and the backends that take it where the size allows, solved through the one-call driver
+// (SolveOcp), and the two backends against each other on the same NLP.
 //
 // Tolerances are the issue's (relative): block-move 1e-6, lq-scalar 1e-8, Bryson–Denham 1e-3,
 // brachistochrone tf 1e-4, double integrator 1e-3, robot arm 1e-3. Hermite–Simpson meets them on
@@ -57,8 +57,8 @@ void PrintTo(const Case& c, std::ostream* os) {
       << " intervals / tol " << c.tolerance;
 }
 
-std::string CaseName(const std::string& problem, TranscriptionKind kind,
-                     const std::string& solver, int intervals) {
+std::string CaseName(const std::string& problem, TranscriptionKind kind, const std::string& solver,
+                     int intervals) {
   std::string n = problem + "_" + ToString(kind) + "_" + solver + "_" + std::to_string(intervals);
   for (char& c : n) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
@@ -226,9 +226,9 @@ TEST(OtherBackends, AugmentedLagrangianReachesBlockMove) {
 }
 
 TEST(BuiltinProblems, RegistryListsTheSevenProblemsWithTheIssuesReferences) {
-  const std::vector<std::string> expected = {"block-move",      "lq-scalar",
-                                             "bryson-denham",   "brachistochrone",
-                                             "double-integrator", "robot-arm", "cart-pole"};
+  const std::vector<std::string> expected = {
+      "block-move",        "lq-scalar", "bryson-denham", "brachistochrone",
+      "double-integrator", "robot-arm", "cart-pole"};
   EXPECT_EQ(examples::ProblemNames(), expected);
   for (const auto& name : expected) {
     const examples::BuiltinProblem bp = examples::MakeProblem(name);
@@ -266,7 +266,8 @@ TEST(BuiltinProblems, LqScalarExactStateMeetsTheBoundaryConditionsAndOde) {
   const double h = 1e-4;
   for (double t : {0.2, 0.5, 0.9}) {  // x'' = x
     const double xpp = (examples::LqScalarExactState(t + h) - 2 * examples::LqScalarExactState(t) +
-                        examples::LqScalarExactState(t - h)) / (h * h);
+                        examples::LqScalarExactState(t - h)) /
+                       (h * h);
     EXPECT_NEAR(xpp, examples::LqScalarExactState(t), 1e-6);
   }
 }

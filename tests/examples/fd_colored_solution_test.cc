@@ -39,8 +39,7 @@ TEST_P(FdColoredSolution, SameObjectiveAsAd) {
   EXPECT_LE(rel, 1e-6) << "ad " << ad.objective << " fd-colored " << fd.objective;
 }
 
-INSTANTIATE_TEST_SUITE_P(Builtins, FdColoredSolution,
-                         ::testing::ValuesIn(examples::ProblemNames()),
+INSTANTIATE_TEST_SUITE_P(Builtins, FdColoredSolution, ::testing::ValuesIn(examples::ProblemNames()),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n) {

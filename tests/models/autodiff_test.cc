@@ -125,8 +125,9 @@ TEST_P(Autodiff, DynamicsIdentitiesHold) {
     const Eigen::VectorXd h = nonlinear_effects(model, q, qd);
     EXPECT_TRUE(NearRel(M * qdd + h, tau, 1e-12));
     EXPECT_TRUE(NearRel(forward_dynamics(model, q, qd, tau), qdd, 1e-9));
-    EXPECT_TRUE(NearRel(h, coriolis_torques(model, q, qd) + gravity_torques(model, q) +
-                               friction_torques(model, qd), 1e-12));
+    EXPECT_TRUE(NearRel(
+        h, coriolis_torques(model, q, qd) + gravity_torques(model, q) + friction_torques(model, qd),
+        1e-12));
     // Drive terms are exactly armature * qdd + friction.
     const RobotModel rigid = model.WithoutDriveTerms();
     Eigen::VectorXd drive = friction_torques(model, qd);

@@ -27,10 +27,12 @@ KDL::Frame ToKdl(const Transform& t) {
 KDL::Chain ToKdlChain(const RobotModel& model) {
   KDL::Chain chain;
   for (const Joint& j : model.joints()) {
-    chain.addSegment(KDL::Segment(j.name + "_origin", KDL::Joint(KDL::Joint::None), ToKdl(j.origin)));
+    chain.addSegment(
+        KDL::Segment(j.name + "_origin", KDL::Joint(KDL::Joint::None), ToKdl(j.origin)));
     const KDL::Vector axis(j.axis.x(), j.axis.y(), j.axis.z());
-    const KDL::Joint joint(j.name, KDL::Vector::Zero(), axis,
-                           j.type == JointType::kRevolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
+    const KDL::Joint joint(
+        j.name, KDL::Vector::Zero(), axis,
+        j.type == JointType::kRevolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
     const Eigen::Matrix3d& I = j.inertia.rotational;
     const KDL::RigidBodyInertia inertia(
         j.inertia.mass, KDL::Vector(j.inertia.com.x(), j.inertia.com.y(), j.inertia.com.z()),

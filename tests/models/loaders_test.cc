@@ -31,7 +31,8 @@ void ExpectSameDynamics(const RobotModel& a, const RobotModel& b, double rel) {
   ASSERT_EQ(a.dof(), b.dof());
   testing::RandomState rs(11);
   for (int trial = 0; trial < 50; ++trial) {
-    const Eigen::VectorXd q = rs.Q(a), qd = rs.Uniform(a.dof(), 2.0), qdd = rs.Uniform(a.dof(), 5.0);
+    const Eigen::VectorXd q = rs.Q(a), qd = rs.Uniform(a.dof(), 2.0),
+                          qdd = rs.Uniform(a.dof(), 5.0);
     EXPECT_TRUE(NearRel(inverse_dynamics(b, q, qd, qdd), inverse_dynamics(a, q, qd, qdd), rel));
     EXPECT_TRUE(NearRel(mass_matrix(b, q), mass_matrix(a, q), rel));
     EXPECT_TRUE(NearRel(tool_pose(b, q).p, tool_pose(a, q).p, rel));
@@ -95,7 +96,9 @@ const char* kTwoLink = R"(<?xml version="1.0"?>
 std::string TwoLink(const std::string& mass = "1", const std::string& ixx = "0.01",
                     const std::string& type = "continuous") {
   std::string s = kTwoLink;
-  auto rep = [&](const std::string& key, const std::string& v) { s.replace(s.find(key), key.size(), v); };
+  auto rep = [&](const std::string& key, const std::string& v) {
+    s.replace(s.find(key), key.size(), v);
+  };
   rep("MASS", mass);
   rep("IXX", ixx);
   rep("JTYPE", type);
@@ -115,9 +118,11 @@ TEST(Urdf, ImportsASerialChainWithFixedTool) {
 }
 
 TEST(Urdf, BadInputNamesTheItem) {
-  ExpectInputError([] { ParseUrdf("<robot name='x'><link name='a'>", "bad.urdf"); }, "malformed URDF");
+  ExpectInputError([] { ParseUrdf("<robot name='x'><link name='a'>", "bad.urdf"); },
+                   "malformed URDF");
   ExpectInputError([] { ParseUrdf(TwoLink("1", "0.01", "helical"), "t.urdf"); }, "joint 'j2'");
-  ExpectInputError([] { ParseUrdf(TwoLink("1", "0.01", "floating"), "t.urdf"); }, "unsupported joint type");
+  ExpectInputError([] { ParseUrdf(TwoLink("1", "0.01", "floating"), "t.urdf"); },
+                   "unsupported joint type");
   ExpectInputError([] { ParseUrdf(TwoLink("-2"), "t.urdf"); }, "link 'l1': negative mass");
   ExpectInputError([] { ParseUrdf(TwoLink("1", "-0.5"), "t.urdf"); }, "not positive definite");
   // Issue 14: urdfdom logs a mass of "nan" and drops the inertial element; sotp refuses it.
@@ -157,7 +162,9 @@ sources:
 std::string Yaml(const std::string& mass = "2.0", const std::string& izz = "0.01",
                  const std::string& type = "revolute", const std::string& conv = "standard") {
   std::string s = kYaml;
-  auto rep = [&](const std::string& key, const std::string& v) { s.replace(s.find(key), key.size(), v); };
+  auto rep = [&](const std::string& key, const std::string& v) {
+    s.replace(s.find(key), key.size(), v);
+  };
   rep("MASS", mass);
   rep("IZZ", izz);
   rep("JTYPE", type);
@@ -217,9 +224,7 @@ TEST(DhYaml, BadInputNamesTheItem) {
 
 TEST(DhYaml, FileLoadsThroughMakeModel) {
   const std::string path = ::testing::TempDir() + "/sotp_models_planar.yaml";
-  {
-    std::ofstream(path) << Yaml();
-  }
+  { std::ofstream(path) << Yaml(); }
   const auto m = MakeModel(path);
   EXPECT_EQ(m->name(), "planar2");
   EXPECT_TRUE(m->has_drive_terms());

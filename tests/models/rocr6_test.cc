@@ -58,9 +58,7 @@ TEST(Rocr6, CircleIkAt1000SamplesIsExactContinuousAndCloses) {
   const int n = 1000;
   std::vector<double> s(n + 1);
   for (int k = 0; k <= n; ++k) s[k] = 200.0 * kPi * k / n;
-  auto path = [&](double si) {
-    return Pose<double>{CircleMm(si) / 1000.0, R0};
-  };
+  auto path = [&](double si) { return Pose<double>{CircleMm(si) / 1000.0, R0}; };
   IkOptions opt;
   opt.max_joint_step = 0.05;
   const std::vector<Eigen::VectorXd> q = FollowPath(m, path, s, q0, opt);
@@ -88,9 +86,7 @@ TEST(Rocr6, IkFailuresNameTheTarget) {
   const IkResult r = SolveIk(m, far, Rocr6Q0());
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.message.find("(2000, 0, 300) mm"), std::string::npos) << r.message;
-  auto path = [&](double s) {
-    return Pose<double>{Eigen::Vector3d(0.35 + s, 0.35, 0.3), far.R};
-  };
+  auto path = [&](double s) { return Pose<double>{Eigen::Vector3d(0.35 + s, 0.35, 0.3), far.R}; };
   try {
     FollowPath(m, path, {0.0, 0.1, 0.5, 2.0}, Rocr6Q0());
     FAIL() << "expected InputError";

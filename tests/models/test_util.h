@@ -42,7 +42,8 @@ inline ::testing::AssertionResult NearRel(const Eigen::MatrixXd& a, const Eigen:
   const double tol = rel * b.cwiseAbs().maxCoeff() + abs_floor;
   if (err <= tol) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "max error " << err << " > tol " << tol << "\nA=\n"
-                                       << a << "\nB=\n" << b;
+                                       << a << "\nB=\n"
+                                       << b;
 }
 
 }  // namespace sotp::models::testing

@@ -23,7 +23,6 @@ namespace {
 
 using ModelPtr = std::shared_ptr<const models::RobotModel>;
 
-
 // Reference Jacobian (n x 3n) and Hessian (3n x 3n) over y = [q, qd, a].
 struct Reference {
   virtual ~Reference() = default;

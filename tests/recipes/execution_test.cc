@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "sotp/core/errors.h"
 #include "sotp/models/builtin_models.h"
@@ -29,7 +29,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kG = 9.81;
 
 // A pendulum swinging about world y: link mass 2 kg with its COM 0.3 m out, tool 0.5 m out, so
-// the tool moves on a circle of radius 500 mm in the x-z plane and the static torque is m g l cos q.
+// the tool moves on a circle of radius 500 mm in the x-z plane and the static torque is m g l cos
+// q.
 models::RobotModel Pendulum() {
   models::RobotModelSpec spec;
   spec.name = "pendulum";
@@ -92,8 +93,8 @@ LinePlan Rocr6Line(double T, int K, Law law) {
     p.q.row(k) = q[static_cast<size_t>(k)].transpose();
     Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
     twist.head<3>() = tangent * sd[static_cast<size_t>(k)] / 1000.0;
-    p.qd.row(k) = models::tool_jacobian(m, q[static_cast<size_t>(k)]).partialPivLu().solve(twist)
-                      .transpose();
+    p.qd.row(k) =
+        models::tool_jacobian(m, q[static_cast<size_t>(k)]).partialPivLu().solve(twist).transpose();
   }
   p.tau.resize(K, 6);
   for (int k = 0; k < K; ++k) {
@@ -122,9 +123,9 @@ TEST(Execution, PendulumRatiosMatchHandComputedValues) {
   const auto path = MakeArcPath(Eigen::Vector3d::Zero(), 500.0, Eigen::Vector3d::UnitY(), 0.0, 1.0);
   const PlannedTrajectory plan = PendulumPlan(0.5, 2.0, 11);
   JointLimits limits;
-  limits.velocity = Eigen::VectorXd::Constant(1, 1.0);       // |qd| = 0.5 -> 0.5
-  limits.acceleration = Eigen::VectorXd::Constant(1, 1.0);   // qdd = 0
-  limits.torque = Eigen::VectorXd::Constant(1, 20.0);        // m g l = 5.886 N m at q = 0
+  limits.velocity = Eigen::VectorXd::Constant(1, 1.0);      // |qd| = 0.5 -> 0.5
+  limits.acceleration = Eigen::VectorXd::Constant(1, 1.0);  // qdd = 0
+  limits.torque = Eigen::VectorXd::Constant(1, 20.0);       // m g l = 5.886 N m at q = 0
   limits.position_lower = Eigen::VectorXd::Constant(1, -4.0);
   limits.position_upper = Eigen::VectorXd::Constant(1, 2.0);  // q_end = 1 -> 0.5
   ExecutionOptions options;

@@ -78,8 +78,8 @@ TEST(JerkPath, C2SplineInterpolatesTheNodesAndMidpointsAndIsC2) {
       to_pp = std::max(to_pp, std::abs(q[0] - q2[0]));
     }
   }
-  std::cout << "spline vs sin " << to_f << ", vs the PP cubics " << to_pp << ", PP bound "
-            << bound << "\n";
+  std::cout << "spline vs sin " << to_f << ", vs the PP cubics " << to_pp << ", PP bound " << bound
+            << "\n";
   EXPECT_LT(to_f, bound);
   EXPECT_LT(to_pp, 0.2 * bound);
 }

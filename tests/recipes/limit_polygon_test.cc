@@ -35,8 +35,7 @@ TEST(LimitPolygon, KeepsTheRowsThatCarryAnEdge) {
 TEST(LimitPolygon, AConstantTermShiftsTheRow) {
   // tau = a + 0.5 b + 3 in [-5, 5]: a + 0.5 b <= 2 and >= -8; with b <= 3 and a in [-1, 1]
   // the upper side cuts the corner (1, 3) off and the lower side lies outside.
-  const std::vector<LimitRow> rows = {
-      {1, 0.5, 3, -5, 5}, {1, 0, 0, -1, 1}, {0, 1, 0, -kInf, 3}};
+  const std::vector<LimitRow> rows = {{1, 0.5, 3, -5, 5}, {1, 0, 0, -1, 1}, {0, 1, 0, -kInf, 3}};
   const SupportingRows s = FindSupportingRows(rows, 1e3, 1e3);
   ASSERT_TRUE(s.feasible);
   EXPECT_TRUE(s.upper[0]);

@@ -23,23 +23,24 @@ TEST(Orientation, ConstantEverywhere) {
 }
 
 TEST(Orientation, SlerpInterpolatesAndHolds) {
-  auto p = OrientationProfile::Slerp({{0.0, Eigen::Quaterniond(Rz(0.0))},
-                                      {100.0, Eigen::Quaterniond(Rz(M_PI / 2))},
-                                      {300.0, Eigen::Quaterniond(RotationFromRpy(0.5, 0, M_PI / 2))}});
+  auto p =
+      OrientationProfile::Slerp({{0.0, Eigen::Quaterniond(Rz(0.0))},
+                                 {100.0, Eigen::Quaterniond(Rz(M_PI / 2))},
+                                 {300.0, Eigen::Quaterniond(RotationFromRpy(0.5, 0, M_PI / 2))}});
   EXPECT_LT((p.rotation(50.0) - Rz(M_PI / 4)).norm(), 1e-12);
   EXPECT_LT((p.rotation(-10.0) - Rz(0.0)).norm(), 1e-12);
   EXPECT_LT((p.rotation(400.0) - RotationFromRpy(0.5, 0, M_PI / 2)).norm(), 1e-12);
   // Angular rate matches the finite-difference rotation rate: (R(s+h) R(s)^T − I)/h ≈ [ω]×.
   for (double s : {20.0, 150.0, 280.0}) {
     const double h = 1e-6;
-    const Eigen::Matrix3d W = (p.rotation(s + h) * p.rotation(s).transpose() -
-                               Eigen::Matrix3d::Identity()) / h;
+    const Eigen::Matrix3d W =
+        (p.rotation(s + h) * p.rotation(s).transpose() - Eigen::Matrix3d::Identity()) / h;
     const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));
     EXPECT_LT((w - p.angular_rate(s)).norm(), 1e-6) << s;
   }
   // Short way round: keys 350° apart in yaw are 10° apart.
-  auto q = OrientationProfile::Slerp({{0.0, Eigen::Quaterniond(Rz(0.0))},
-                                      {10.0, Eigen::Quaterniond(Rz(-10.0 * M_PI / 180))}});
+  auto q = OrientationProfile::Slerp(
+      {{0.0, Eigen::Quaterniond(Rz(0.0))}, {10.0, Eigen::Quaterniond(Rz(-10.0 * M_PI / 180))}});
   EXPECT_LT((q.rotation(5.0) - Rz(-5.0 * M_PI / 180)).norm(), 1e-12);
 }
 
@@ -85,9 +86,9 @@ TEST(OrientationConfig, ParseAndMake) {
   EXPECT_NE(msg("type: slerp\nkeyframes: [{s: 0, rpy: [0,0,0]}, {s: 500, rpy: [0,0,1]}]", 100)
                 .find("orientation.keyframes[1].s = 500"),
             std::string::npos);
-  EXPECT_NE(msg("type: slerp\nkeyframes: [{s: 0, rpy: [0,0]}]", 100)
-                .find("orientation.keyframes[0].rpy"),
-            std::string::npos);
+  EXPECT_NE(
+      msg("type: slerp\nkeyframes: [{s: 0, rpy: [0,0]}]", 100).find("orientation.keyframes[0].rpy"),
+      std::string::npos);
   EXPECT_NE(msg("type: constant\nrotation: {matrix: [[2,0,0],[0,1,0],[0,0,1]]}", 1)
                 .find("orientation.rotation.matrix"),
             std::string::npos);

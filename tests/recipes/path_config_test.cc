@@ -27,12 +27,11 @@ std::string ErrorOf(F&& f) {
   return "";
 }
 
-#define EXPECT_INPUT_ERROR(expr, fragment)                                         \
-  do {                                                                             \
-    const std::string msg = ErrorOf([&] { (void)(expr); });                        \
-    EXPECT_NE(msg.find(fragment), std::string::npos)                               \
-        << "expected an InputError mentioning '" << (fragment) << "', got '" << msg \
-        << "'";                                                                    \
+#define EXPECT_INPUT_ERROR(expr, fragment)                                                  \
+  do {                                                                                      \
+    const std::string msg = ErrorOf([&] { (void)(expr); });                                 \
+    EXPECT_NE(msg.find(fragment), std::string::npos)                                        \
+        << "expected an InputError mentioning '" << (fragment) << "', got '" << msg << "'"; \
   } while (0)
 
 TEST(PathConfig, PaperCircleFromYaml) {
@@ -52,11 +51,12 @@ TEST(PathConfig, EveryType) {
   EXPECT_NEAR(FromYaml("{type: arc, center: [0,0,0], radius: 10, sweep: 1.5}")->length(), 15,
               1e-12);
   EXPECT_NEAR(FromYaml("{type: helix, center: [0,0,0], radius: 10, pitch: 0, turns: 2, "
-                       "axis: [0,0,1]}")->length(),
-              40 * M_PI, 1e-10);
-  EXPECT_NEAR(FromYaml("{type: polyline, waypoints: [[0,0,0],[10,0,0]], blend_radius: 1}")
+                       "axis: [0,0,1]}")
                   ->length(),
-              10, 1e-12);
+              40 * M_PI, 1e-10);
+  EXPECT_NEAR(
+      FromYaml("{type: polyline, waypoints: [[0,0,0],[10,0,0]], blend_radius: 1}")->length(), 10,
+      1e-12);
   EXPECT_NEAR(FromYaml("{type: spline, waypoints: [[0,0,0],[10,0,0],[20,0,0]]}")->length(), 20,
               1e-10);
 }

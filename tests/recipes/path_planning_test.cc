@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 #include "arc_length_map.h"
 #include "path_error.h"
@@ -19,15 +19,15 @@
 #include "pose_features.h"
 #include "pose_geometry.h"
 #include "sotp/models/builtin_models.h"
+#include "sotp/models/ik.h"
 #include "sotp/models/kinematics.h"
 #include "sotp/models/registry.h"
-#include "sotp/models/ik.h"
+#include "sotp/models/robot_model.h"
 #include "sotp/recipes/baseline.h"
 #include "sotp/recipes/orientation.h"
 #include "sotp/recipes/path.h"
 #include "sotp/recipes/path_planning.h"
 #include "sotp/recipes/trajectory_planning.h"
-#include "sotp/models/robot_model.h"
 
 namespace sotp::recipes {
 namespace {
@@ -51,8 +51,8 @@ ModelPtr MixedChain() {
     j.type = types[i];
     j.axis = axes[i];
     j.origin.p = Eigen::Vector3d(0.1 * i, 0.05, 0.2 - 0.03 * i);
-    j.origin.R = Eigen::AngleAxisd(0.3 * (i + 1), Eigen::Vector3d(1, 1, 0).normalized())
-                     .toRotationMatrix();
+    j.origin.R =
+        Eigen::AngleAxisd(0.3 * (i + 1), Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
     j.limits.lower = -3;
     j.limits.upper = 3;
     j.inertia.mass = 1.0;
@@ -194,8 +194,8 @@ TEST(PathPlanning, InterpolantErrorIsFourthOrderOnTheCircle) {
   const Circle c;
   double err[2];
   for (int r = 0; r < 2; ++r) {
-    const PathPlanningResult pp = PlanPath(c.model, c.path, c.orientation, c.q0, c.q0,
-                                           CircleOptions(20 << r, 1, 1.0, 1.0));
+    const PathPlanningResult pp =
+        PlanPath(c.model, c.path, c.orientation, c.q0, c.q0, CircleOptions(20 << r, 1, 1.0, 1.0));
     ASSERT_TRUE(pp.solved) << pp.message;
     err[r] = pp.iterations.back().max_cartesian_error_mm;
   }
@@ -217,7 +217,7 @@ TEST(PathPlanning, KeyNodeSlopesAreTheIdealPathTangent) {
     const Eigen::VectorXd q = pp.solution.x.col(k), u = pp.solution.u.col(k);
     const Eigen::Matrix<double, 6, Eigen::Dynamic> J = models::tool_jacobian(*c.model, q);
     const Eigen::Vector3d v = 1000.0 * J.topRows(3) * u;  // mm per mm
-    const Eigen::Vector3d w = J.bottomRows(3) * u;       // rad per mm
+    const Eigen::Vector3d w = J.bottomRows(3) * u;        // rad per mm
     const Eigen::Vector3d t = c.path->Evaluate(pp.solution.t[k]).d_position;
     EXPECT_LE((v - t).norm(), 1e-8) << "node " << k;
     EXPECT_LE(w.norm(), 1e-8) << "node " << k;
@@ -254,8 +254,8 @@ TEST(PathPlanning, PathErrorOfAnOffsetJointPath) {
     EXPECT_NEAR(e.cartesian[k], delta * lever, 0.2 * delta * lever) << k;
   }
   // The ideal path itself has no error.
-  const auto zero = internal::MeasurePathErrors(*c.model, *c.path, c.orientation, R0, nodes,
-                                                ideal, 16);
+  const auto zero =
+      internal::MeasurePathErrors(*c.model, *c.path, c.orientation, R0, nodes, ideal, 16);
   EXPECT_LE(zero.max_joint, 1e-9);
   EXPECT_LE(zero.max_cartesian, 1e-6);
 }

@@ -36,10 +36,19 @@ std::vector<Eigen::Vector3d> EllipsePoints(int n, bool closed) {
 
 std::vector<PathCase> AllPaths() {
   return {
-      {"line", [] { return MakeLinePath({0, 0, 0}, {100, 200, -50}); }},
+      {"line",
+       [] {
+         return MakeLinePath({0, 0, 0}, {100, 200, -50});
+       }},
       {"paper_circle", [] { return MakePaperCirclePath(); }},
-      {"tilted_arc", [] { return MakeArcPath({10, 20, 30}, 40, {1, 1, 2}, 0.3, -2.0); }},
-      {"helix", [] { return MakeHelixPath({0, 0, 100}, 50, 20, 2.5, {0.2, -0.1, 1}, 0.7); }},
+      {"tilted_arc",
+       [] {
+         return MakeArcPath({10, 20, 30}, 40, {1, 1, 2}, 0.3, -2.0);
+       }},
+      {"helix",
+       [] {
+         return MakeHelixPath({0, 0, 100}, 50, 20, 2.5, {0.2, -0.1, 1}, 0.7);
+       }},
       {"polyline",
        [] {
          return MakeBlendedPolylinePath(
@@ -47,7 +56,10 @@ std::vector<PathCase> AllPaths() {
        }},
       {"spline_open", [] { return MakeSplinePath(EllipsePoints(9, false)); }},
       {"spline_closed", [] { return MakeSplinePath(EllipsePoints(12, true)); }},
-      {"spline_two_points", [] { return MakeSplinePath({{1, 2, 3}, {4, 6, 3}}); }},
+      {"spline_two_points",
+       [] {
+         return MakeSplinePath({{1, 2, 3}, {4, 6, 3}});
+       }},
   };
 }
 
@@ -152,7 +164,8 @@ TEST(Arc, FromStartPointEqualsFromAngle) {
   const Eigen::Vector3d n(0.3, -0.2, 1.0);
   auto a = MakeArcPath({1, 2, 3}, 25, n, 1.1, 1.5);
   auto b = MakeArcPathFromStart({1, 2, 3}, n, a->position(0), 1.5);
-  for (double s : {0.0, 7.0, a->length()}) EXPECT_LT((a->position(s) - b->position(s)).norm(), 1e-10);
+  for (double s : {0.0, 7.0, a->length()})
+    EXPECT_LT((a->position(s) - b->position(s)).norm(), 1e-10);
   EXPECT_NEAR(a->length(), 25 * 1.5, 1e-12);
   EXPECT_FALSE(a->closed());
 }

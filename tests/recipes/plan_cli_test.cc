@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli_runner.h"
 #include <sys/wait.h>
+#include "cli_runner.h"
 
 #include <array>
 #include <cstdio>
@@ -73,11 +73,11 @@ TEST_F(PlanCli, PaperCircleWritesEveryFile) {
     EXPECT_NE(servo.find(col), std::string::npos) << servo;
   }
   EXPECT_EQ(FirstLine(out / "path.csv"), "s,x,y,z");
-  EXPECT_EQ(FirstLine(out / "pp_iterations.csv").rfind(
-                "iteration,nodes,max_joint_error_rad,max_cartesian_error_mm", 0),
+  EXPECT_EQ(FirstLine(out / "pp_iterations.csv")
+                .rfind("iteration,nodes,max_joint_error_rad,max_cartesian_error_mm", 0),
             0u);
-  EXPECT_EQ(FirstLine(out / "pp_error_per_interval.csv").rfind(
-                "iteration,interval,s_start,s_end,joint_error", 0),
+  EXPECT_EQ(FirstLine(out / "pp_error_per_interval.csv")
+                .rfind("iteration,interval,s_start,s_end,joint_error", 0),
             0u);
 
   const auto j = Summary();
@@ -101,8 +101,8 @@ TEST_F(PlanCli, PaperCircleWritesEveryFile) {
   for (const char* k : {"solve_time_s", "total_time_s"}) EXPECT_TRUE(j["pp"][k].is_number()) << k;
   EXPECT_EQ(j["tp"]["formulation"], "reduced");
   EXPECT_EQ(j["tp"]["status"], "solved");
-  for (const char* k : {"duration_s", "objective", "energy", "cruise_speed_mm_s", "solve_time_s",
-                        "total_time_s"}) {
+  for (const char* k :
+       {"duration_s", "objective", "energy", "cruise_speed_mm_s", "solve_time_s", "total_time_s"}) {
     EXPECT_TRUE(j["tp"][k].is_number()) << k;
   }
   EXPECT_GT(j["tp"]["duration_s"].get<double>(), 0.0);
@@ -149,10 +149,9 @@ TEST_F(PlanCli, MalformedYaml) { ExpectBadInput("model: rocr6\npath: [1, 2\n", "
 
 TEST_F(PlanCli, WrongQ0Length) {
   ExpectBadInput(std::string(kCircle) + "qf: [0, 0, 0]\n", "qf");
-  ExpectBadInput(
-      "model: rocr6\npath: {type: circle, center: [250, 350, 300], radius: 100}\n"
-      "q0: [-2.61, 0.47, 0.96, 0.14, -1.57]\n",
-      "q0: expected a list of 6");
+  ExpectBadInput("model: rocr6\npath: {type: circle, center: [250, 350, 300], radius: 100}\n"
+                 "q0: [-2.61, 0.47, 0.96, 0.14, -1.57]\n",
+                 "q0: expected a list of 6");
 }
 
 TEST_F(PlanCli, UnknownModel) {
@@ -272,8 +271,8 @@ TEST_F(PlanCli, BaselineValueIsChecked) {
 
 TEST_F(PlanCli, TorqueLimitBelowGravityNamesJointAndS) {
   // No time law can hold the arm with 0.001 N m: rejected before any TP solve, naming both.
-  ExpectBadInput(kCircle, "hold the arm against gravity at s = ",
-                 {"--set", "tp.limits.torque=0.001"});
+  ExpectBadInput(kCircle,
+                 "hold the arm against gravity at s = ", {"--set", "tp.limits.torque=0.001"});
   ExpectBadInput(kCircle, "joint 2", {"--set", "tp.limits.torque=0.001"});
 }
 
@@ -281,9 +280,9 @@ TEST_F(PlanCli, TorqueLimitBelowGravityNamesJointAndS) {
 // tp.limits.tool_speed_mm_s: 200 holds on the TP's 1 ms check and at the servo samples; the
 // execution check reports the new measures.
 TEST_F(PlanCli, ToolSpeedLimitHolds) {
-  const RunResult r = RunSotp({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--set",
-                               "execution.simulate=false", "--set",
-                               "tp.limits.tool_speed_mm_s=200"});
+  const RunResult r =
+      RunSotp({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots", "--set",
+               "execution.simulate=false", "--set", "tp.limits.tool_speed_mm_s=200"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = Summary();
   EXPECT_EQ(j["tp"]["limits"]["tool_speed_mm_s"].get<double>(), 200.0);
@@ -291,8 +290,8 @@ TEST_F(PlanCli, ToolSpeedLimitHolds) {
   const auto& e = j["execution"];
   EXPECT_LE(e["max_tool_speed_ratio"].get<double>(), 1 + 1e-6);
   EXPECT_GE(e["max_tool_speed_ratio"].get<double>(), 1 - 1e-3);  // the limit binds
-  EXPECT_NEAR(e["max_tool_speed_mm_s"].get<double>(), 200.0 * e["max_tool_speed_ratio"].get<double>(),
-              1e-9);
+  EXPECT_NEAR(e["max_tool_speed_mm_s"].get<double>(),
+              200.0 * e["max_tool_speed_ratio"].get<double>(), 1e-9);
   for (const char* k : {"max_jerk_rad_s3", "max_jerk_ratio", "max_acceleration_step_rad_s2",
                         "max_tool_acceleration_mm_s2", "max_tool_acceleration_ratio"}) {
     EXPECT_TRUE(e.contains(k)) << k;
@@ -362,7 +361,8 @@ TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
   ExpectBadInput(kCircle, "convex only",
                  {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=full"});
   ExpectBadInput(kCircle, "tp.limits.jerk[0]", {"--set", "tp.limits.jerk=-1"});
-  ExpectBadInput(kCircle, "tp.limits.jerk[2]", {"--set", "tp.limits.jerk=[500, 500, 0, 500, 500, 500]"});
+  ExpectBadInput(kCircle, "tp.limits.jerk[2]",
+                 {"--set", "tp.limits.jerk=[500, 500, 0, 500, 500, 500]"});
   ExpectBadInput(kCircle, "tp.limits.tool_speed_mm_s", {"--set", "tp.limits.tool_speed_mm_s=0"});
   ExpectBadInput(kCircle, "tp.limits.tool_acceleration_mm_s2",
                  {"--set", "tp.limits.tool_acceleration_mm_s2=-5"});

@@ -12,7 +12,9 @@ namespace sotp::recipes {
 namespace {
 
 // Two joints, each a cubic in t.
-Eigen::Vector2d Cubic(double t) { return {1 - 2 * t + 0.5 * t * t + 0.3 * t * t * t, 0.2 + t * t * t}; }
+Eigen::Vector2d Cubic(double t) {
+  return {1 - 2 * t + 0.5 * t * t + 0.3 * t * t * t, 0.2 + t * t * t};
+}
 Eigen::Vector2d CubicD(double t) { return {-2 + t + 0.9 * t * t, 3 * t * t}; }
 Eigen::Vector2d CubicDD(double t) { return {1 + 1.8 * t, 6 * t}; }
 
@@ -52,13 +54,13 @@ TEST(Servo, HitsTheSamplesAndInterpolatesTorque) {
   const ServoTrajectory s = ResampleAtServoRate(t, q, qd, 0.002, &tau);
   ASSERT_EQ(s.t.size(), 11);
   EXPECT_NEAR(s.q(0, 0), 0.0, 1e-15);
-  EXPECT_NEAR(s.q(4, 0), 1.0, 1e-14);   // t = 0.008
+  EXPECT_NEAR(s.q(4, 0), 1.0, 1e-14);  // t = 0.008
   EXPECT_NEAR(s.qd(4, 0), 50.0, 1e-10);
   EXPECT_NEAR(s.q(10, 0), 3.0, 1e-14);  // t = 0.02
   EXPECT_NEAR(s.qd(10, 0), 0.0, 1e-10);
-  EXPECT_NEAR(s.tau(2, 0), 4.0, 1e-12);   // halfway through the first interval
-  EXPECT_NEAR(s.tau(4, 0), 2.0, 1e-12);   // at the boundary: the later phase's value
-  EXPECT_NEAR(s.tau(7, 0), 8.0, 1e-12);   // t = 0.014
+  EXPECT_NEAR(s.tau(2, 0), 4.0, 1e-12);  // halfway through the first interval
+  EXPECT_NEAR(s.tau(4, 0), 2.0, 1e-12);  // at the boundary: the later phase's value
+  EXPECT_NEAR(s.tau(7, 0), 8.0, 1e-12);  // t = 0.014
 }
 
 TEST(Servo, BadInputThrows) {

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 #include "sotp/core/errors.h"
 #include "sotp/models/builtin_models.h"
@@ -152,8 +152,7 @@ TEST(SotpRecipe, PathPlanningConvergesOnThePaperCircle) {
   for (size_t k = 1; k < pp.iterations.size(); ++k) {
     EXPECT_LT(pp.iterations[k].max_joint_error_rad, pp.iterations[k - 1].max_joint_error_rad)
         << "iteration " << k;
-    EXPECT_LT(pp.iterations[k].max_cartesian_error_mm,
-              pp.iterations[k - 1].max_cartesian_error_mm)
+    EXPECT_LT(pp.iterations[k].max_cartesian_error_mm, pp.iterations[k - 1].max_cartesian_error_mm)
         << "iteration " << k;
     EXPECT_GT(pp.iterations[k].nodes, pp.iterations[k - 1].nodes) << "iteration " << k;
   }
@@ -500,9 +499,8 @@ TEST(SotpRecipe, OneJointPathPlanningSolves) {
   po.qmax = Eigen::VectorXd::Constant(1, 10.0);
   po.solver_options.tolerance = 1e-9;
   po.solver_options.constraint_tolerance = 1e-9;
-  const PathPlanningResult pp =
-      PlanPath(model, path, std::nullopt, Eigen::VectorXd::Zero(1),
-               Eigen::VectorXd::Constant(1, L_mm / 1000.0), po);
+  const PathPlanningResult pp = PlanPath(model, path, std::nullopt, Eigen::VectorXd::Zero(1),
+                                         Eigen::VectorXd::Constant(1, L_mm / 1000.0), po);
   ASSERT_TRUE(pp.solved) << pp.message;
   EXPECT_TRUE(pp.converged) << pp.message;
   for (size_t k = 0; k < pp.key_s.size(); ++k) {
@@ -971,8 +969,8 @@ TEST(SotpRecipe, ConvexEnforcesLimitsTheRowSelectionSkipped) {
       worst = std::max(worst, std::abs(t.qd(k, i)) / o.limits.velocity[i]);
       const double dt = k ? t.t[k] - t.t[k - 1] : 0.0;
       if (dt > 1e-12) {
-        worst = std::max(worst, std::abs(t.qd(k, i) - t.qd(k - 1, i)) / dt /
-                                    o.limits.acceleration[i]);
+        worst =
+            std::max(worst, std::abs(t.qd(k, i) - t.qd(k - 1, i)) / dt / o.limits.acceleration[i]);
       }
     }
   }

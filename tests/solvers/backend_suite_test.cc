@@ -97,7 +97,8 @@ TEST_P(BackendSuite, IsSilentAtVerbosityZero) {
 }
 
 std::string Name(const ::testing::TestParamInfo<std::tuple<std::string, int>>& param_info) {
-  std::string s = std::get<0>(param_info.param) + "_" + KnownProblems()[std::get<1>(param_info.param)].name;
+  std::string s =
+      std::get<0>(param_info.param) + "_" + KnownProblems()[std::get<1>(param_info.param)].name;
   for (char& c : s) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   }
@@ -108,11 +109,11 @@ std::string Name(const ::testing::TestParamInfo<std::tuple<std::string, int>>& p
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BackendSuite);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BackendFailures);
 
-INSTANTIATE_TEST_SUITE_P(AllAvailable, BackendSuite,
-                         ::testing::Combine(::testing::ValuesIn(AvailableSolverNames()),
-                                            ::testing::Range(0, static_cast<int>(
-                                                                    KnownProblems().size()))),
-                         Name);
+INSTANTIATE_TEST_SUITE_P(
+    AllAvailable, BackendSuite,
+    ::testing::Combine(::testing::ValuesIn(AvailableSolverNames()),
+                       ::testing::Range(0, static_cast<int>(KnownProblems().size()))),
+    Name);
 
 // Problems where the only correct answer is a failure status, never an exception.
 class BackendFailures : public ::testing::TestWithParam<std::string> {};
@@ -235,8 +236,7 @@ TEST(NlpMultiplierGuess, WrongSizesAndNonFiniteEntriesAreInputErrorsNamingTheVec
   EXPECT_FALSE(nlp->has_initial_multipliers());
 }
 
-INSTANTIATE_TEST_SUITE_P(AllAvailable, BackendFailures,
-                         ::testing::ValuesIn(AvailableSolverNames()),
+INSTANTIATE_TEST_SUITE_P(AllAvailable, BackendFailures, ::testing::ValuesIn(AvailableSolverNames()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            std::string s = param_info.param;
                            for (char& c : s) {

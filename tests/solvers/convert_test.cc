@@ -31,8 +31,7 @@ TEST(Convert, ToDenseAndSymmetricLower) {
   Eigen::MatrixXd expected(3, 3);
   expected << 1, 0, 4, 0, 3, 0, 2, 0, 5;
   EXPECT_EQ(ToDense(p, kValues.data()), expected);
-  const SparsityPattern lower =
-      SparsityPattern::Build(2, 2, {0, 1, 1}, {0, 0, 1}, nullptr, true);
+  const SparsityPattern lower = SparsityPattern::Build(2, 2, {0, 1, 1}, {0, 0, 1}, nullptr, true);
   const std::vector<double> v = {1, 2, 3};
   Eigen::Matrix2d sym;
   sym << 1, 2, 2, 3;

@@ -153,7 +153,8 @@ TEST(Ipopt, WarmStartFromThePreviousPrimalDualPointTakesFewerIterations) {
   EXPECT_FALSE(warm->has_initial_multipliers());
   warm->set_initial_multipliers({r0.lambda, r0.z_lower, r0.z_upper});
   ASSERT_TRUE(warm->has_initial_multipliers());
-  o.backend_options = {{"mu_init", "1e-6"}, {"warm_start_bound_push", "1e-6"},
+  o.backend_options = {{"mu_init", "1e-6"},
+                       {"warm_start_bound_push", "1e-6"},
                        {"warm_start_mult_bound_push", "1e-6"}};
   const SolveResult rw = MakeSolver("ipopt")->Solve(*warm, o);
   ASSERT_EQ(rw.status, SolveStatus::kSolved) << rw.FullReport();

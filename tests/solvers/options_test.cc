@@ -30,9 +30,7 @@ bool Contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
 }
 
-TEST(SolverOptions, DefaultsAreValid) {
-  EXPECT_EQ(SolverOptions{}.Validate(), "");
-}
+TEST(SolverOptions, DefaultsAreValid) { EXPECT_EQ(SolverOptions{}.Validate(), ""); }
 
 TEST(SolverOptions, ValidateNamesTheField) {
   SolverOptions o;
@@ -73,10 +71,16 @@ TEST(SolverOptions, FromMapSetsFieldsAndForwardsTheRest) {
 }
 
 TEST(SolverOptions, FromMapRejectsBadValuesNamingKeyAndValue) {
-  for (const auto& entry : std::vector<std::pair<std::string, std::string>>{
-           {"max_iterations", "abc"}, {"max_iterations", "-1"}, {"max_iterations", "1.5"},
-           {"tolerance", "0"}, {"tolerance", "x1e-3"}, {"constraint_tolerance", "nan"},
-           {"verbosity", "loud"}, {"hessian", "bfgs"}, {"max_wall_time_s", "-2"}}) {
+  for (const auto& entry :
+       std::vector<std::pair<std::string, std::string>>{{"max_iterations", "abc"},
+                                                        {"max_iterations", "-1"},
+                                                        {"max_iterations", "1.5"},
+                                                        {"tolerance", "0"},
+                                                        {"tolerance", "x1e-3"},
+                                                        {"constraint_tolerance", "nan"},
+                                                        {"verbosity", "loud"},
+                                                        {"hessian", "bfgs"},
+                                                        {"max_wall_time_s", "-2"}}) {
     const std::string &key = entry.first, &value = entry.second;
     const std::string m = InputErrorMessage([&] { SolverOptionsFromMap({entry}); });
     EXPECT_TRUE(Contains(m, key)) << m;
@@ -85,10 +89,10 @@ TEST(SolverOptions, FromMapRejectsBadValuesNamingKeyAndValue) {
 }
 
 TEST(SolverOptions, EnumsRoundTripThroughStrings) {
-  for (SolveStatus s : {SolveStatus::kSolved, SolveStatus::kAcceptable,
-                        SolveStatus::kMaxIterations, SolveStatus::kMaxTime,
-                        SolveStatus::kInfeasible, SolveStatus::kEvaluationError,
-                        SolveStatus::kFailed, SolveStatus::kNotAvailable}) {
+  for (SolveStatus s :
+       {SolveStatus::kSolved, SolveStatus::kAcceptable, SolveStatus::kMaxIterations,
+        SolveStatus::kMaxTime, SolveStatus::kInfeasible, SolveStatus::kEvaluationError,
+        SolveStatus::kFailed, SolveStatus::kNotAvailable}) {
     SolveStatus parsed = SolveStatus::kFailed;
     ASSERT_TRUE(ParseSolveStatus(ToString(s), &parsed)) << ToString(s);
     EXPECT_EQ(parsed, s);
@@ -182,24 +186,24 @@ TEST(Registry, CommonFieldsAreValidatedBeforeTheBackend) {
 #ifdef SOTP_TEST_HAVE_IPOPT
 TEST(IpoptOptions, AcceptsRegisteredOptionsOfEveryType) {
   SolverOptions o;
-  o.backend_options = {{"mu_strategy", "adaptive"},   // string
-                       {"acceptable_tol", "1e-5"},    // number
-                       {"max_cpu_time", "100"},       // number with a strict lower bound
-                       {"acceptable_iter", "10"},     // integer
-                       {"linear_solver", "mumps"},    // the built-in linear solver
-                       {"output_file", "/dev/null"}}; // free-form string
+  o.backend_options = {{"mu_strategy", "adaptive"},    // string
+                       {"acceptable_tol", "1e-5"},     // number
+                       {"max_cpu_time", "100"},        // number with a strict lower bound
+                       {"acceptable_iter", "10"},      // integer
+                       {"linear_solver", "mumps"},     // the built-in linear solver
+                       {"output_file", "/dev/null"}};  // free-form string
   EXPECT_NO_THROW(MakeSolver("ipopt")->ValidateOptions(o));
 }
 
 TEST(IpoptOptions, RejectsUnknownKeysAndBadValuesNamingTheKey) {
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"mu_stratgy", "adaptive"},   // unknown key
-      {"mu_strategy", "fast"},      // not a valid setting
-      {"tol", "small"},             // not a number
-      {"tol", "-1"},                // out of range
-      {"max_iter", "ten"},          // not an integer
-      {"max_iter", "2.5"},          // not an integer either
-      {"print_level", "99"},        // out of range
+      {"mu_stratgy", "adaptive"},  // unknown key
+      {"mu_strategy", "fast"},     // not a valid setting
+      {"tol", "small"},            // not a number
+      {"tol", "-1"},               // out of range
+      {"max_iter", "ten"},         // not an integer
+      {"max_iter", "2.5"},         // not an integer either
+      {"print_level", "99"},       // out of range
   };
   for (const auto& kv : bad) {
     SolverOptions o;
@@ -243,19 +247,24 @@ TEST(IpoptOptions, SolveValidatesToo) {
 #ifdef SOTP_TEST_HAVE_NLOPT
 TEST(SlsqpOptions, AcceptsItsStoppingCriteria) {
   SolverOptions o;
-  o.backend_options = {{"ftol_rel", "1e-10"}, {"xtol_abs", "0"}, {"maxeval", "100"},
-                       {"maxtime", "5"},      {"stopval", "-1e30"}};
+  o.backend_options = {{"ftol_rel", "1e-10"},
+                       {"xtol_abs", "0"},
+                       {"maxeval", "100"},
+                       {"maxtime", "5"},
+                       {"stopval", "-1e30"}};
   EXPECT_NO_THROW(MakeSolver("nlopt-slsqp")->ValidateOptions(o));
 }
 
 TEST(SlsqpOptions, RejectsUnknownKeysAndBadValues) {
-  for (const auto& kv : std::vector<std::pair<std::string, std::string>>{
-           {"mu_strategy", "adaptive"}, {"ftol_rel", "tiny"}, {"ftol_rel", "-1"},
-           {"maxeval", "1.5"}, {"maxtime", "0"}}) {
+  for (const auto& kv :
+       std::vector<std::pair<std::string, std::string>>{{"mu_strategy", "adaptive"},
+                                                        {"ftol_rel", "tiny"},
+                                                        {"ftol_rel", "-1"},
+                                                        {"maxeval", "1.5"},
+                                                        {"maxtime", "0"}}) {
     SolverOptions o;
     o.backend_options = {kv};
-    const std::string m =
-        InputErrorMessage([&] { MakeSolver("nlopt-slsqp")->ValidateOptions(o); });
+    const std::string m = InputErrorMessage([&] { MakeSolver("nlopt-slsqp")->ValidateOptions(o); });
     EXPECT_TRUE(Contains(m, kv.first)) << m;
     EXPECT_TRUE(Contains(m, kv.second)) << m;
   }

@@ -33,8 +33,8 @@ TEST(Slsqp, HasNoMultipliersAndSaysWhatIterationsCount) {
 // NLopt's SLSQP takes no multiplier guess: one set on the Nlp is ignored (the same iterates).
 TEST(Slsqp, IgnoresAMultiplierGuess) {
   std::unique_ptr<Nlp> plain = MakeHs071(), guessed = MakeHs071();
-  guessed->set_initial_multipliers({Eigen::Vector2d(-0.5, 0.2), Eigen::Vector4d::Constant(1.0),
-                                    Eigen::Vector4d::Zero()});
+  guessed->set_initial_multipliers(
+      {Eigen::Vector2d(-0.5, 0.2), Eigen::Vector4d::Constant(1.0), Eigen::Vector4d::Zero()});
   const SolveResult a = MakeSolver("nlopt-slsqp")->Solve(*plain, SolverOptions{});
   const SolveResult b = MakeSolver("nlopt-slsqp")->Solve(*guessed, SolverOptions{});
   ASSERT_TRUE(a.success()) << a.FullReport();
@@ -49,8 +49,7 @@ TEST(Slsqp, EliminatesFixedVariablesAndConstantRows) {
   ASSERT_TRUE(r.success()) << r.FullReport();
   EXPECT_EQ(r.x[4], 0.5);  // exactly its bound, though the initial value was 3
   EXPECT_NE(r.message.find("1 fixed variable(s) eliminated"), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find("1 constraint row(s) depend only on fixed variables"),
-            std::string::npos)
+  EXPECT_NE(r.message.find("1 constraint row(s) depend only on fixed variables"), std::string::npos)
       << r.message;
 }
 

@@ -138,9 +138,9 @@ inline std::unique_ptr<Nlp> MakeEqualityQp(bool with_fixed) {
   if (with_fixed) {
     // x4 = 0.5 enters row 0 (so x0 + .. + x3 = 0.5) and the objective (the constant
     // 0.5 (0.5 - 2)^2 = 1.125), and alone makes up a third row that only it affects.
-    const int v = nlp->AddVariables("fixed", 1, Eigen::VectorXd::Constant(1, 0.5),
-                                    Eigen::VectorXd::Constant(1, 0.5),
-                                    Eigen::VectorXd::Constant(1, 3.0));
+    const int v =
+        nlp->AddVariables("fixed", 1, Eigen::VectorXd::Constant(1, 0.5),
+                          Eigen::VectorXd::Constant(1, 0.5), Eigen::VectorXd::Constant(1, 3.0));
     const int h = nlp->AddFunction(
         MakeAutoDiff<1>(DistanceTo<1>{Eigen::Matrix<double, 1, 1>(2.0)}, 1, 1), {v}, "fixed");
     nlp->AddObjectiveTerm(h, 0, 1.0);

@@ -34,8 +34,8 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 std::vector<Case> AllCases() {
   std::vector<Case> cases;
   for (const std::string& name : examples::ProblemNames()) {
-    for (TranscriptionKind kind : {TranscriptionKind::kTrapezoidal,
-                                   TranscriptionKind::kHermiteSimpson}) {
+    for (TranscriptionKind kind :
+         {TranscriptionKind::kTrapezoidal, TranscriptionKind::kHermiteSimpson}) {
       cases.push_back({name, kind});
     }
   }
@@ -76,8 +76,10 @@ TEST_P(BuiltinProblemSparse, ColoredFiniteDifferencesAgreeWithAd) {
       const double e = std::abs(colored[s] - ad[s]) / std::max(1.0, std::abs(ad[s]));
       if (e > worst) worst = e, worst_slot = s;
     }
-    EXPECT_LT(worst, 1e-6) << "at " << nlp.constraint_label(nlp.jacobian_pattern().row_index()[worst_slot])
-                           << " / " << nlp.variable_label(nlp.jacobian_pattern().col_index()[worst_slot]);
+    EXPECT_LT(worst, 1e-6) << "at "
+                           << nlp.constraint_label(nlp.jacobian_pattern().row_index()[worst_slot])
+                           << " / "
+                           << nlp.variable_label(nlp.jacobian_pattern().col_index()[worst_slot]);
   }
 }
 

@@ -55,8 +55,7 @@ TEST(CheckDerivatives, PlantedWrongJacobianEntryIsCaughtAndLocated) {
   }
   // The Hessian check differentiates J^T lambda built from the same (wrong) Jacobian, so it is
   // flagged too; the Jacobian report is what locates the error.
-  EXPECT_NE(report.ToString().find("plant.second / v.c"), std::string::npos)
-      << report.ToString();
+  EXPECT_NE(report.ToString().find("plant.second / v.c"), std::string::npos) << report.ToString();
 }
 
 TEST(CheckDerivatives, PlantedWrongHessianEntryIsCaughtAndLocated) {

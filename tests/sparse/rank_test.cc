@@ -73,9 +73,8 @@ TEST(MostViolated, ListsConstraintsAndBoundsByLabel) {
   for (size_t k = 1; k < violated.size(); ++k) {
     EXPECT_GE(violated[k - 1].violation, violated[k].violation);
   }
-  const auto bound = std::find_if(violated.begin(), violated.end(), [](const auto& v) {
-    return v.label == "bound on node 0.q.x";
-  });
+  const auto bound = std::find_if(violated.begin(), violated.end(),
+                                  [](const auto& v) { return v.label == "bound on node 0.q.x"; });
   ASSERT_NE(bound, violated.end());
   EXPECT_DOUBLE_EQ(bound->violation, 3.0);
   EXPECT_EQ(bound->variable, 0);

@@ -85,12 +85,12 @@ inline std::unique_ptr<Nlp> MakeCartPoleNlp(int num_intervals, CartPoleExtras ex
   std::vector<int> q(N + 1), u(N + 1), um(N);
   for (int k = 0; k <= N; ++k) {
     const double s = static_cast<double>(k) / N;
-    q[k] = nlp->AddVariables("node " + std::to_string(k) + ".q", 4,
-                             Eigen::Vector4d(-2.0, -inf, -inf, -inf),
-                             Eigen::Vector4d(2.0, inf, inf, inf), s * q_final,
-                             {"x", "theta", "xdot", "thetadot"});
-    u[k] = nlp->AddVariables("node " + std::to_string(k) + ".u", 1, Eigen::VectorXd::Constant(1, -20),
-                             Eigen::VectorXd::Constant(1, 20), Eigen::VectorXd::Zero(1), {"force"});
+    q[k] = nlp->AddVariables(
+        "node " + std::to_string(k) + ".q", 4, Eigen::Vector4d(-2.0, -inf, -inf, -inf),
+        Eigen::Vector4d(2.0, inf, inf, inf), s * q_final, {"x", "theta", "xdot", "thetadot"});
+    u[k] =
+        nlp->AddVariables("node " + std::to_string(k) + ".u", 1, Eigen::VectorXd::Constant(1, -20),
+                          Eigen::VectorXd::Constant(1, 20), Eigen::VectorXd::Zero(1), {"force"});
   }
   for (int k = 0; k < N; ++k) {
     um[k] = nlp->AddVariables("interval " + std::to_string(k) + ".u_mid", 1,
@@ -121,7 +121,8 @@ inline std::unique_ptr<Nlp> MakeCartPoleNlp(int num_intervals, CartPoleExtras ex
     nlp->AddObjectiveTerm(fe, 0, 1.0);
   }
   for (int k = 0; k <= N; ++k) {
-    const int fs = nlp->AddFunction(speed, {q[k] + 2, u[k]}, "node " + std::to_string(k) + " speed");
+    const int fs =
+        nlp->AddFunction(speed, {q[k] + 2, u[k]}, "node " + std::to_string(k) + " speed");
     const int r = nlp->AddConstraint(-inf, 9.0, "speed limit[" + std::to_string(k) + "]");
     nlp->AddTerm(r, fs, 0, 1.0);
   }
@@ -184,9 +185,9 @@ class PlantedFunction final : public NlpFunction {
   bool EvaluateHessian(const double* z, const double* w, double* hess) const override {
     const double e = std::exp(0.1 * z[0]);
     const double h01 = errors_.hessian ? 2.0 : 1.0;
-    const double H[9] = {w[1] * 0.01 * e * z[2], w[0] * h01, w[1] * 0.1 * e,
-                         w[0] * h01,              0.0,        0.0,
-                         w[1] * 0.1 * e,          0.0,        -w[0] * std::sin(z[2])};
+    const double H[9] = {
+        w[1] * 0.01 * e * z[2], w[0] * h01, w[1] * 0.1 * e,        w[0] * h01, 0.0, 0.0,
+        w[1] * 0.1 * e,         0.0,        -w[0] * std::sin(z[2])};
     std::copy(H, H + 9, hess);
     return true;
   }

@@ -101,8 +101,8 @@ void CheckUniformEstimates(const Case& c, TranscriptionKind kind) {
     s.objective = cp->Objective(out.x);
     const double est = EstimateDiscretizationError(c.problem, s, *tr).estimate;
     const double actual = RelativeError(s.objective, c.reference);
-    std::printf("%-15s %-16s n=%4d  J=%.12g  actual %.3e  estimated %.3e\n",
-                c.problem.name.c_str(), tr->name().c_str(), n, s.objective, actual, est);
+    std::printf("%-15s %-16s n=%4d  J=%.12g  actual %.3e  estimated %.3e\n", c.problem.name.c_str(),
+                tr->name().c_str(), n, s.objective, actual, est);
     EXPECT_GE(est, 0.2 * actual) << c.problem.name << " n=" << n;
   }
 }
@@ -159,8 +159,7 @@ TEST(Accuracy, RefinementThatRunsOutOfIterationsSaysWhereItStands) {
   MeshRefinementOptions o;
   o.tolerance = 1e-9;
   o.max_iterations = 2;
-  const MeshRefinementResult r =
-      RefineMesh(c.problem, *tr, {Mesh::Uniform(10)}, IpoptSolve(), o);
+  const MeshRefinementResult r = RefineMesh(c.problem, *tr, {Mesh::Uniform(10)}, IpoptSolve(), o);
   EXPECT_TRUE(r.solved);
   EXPECT_FALSE(r.converged);
   EXPECT_GT(r.estimated_error, o.tolerance);

@@ -1,8 +1,9 @@
 // Measured order of accuracy on lq-scalar (x* = sinh(1 - t) / sinh 1, not a polynomial): the
 // max state error falls like h^4 for Hermite–Simpson at its collocation points, h^3 for its
-// cubic interpolant (see the note at the test), and h^2 for trapezoidal collocation; J matches coth(1)/2 within 1e-8 relative at
-// 40 Hermite–Simpson intervals. Cart-pole has no published optimum: its Hermite–Simpson
-// objective at N and 2N intervals must agree within 1e-6 relative (self-convergence).
+// cubic interpolant (see the note at the test), and h^2 for trapezoidal collocation; J matches
+// coth(1)/2 within 1e-8 relative at 40 Hermite–Simpson intervals. Cart-pole has no published
+// optimum: its Hermite–Simpson objective at N and 2N intervals must agree within 1e-6 relative
+// (self-convergence).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,7 +31,7 @@ struct SolvedRun {
 };
 
 SolvedRun SolveBuiltin(const examples::BuiltinProblem& bp, TranscriptionKind kind, int intervals,
-                 double tolerance) {
+                       double tolerance) {
   auto cp = MakeTranscription(kind)->Build(bp.problem, {Mesh::Uniform(intervals)});
   SolverOptions options;
   options.tolerance = tolerance;
@@ -75,8 +76,8 @@ struct OrderCase {
 };
 
 void PrintTo(const OrderCase& c, std::ostream* os) {
-  *os << ToString(c.kind) << (c.interpolant ? " interpolant" : " collocation points")
-      << ", order " << c.expected_order;
+  *os << ToString(c.kind) << (c.interpolant ? " interpolant" : " collocation points") << ", order "
+      << c.expected_order;
 }
 
 class ConvergenceOrder : public ::testing::TestWithParam<OrderCase> {};
@@ -122,8 +123,9 @@ INSTANTIATE_TEST_SUITE_P(
                       OrderCase{TranscriptionKind::kTrapezoidal, false, 2.0},
                       OrderCase{TranscriptionKind::kTrapezoidal, true, 2.0}),
     [](const ::testing::TestParamInfo<OrderCase>& param_info) {
-      return std::string(param_info.param.kind == TranscriptionKind::kHermiteSimpson ? "HermiteSimpson"
-                                                                               : "Trapezoidal") +
+      return std::string(param_info.param.kind == TranscriptionKind::kHermiteSimpson
+                             ? "HermiteSimpson"
+                             : "Trapezoidal") +
              (param_info.param.interpolant ? "_Interpolant" : "_CollocationPoints");
     });
 
@@ -137,7 +139,8 @@ TEST(Convergence, LqScalarObjectiveAt40HermiteSimpsonIntervals) {
 TEST(Convergence, CartPoleHermiteSimpsonSelfConverges) {
   const examples::BuiltinProblem bp = examples::MakeCartPole();
   const SolvedRun coarse = SolveBuiltin(bp, TranscriptionKind::kHermiteSimpson, kCartPoleN, 1e-10);
-  const SolvedRun fine = SolveBuiltin(bp, TranscriptionKind::kHermiteSimpson, 2 * kCartPoleN, 1e-10);
+  const SolvedRun fine =
+      SolveBuiltin(bp, TranscriptionKind::kHermiteSimpson, 2 * kCartPoleN, 1e-10);
   RecordProperty("objective_N", std::to_string(coarse.objective));
   RecordProperty("objective_2N", std::to_string(fine.objective));
   EXPECT_NEAR(coarse.objective, fine.objective, 1e-6 * std::abs(fine.objective));

@@ -131,9 +131,7 @@ class AnalyticPath final : public NlpFunction {
     hess[4 * 5 + 4] = w[0] * 2.0 * z[0];
     return true;
   }
-  std::vector<bool> JacobianStructure() const override {
-    return {true, false, true, false, true};
-  }
+  std::vector<bool> JacobianStructure() const override { return {true, false, true, false, true}; }
 };
 
 Problem TimeDependentProblem() {
@@ -154,12 +152,21 @@ Problem TimeDependentProblem() {
   a.dynamics = MakePointFunction<2, 1, 1>(DynA{}, 2);
   a.lagrange = MakePointFunction<2, 1, 1>(LagA{}, 1);
   a.mayer = MakeEventFunction<2, 1>(MayerA{}, 1);
-  a.path.push_back({"path", MakePointFunction<2, 1, 1>(PathA{}, 2), Eigen::Vector2d(-10, -10),
-                    Eigen::Vector2d(10, 10), {"mixed", "speed"}});
-  a.path.push_back({"analytic", std::make_shared<AnalyticPath>(),
-                    Eigen::VectorXd::Constant(1, -kInf), Eigen::VectorXd::Constant(1, 50.0), {}});
-  a.boundary.push_back({"ends", MakeEventFunction<2, 1>(BoundaryA{}, 2), Eigen::Vector2d(-3, -3),
-                        Eigen::Vector2d(3, 3), {}});
+  a.path.push_back({"path",
+                    MakePointFunction<2, 1, 1>(PathA{}, 2),
+                    Eigen::Vector2d(-10, -10),
+                    Eigen::Vector2d(10, 10),
+                    {"mixed", "speed"}});
+  a.path.push_back({"analytic",
+                    std::make_shared<AnalyticPath>(),
+                    Eigen::VectorXd::Constant(1, -kInf),
+                    Eigen::VectorXd::Constant(1, 50.0),
+                    {}});
+  a.boundary.push_back({"ends",
+                        MakeEventFunction<2, 1>(BoundaryA{}, 2),
+                        Eigen::Vector2d(-3, -3),
+                        Eigen::Vector2d(3, 3),
+                        {}});
 
   Phase b("b", 5, 2, 1);
   b.t0 = EndpointBounds::Free(0.5, 3.0);
@@ -177,8 +184,11 @@ Problem TimeDependentProblem() {
   p.phases = {a, b};
   Linkage l;
   l.continuity = false;
-  l.function = {"link", MakeAutoDiff<0>(Link{}, 11, 4), Eigen::VectorXd::Zero(4),
-                Eigen::VectorXd::Zero(4), {}};
+  l.function = {"link",
+                MakeAutoDiff<0>(Link{}, 11, 4),
+                Eigen::VectorXd::Zero(4),
+                Eigen::VectorXd::Zero(4),
+                {}};
   p.linkages.push_back(l);
   return p;
 }
@@ -194,8 +204,8 @@ class TimeDependentDerivatives : public ::testing::TestWithParam<TranscriptionKi
 
 TEST_P(TimeDependentDerivatives, JacobianAndHessianMatchFiniteDifferences) {
   const Problem problem = TimeDependentProblem();
-  auto cp = MakeTranscription(GetParam())->Build(problem, {Mesh::FromPoints({0, 0.3, 0.5, 1}),
-                                                           Mesh::Uniform(3)});
+  auto cp = MakeTranscription(GetParam())
+                ->Build(problem, {Mesh::FromPoints({0, 0.3, 0.5, 1}), Mesh::Uniform(3)});
   Nlp& nlp = cp->nlp();
   ASSERT_TRUE(nlp.has_hessian());
   for (const Eigen::VectorXd& x : {nlp.initial_point(), Scrambled(nlp, 0.2)}) {
@@ -236,9 +246,11 @@ TEST_P(TimeDependentDerivatives, CheckerCatchesAWrongHessian) {
     }
   };
   Problem problem = TimeDependentProblem();
-  problem.phases[0].path.push_back({"wrong", std::make_shared<WrongHessian>(),
+  problem.phases[0].path.push_back({"wrong",
+                                    std::make_shared<WrongHessian>(),
                                     Eigen::VectorXd::Constant(1, -kInf),
-                                    Eigen::VectorXd::Constant(1, kInf), {}});
+                                    Eigen::VectorXd::Constant(1, kInf),
+                                    {}});
   auto cp = MakeTranscription(GetParam())->Build(problem, {Mesh::Uniform(3), Mesh::Uniform(3)});
   const sparse::DerivativeCheckReport report =
       sparse::CheckDerivatives(cp->nlp(), Scrambled(cp->nlp(), 0.2));
@@ -247,8 +259,7 @@ TEST_P(TimeDependentDerivatives, CheckerCatchesAWrongHessian) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, TimeDependentDerivatives,
-                         ::testing::ValuesIn(TranscriptionKinds()),
-                         [](const auto& param_info) {
+                         ::testing::ValuesIn(TranscriptionKinds()), [](const auto& param_info) {
                            std::string n = ToString(param_info.param);
                            for (char& c : n) {
                              if (c == '-') c = '_';

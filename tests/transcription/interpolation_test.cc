@@ -57,8 +57,7 @@ TEST(Interpolants, HermiteSimpsonReproducesCubicStateAndQuadraticControl) {
   const Fn x = [](double t) { return 1.0 - 2.0 * t + 0.5 * t * t - 0.75 * t * t * t; };
   const Fn xd = [](double t) { return -2.0 + t - 2.25 * t * t; };
   const Fn u = [](double t) { return 0.3 + 1.7 * t - 0.9 * t * t; };
-  const PhaseSolution ps =
-      SampledSolution(TranscriptionKind::kHermiteSimpson, x, xd, u, -0.5, 1.5);
+  const PhaseSolution ps = SampledSolution(TranscriptionKind::kHermiteSimpson, x, xd, u, -0.5, 1.5);
   for (int i = 0; i <= 400; ++i) {
     const double t = -0.5 + 2.0 * i / 400.0;
     EXPECT_NEAR(ps.State(t)[0], x(t), 1e-13) << t;
@@ -170,8 +169,8 @@ TEST(DynamicsResidualErrors, MatchesHandIntegrals) {
        {TranscriptionKind::kTrapezoidal, TranscriptionKind::kHermiteSimpson}) {
     Solution sol;
     sol.phases.push_back(SampledSolution(
-        kind, [](double) { return 2.0; }, [](double) { return 0.0; },
-        [](double t) { return t; }, 0.0, 2.0));
+        kind, [](double) { return 2.0; }, [](double) { return 0.0; }, [](double t) { return t; },
+        0.0, 2.0));
     const auto e = DynamicsResidualErrors(p, sol);
     ASSERT_EQ(e.size(), 1u);
     const PhaseSolution& ps = sol.phases[0];

@@ -99,8 +99,7 @@ TEST(PiecesFromErrors, FollowsEquation27) {
   // Just over the tolerance still adds one point.
   EXPECT_EQ(PiecesFromErrors({1.0001 * tol}, tol, 4, 10), (std::vector<int>{2}));
   // Mixed, in order.
-  EXPECT_EQ(PiecesFromErrors({0.0, 20 * tol, 100 * tol}, tol, 4, 10),
-            (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(PiecesFromErrors({0.0, 20 * tol, 100 * tol}, tol, 4, 10), (std::vector<int>{1, 2, 3}));
 }
 
 TEST(PiecesFromErrors, CapsNewPointsPerInterval) {

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "fitted_order.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/point_function.h"
-#include "fitted_order.h"
 #include "sotp/examples/problems.h"
 #include "sotp/solvers/registry.h"
 #include "sotp/transcription/error_estimate.h"
@@ -35,7 +35,7 @@ struct MethodRun {
 };
 
 MethodRun SolveWith(const Problem& problem, TranscriptionKind kind, int degree,
-              const std::vector<Mesh>& meshes) {
+                    const std::vector<Mesh>& meshes) {
   auto cp = MakeTranscription(kind, degree)->Build(problem, meshes);
   SolverOptions options;
   options.tolerance = 1e-13;
@@ -212,7 +212,9 @@ INSTANTIATE_TEST_SUITE_P(Degrees, RadauOrder,
                          ::testing::Values(RadauOrderCase{1, {10, 20, 40, 80}},
                                            RadauOrderCase{2, {4, 8, 16, 32}},
                                            RadauOrderCase{3, {2, 4, 8}}),
-                         [](const auto& param_info) { return "K" + std::to_string(param_info.param.K); });
+                         [](const auto& param_info) {
+                           return "K" + std::to_string(param_info.param.K);
+                         });
 
 TEST(Radau, ObjectiveConvergesExponentiallyInTheDegree) {
   // One interval, K = 1..8: |J - coth(1)/2| falls by at least 10x per added point until it
@@ -267,8 +269,8 @@ TEST(HermiteSimpsonCompressed, FourthOrderAtNodesOnLqScalar) {
   const std::vector<int> meshes = {5, 10, 20, 40};
   std::vector<double> errors;
   for (int n : meshes) {
-    errors.push_back(MaxNodeError(SolveWith(bp.problem, kHSC, 0, {Mesh::Uniform(n)})
-                                      .solution.phases[0]));
+    errors.push_back(
+        MaxNodeError(SolveWith(bp.problem, kHSC, 0, {Mesh::Uniform(n)}).solution.phases[0]));
   }
   EXPECT_NEAR(FittedOrder(meshes, errors), 4.0, 0.5);
 }
@@ -286,9 +288,11 @@ TEST(NewMethods, PathConstraintReachesBrysonDenhamOptimum) {
   examples::BuiltinProblem bp = examples::MakeBrysonDenham();
   Phase& ph = bp.problem.phases[0];
   ph.x_upper[0] = std::numeric_limits<double>::infinity();
-  ph.path.push_back({"x limit", MakePointFunction<2, 1, 0>(Position{}, 1),
+  ph.path.push_back({"x limit",
+                     MakePointFunction<2, 1, 0>(Position{}, 1),
                      Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity()),
-                     Eigen::VectorXd::Constant(1, 1.0 / 9.0), {"x"}});
+                     Eigen::VectorXd::Constant(1, 1.0 / 9.0),
+                     {"x"}});
   for (TranscriptionKind kind : {kHSC, kRadau}) {
     const MethodRun run = SolveWith(bp.problem, kind, 0, {Mesh::Uniform(40)});
     EXPECT_NEAR(run.objective, 4.0, 4e-3) << ToString(kind);

@@ -52,10 +52,10 @@ Phase BlockPhase(const std::string& name, EndpointBounds t0, EndpointBounds tf, 
 Problem TwoPhaseBlockMove(double split) {
   Problem p;
   p.name = "block-move-2";
-  p.phases.push_back(BlockPhase("first", EndpointBounds::Fixed(0.0),
-                                EndpointBounds::Fixed(split), true, false));
-  p.phases.push_back(BlockPhase("second", EndpointBounds::Fixed(split),
-                                EndpointBounds::Fixed(1.0), false, true));
+  p.phases.push_back(
+      BlockPhase("first", EndpointBounds::Fixed(0.0), EndpointBounds::Fixed(split), true, false));
+  p.phases.push_back(
+      BlockPhase("second", EndpointBounds::Fixed(split), EndpointBounds::Fixed(1.0), false, true));
   return p;
 }
 
@@ -102,8 +102,8 @@ Problem FunctionLinkedBlockMove() {
 // Two-phase block-move whose switching time is free in [0.2, 0.8], continuity-linked.
 Problem FreeSwitchBlockMove() {
   Problem p;
-  p.phases.push_back(BlockPhase("first", EndpointBounds::Fixed(0.0),
-                                EndpointBounds::Free(0.2, 0.8), true, false));
+  p.phases.push_back(
+      BlockPhase("first", EndpointBounds::Fixed(0.0), EndpointBounds::Free(0.2, 0.8), true, false));
   p.phases.push_back(BlockPhase("second", EndpointBounds::Free(0.2, 0.8),
                                 EndpointBounds::Fixed(1.0), false, true));
   p.phases[0].tf_guess = 0.6;
@@ -154,7 +154,8 @@ TEST(Multiphase, FreeSwitchingTimeAndTrapezoidal) {
   // The switch time is free in [0.2, 0.8]; continuity ties tf of the first phase to t0 of the
   // second. Trapezoidal on 2 x 40 intervals: J within 1e-3 of 12 (second order in h).
   const Problem p = FreeSwitchBlockMove();
-  const Solved s = Solve(p, TranscriptionKind::kTrapezoidal, {Mesh::Uniform(40), Mesh::Uniform(40)});
+  const Solved s =
+      Solve(p, TranscriptionKind::kTrapezoidal, {Mesh::Uniform(40), Mesh::Uniform(40)});
   EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-3);
   EXPECT_NEAR(s.solution.phases[0].tf, s.solution.phases[1].t0, 1e-9);
 }
@@ -195,9 +196,9 @@ Linkage TypedJumpLinkage(std::shared_ptr<NlpFunction> f) {
 TEST(Multiphase, MakeLinkageFunctionPacksTheLinkageArguments) {
   for (int runtime = 0; runtime < 2; ++runtime) {
     Problem p = TwoPhaseBlockMove(0.5);
-    p.linkages.push_back(TypedJumpLinkage(
-        runtime ? MakeLinkageFunction(TypedStateJump{}, 2, 0, 2, 0, 2)
-                : MakeLinkageFunction<2, 0, 2, 0>(TypedStateJump{}, 2)));
+    p.linkages.push_back(
+        TypedJumpLinkage(runtime ? MakeLinkageFunction(TypedStateJump{}, 2, 0, 2, 0, 2)
+                                 : MakeLinkageFunction<2, 0, 2, 0>(TypedStateJump{}, 2)));
     const Solved s =
         Solve(p, TranscriptionKind::kHermiteSimpson, {Mesh::Uniform(4), Mesh::Uniform(4)});
     EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-6);
@@ -330,7 +331,8 @@ TEST(Multiphase, PathRowsCanBeRetightenedAfterTheBuild) {
   EXPECT_EQ(cp->path_row(0, last, 0), -1);  // skipped
   const int row = cp->path_row(0, 0, 0);
   ASSERT_GE(row, 0);
-  EXPECT_NE(nlp.constraint_label(row).find("point 0"), std::string::npos) << nlp.constraint_label(row);
+  EXPECT_NE(nlp.constraint_label(row).find("point 0"), std::string::npos)
+      << nlp.constraint_label(row);
   EXPECT_NE(nlp.constraint_label(row).find("u-limit"), std::string::npos);
   EXPECT_EQ(cp->path_row(0, 1, 0), row + 1);
   nlp.SetConstraintBounds(row, -3.0, 3.0);

@@ -60,8 +60,7 @@ TEST_P(Refinement, ReducesTheResidualAndReportsEachIteration) {
   ASSERT_GE(r.iterations.size(), 2u);
   EXPECT_TRUE(r.solved);
   EXPECT_TRUE(r.converged);
-  EXPECT_EQ(CountLines(progress.str(), "mesh refinement "),
-            static_cast<int>(r.iterations.size()));
+  EXPECT_EQ(CountLines(progress.str(), "mesh refinement "), static_cast<int>(r.iterations.size()));
   const MeshIteration& first = r.iterations.front();
   const MeshIteration& last = r.iterations.back();
   EXPECT_EQ(first.intervals, 8);

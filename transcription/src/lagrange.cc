@@ -25,8 +25,8 @@ std::vector<double> RadauTau(int K) {
   for (int j = 1; j < K; ++j) {
     double x = -std::cos(2.0 * kPi * j / (2.0 * K - 1.0));
     for (int it = 0; it < 100; ++it) {
-      double pk, pk1, pkm, pk2;  // here K >= 2
-      Legendre(K, x, &pk, &pk1);      // P_K, P_{K-1}
+      double pk, pk1, pkm, pk2;        // here K >= 2
+      Legendre(K, x, &pk, &pk1);       // P_K, P_{K-1}
       Legendre(K - 1, x, &pkm, &pk2);  // P_{K-1}, P_{K-2}
       // d/dx P_n = n (x P_n - P_{n-1}) / (x^2 - 1).
       const double dk = K * (x * pk - pk1) / (x * x - 1.0);
@@ -60,8 +60,7 @@ std::vector<double> RadauWeights(int K) {
   return w;
 }
 
-void LagrangeBasis(const std::vector<double>& nodes, double s, double* l, double* dl,
-                   double* d2l) {
+void LagrangeBasis(const std::vector<double>& nodes, double s, double* l, double* dl, double* d2l) {
   const int n = static_cast<int>(nodes.size());
   for (int j = 0; j < n; ++j) {
     double denom = 1.0;

@@ -14,7 +14,6 @@ std::vector<double> RadauWeights(int K);
 
 /// Values, first and second derivatives of the Lagrange basis polynomials of `nodes` at s
 /// (any of the output pointers may be null; each gets nodes.size() values).
-void LagrangeBasis(const std::vector<double>& nodes, double s, double* l, double* dl,
-                   double* d2l);
+void LagrangeBasis(const std::vector<double>& nodes, double s, double* l, double* dl, double* d2l);
 
 }  // namespace sotp::internal

@@ -62,9 +62,8 @@ std::string StallReason(const std::vector<MeshIteration>& its, double tolerance)
 
 MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& transcription,
                                 std::vector<Mesh> meshes, const NlpSolveFn& solve,
-                                const MeshRefinementOptions& options,
-                                const IntervalErrorFn& errors, std::ostream* progress,
-                                const Solution* warm_start) {
+                                const MeshRefinementOptions& options, const IntervalErrorFn& errors,
+                                std::ostream* progress, const Solution* warm_start) {
   if (!(options.tolerance > 0.0)) {
     throw InputError("mesh_refinement.tolerance must be positive, got " +
                      std::to_string(options.tolerance));
@@ -107,8 +106,7 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
     if (errors) {
       rec.errors = errors(*result.problem, result.solution);
     } else {
-      DiscretizationError de =
-          EstimateDiscretizationError(problem, result.solution, transcription);
+      DiscretizationError de = EstimateDiscretizationError(problem, result.solution, transcription);
       rec.errors = std::move(de.intervals);
       estimate = local_estimate = de.estimate;
       if (verifying) {
@@ -155,14 +153,13 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
     result.estimated_error = rec.estimated_error;
     result.iterations.push_back(rec);
     if (!out.success) {
-      result.message = "solver failed at refinement iteration " + std::to_string(it) + ": " +
-                       out.status;
+      result.message =
+          "solver failed at refinement iteration " + std::to_string(it) + ": " + out.status;
       return result;
     }
     const bool was_verifying = verifying;
     verifying = false;
-    if (locally_ok &&
-        (!verify || (was_verifying && rec.objective_change <= options.tolerance))) {
+    if (locally_ok && (!verify || (was_verifying && rec.objective_change <= options.tolerance))) {
       result.converged = true;
       result.message = "converged in " + std::to_string(it) + " iterations";
       if (was_verifying) {
@@ -224,8 +221,8 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
     previous = result.solution;
     guess = &previous;
   }
-  result.message = "not converged after " + std::to_string(options.max_iterations) +
-                   " iterations" + StallReason(result.iterations, options.tolerance);
+  result.message = "not converged after " + std::to_string(options.max_iterations) + " iterations" +
+                   StallReason(result.iterations, options.tolerance);
   return result;
 }
 

@@ -82,9 +82,7 @@ void AddSimpsonDefect(Nlp& nlp, const Phase& ph, int k, double h,
 /// (midpoint_function.h), so only eq. 14 remains as a row.
 class HermiteSimpsonCompressed final : public Transcription {
  public:
-  TranscriptionKind kind() const override {
-    return TranscriptionKind::kHermiteSimpsonCompressed;
-  }
+  TranscriptionKind kind() const override { return TranscriptionKind::kHermiteSimpsonCompressed; }
   std::vector<double> InteriorPoints() const override { return {0.5}; }
   std::vector<double> QuadratureWeights(double h) const override {
     return {h / 6, 4 * h / 6, h / 6};
@@ -108,8 +106,8 @@ class Radau final : public Transcription {
     std::vector<double> support = s_;
     support.push_back(1.0);
     D_.assign(K, std::vector<double>(K + 1));
-    for (int i = 0; i < K; ++i) internal::LagrangeBasis(support, s_[i], nullptr, D_[i].data(),
-                                                        nullptr);
+    for (int i = 0; i < K; ++i)
+      internal::LagrangeBasis(support, s_[i], nullptr, D_[i].data(), nullptr);
     // The last interval's control at s = 1 from its K collocation controls.
     end_.resize(K);
     internal::LagrangeBasis(s_, 1.0, end_.data(), nullptr, nullptr);
@@ -132,9 +130,8 @@ class Radau final : public Transcription {
                        bool last, std::vector<int>* rows) const override {
     for (int c = 0; c < K_; ++c) {
       for (int i = 0; i < ph.nx; ++i) {
-        const int r = nlp.AddConstraint(0.0, 0.0,
-                                        RowLabel(ph, k, "defect at LGR point " + std::to_string(c),
-                                                 i));
+        const int r = nlp.AddConstraint(
+            0.0, 0.0, RowLabel(ph, k, "defect at LGR point " + std::to_string(c), i));
         for (int j = 0; j <= K_; ++j) nlp.AddLinearTerm(r, p.x[j] + i, D_[c][j]);
         nlp.AddTerm(r, p.F[c], i, -h);
         rows->push_back(r);
@@ -150,8 +147,7 @@ class Radau final : public Transcription {
     }
     for (int i = 0; i < ph.nu; ++i) {
       const int r = nlp.AddConstraint(
-          0.0, 0.0,
-          "phase '" + ph.name + "' / end / control extrapolated / " + ph.control_name(i));
+          0.0, 0.0, "phase '" + ph.name + "' / end / control extrapolated / " + ph.control_name(i));
       nlp.AddLinearTerm(r, p.u[K_] + i, 1.0);
       for (int j = 0; j < K_; ++j) nlp.AddLinearTerm(r, p.u[j] + i, -end_[j]);
     }

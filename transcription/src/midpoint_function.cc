@@ -6,8 +6,8 @@ namespace sotp::internal {
 
 MidpointFunction::MidpointFunction(std::shared_ptr<const NlpFunction> g,
                                    std::shared_ptr<const NlpFunction> fk,
-                                   std::shared_ptr<const NlpFunction> f1, double h, int nx,
-                                   int nu, int np)
+                                   std::shared_ptr<const NlpFunction> f1, double h, int nx, int nu,
+                                   int np)
     : g_(std::move(g)), fk_(std::move(fk)), f1_(std::move(f1)), h_(h), nx_(nx), nu_(nu) {
   n_ = nx + nu + np + 2;
   nz_ = 2 * nx + 3 * nu + np + 2;
@@ -74,8 +74,7 @@ bool MidpointFunction::EvaluateJacobian(const double* z, double* out, double* ja
   if (!g_->EvaluateJacobian(y_.data(), out, Jg_.data())) return false;
   InnerJacobian();
   const int m = g_->num_outputs();
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(jac, m,
-                                                                                       nz_);
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(jac, m, nz_);
   J.noalias() = Jg_ * Jy_;
   return true;
 }

@@ -41,7 +41,7 @@ class MidpointFunction final : public NlpFunction {
 
   std::shared_ptr<const NlpFunction> g_, fk_, f1_;
   double h_;
-  int nx_, nu_, n_, nz_;  // n_ inputs of g, fk, f1
+  int nx_, nu_, n_, nz_;                    // n_ inputs of g, fk, f1
   std::vector<int> map_k_, map_1_, map_g_;  // their input j -> z index (map_g_ for j >= nx)
   mutable Eigen::VectorXd zk_, z1_, y_, Fk_, F1_;
   mutable Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Jk_, J1_, Jg_, Jy_;

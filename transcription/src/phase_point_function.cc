@@ -63,7 +63,7 @@ bool PhasePointFunction::EvaluateHessian(const double* z, const double* w, doubl
   }
   for (int a = 0; a < ny_; ++a) {
     const double hyt = fhess_[a * nf + ny_];  // d2(w^T f)/dy_a dt
-    double wfy = 0.0;                          // d(w^T f)/dy_a
+    double wfy = 0.0;                         // d(w^T f)/dy_a
     if (scale_) {
       for (int i = 0; i < m_; ++i) wfy += w[i] * fjac_[i * nf + a];
     }

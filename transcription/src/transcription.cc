@@ -148,8 +148,8 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
       }
       for (int i = 0; i < ph.nx; ++i) {
         if (xl[i] > xu[i]) {
-          const bool first = is_first && (ph.x0_lower[i] > ph.x_upper[i] ||
-                                          ph.x0_upper[i] < ph.x_lower[i]);
+          const bool first =
+              is_first && (ph.x0_lower[i] > ph.x_upper[i] || ph.x0_upper[i] < ph.x_lower[i]);
           const Eigen::VectorXd& el = first ? ph.x0_lower : ph.xf_lower;
           const Eigen::VectorXd& eu = first ? ph.x0_upper : ph.xf_upper;
           throw InputError("phase '" + ph.name + "': bounds on " + (first ? "x0" : "xf") +
@@ -213,16 +213,14 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
       dyn[pt] = nlp.AddFunction(point_function(ph.dynamics, pt, true), in, pre + "dynamics" + at,
                                 state_names);
       if (ph.lagrange) {
-        lag[pt] = nlp.AddFunction(point_function(ph.lagrange, pt, true), in,
-                                  pre + "lagrange" + at);
+        lag[pt] = nlp.AddFunction(point_function(ph.lagrange, pt, true), in, pre + "lagrange" + at);
       }
       if (lay.point_start[pt] < 0) {
         // The state bounds, which a state variable would carry, as rows on eq. 15's state.
-        const int fid = nlp.AddFunction(
-            point_function(std::make_shared<internal::StateFunction>(
-                               ph.nx, ph.nx + ph.nu + ph.np + 1),
-                           pt, false),
-            in, pre + "x" + at, state_names);
+        const int fid = nlp.AddFunction(point_function(std::make_shared<internal::StateFunction>(
+                                                           ph.nx, ph.nx + ph.nu + ph.np + 1),
+                                                       pt, false),
+                                        in, pre + "x" + at, state_names);
         for (int i = 0; i < ph.nx; ++i) {
           if (!std::isfinite(ph.x_lower[i]) && !std::isfinite(ph.x_upper[i])) continue;
           const int r = nlp.AddConstraint(ph.x_lower[i], ph.x_upper[i],
@@ -240,9 +238,9 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
             point_function(c.function, pt, false), in, pre + c.name + at,
             c.component_names.empty() ? std::vector<std::string>{} : c.component_names);
         for (int i = 0; i < c.function->num_outputs(); ++i) {
-          const std::string comp =
-              i < static_cast<int>(c.component_names.size()) ? c.component_names[i]
-                                                             : std::to_string(i);
+          const std::string comp = i < static_cast<int>(c.component_names.size())
+                                       ? c.component_names[i]
+                                       : std::to_string(i);
           const int r = nlp.AddConstraint(c.lower[i], c.upper[i],
                                           "phase '" + ph.name + "' / point " + std::to_string(pt) +
                                               " (t/T=" + std::to_string(lay.sigma[pt]) + ") / " +
@@ -285,15 +283,15 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
         const std::string comp = i < static_cast<int>(c.component_names.size())
                                      ? c.component_names[i]
                                      : std::to_string(i);
-        const int r = nlp.AddConstraint(c.lower[i], c.upper[i],
-                                        "phase '" + ph.name + "' / boundary / " + c.name + " / " +
-                                            comp);
+        const int r =
+            nlp.AddConstraint(c.lower[i], c.upper[i],
+                              "phase '" + ph.name + "' / boundary / " + c.name + " / " + comp);
         nlp.AddTerm(r, fid, i, 1.0);
       }
     }
     if (!ph.t0.fixed() || !ph.tf.fixed()) {
-      const int r = nlp.AddConstraint(ph.min_duration, kInf,
-                                      "phase '" + ph.name + "' / duration tf - t0");
+      const int r =
+          nlp.AddConstraint(ph.min_duration, kInf, "phase '" + ph.name + "' / duration tf - t0");
       nlp.AddLinearTerm(r, lay.t0 + 1, 1.0);
       nlp.AddLinearTerm(r, lay.t0, -1.0);
     }
@@ -417,8 +415,8 @@ Solution CollocationProblem::Reconstruct(const Eigen::VectorXd& xv) const {
           xi->col(c) = xv.segment(lay.point_start[pt], ph.nx);
         } else {
           const double h = ps.t[k + 1] - ps.t[k];
-          xi->col(c) = 0.5 * (ps.x.col(k) + ps.x.col(k + 1)) + h / 8.0 * (ps.f.col(k) -
-                                                                          ps.f.col(k + 1));
+          xi->col(c) =
+              0.5 * (ps.x.col(k) + ps.x.col(k + 1)) + h / 8.0 * (ps.f.col(k) - ps.f.col(k + 1));
         }
         ui->col(c) = xv.segment(lay.control_start[pt], ph.nu);
         fi->col(c) = eval(xi->col(c), ui->col(c), t);

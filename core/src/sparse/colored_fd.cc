@@ -46,9 +46,8 @@ std::vector<int> ColorColumns(const SparsityPattern& p, ColoringOrdering orderin
   std::vector<int> raw;
   graph.GetRightVertexColors(raw);
   if (static_cast<int>(raw.size()) != n) {
-    throw NumericalError("ColoredFiniteDifference: ColPack returned " +
-                         std::to_string(raw.size()) + " colours for " + std::to_string(n) +
-                         " columns");
+    throw NumericalError("ColoredFiniteDifference: ColPack returned " + std::to_string(raw.size()) +
+                         " colours for " + std::to_string(n) + " columns");
   }
   // Renumber to 0..k-1 in order of first appearance (ColPack may skip values).
   int max_color = 0;
@@ -56,7 +55,8 @@ std::vector<int> ColorColumns(const SparsityPattern& p, ColoringOrdering orderin
   std::vector<int> renumber(max_color + 1, -1);
   int k = 0;
   for (int j = 0; j < n; ++j) {
-    if (raw[j] < 0) throw NumericalError("ColoredFiniteDifference: ColPack left a column uncoloured");
+    if (raw[j] < 0)
+      throw NumericalError("ColoredFiniteDifference: ColPack left a column uncoloured");
     if (renumber[raw[j]] < 0) renumber[raw[j]] = k++;
     colors[j] = renumber[raw[j]];
   }
@@ -71,8 +71,8 @@ void VerifyColoring(const SparsityPattern& p, const std::vector<int>& colors, in
       int& owner = seen[static_cast<size_t>(p.row_index()[s]) * num_colors + colors[j]];
       if (owner >= 0 && owner != j) {
         throw NumericalError("ColoredFiniteDifference: invalid colouring, columns " +
-                             std::to_string(owner) + " and " + std::to_string(j) +
-                             " share row " + std::to_string(p.row_index()[s]));
+                             std::to_string(owner) + " and " + std::to_string(j) + " share row " +
+                             std::to_string(p.row_index()[s]));
       }
       owner = j;
     }

@@ -108,8 +108,7 @@ std::string DerivativeCheckOptions::Validate() const {
     return "DerivativeCheckOptions.step = " + std::to_string(step) + " must be in (0, 0.1]";
   }
   if (max_entries < 0) {
-    return "DerivativeCheckOptions.max_entries = " + std::to_string(max_entries) +
-           " must be >= 0";
+    return "DerivativeCheckOptions.max_entries = " + std::to_string(max_entries) + " must be >= 0";
   }
   if (!(pattern_zero_tolerance >= 0.0)) {
     return "DerivativeCheckOptions.pattern_zero_tolerance must be >= 0";
@@ -125,17 +124,16 @@ bool DerivativeCheckReport::passed(double tol) const {
 std::string DerivativeCheckReport::ToString() const {
   std::ostringstream os;
   if (!failure.empty()) os << "derivative check FAILED to evaluate: " << failure << "\n";
-  os << "Jacobian: " << num_jacobian_entries << " entries, max rel error "
-     << max_rel_error_jacobian << ", " << num_pattern_errors_jacobian
-     << " nonzeros outside the pattern\n";
+  os << "Jacobian: " << num_jacobian_entries << " entries, max rel error " << max_rel_error_jacobian
+     << ", " << num_pattern_errors_jacobian << " nonzeros outside the pattern\n";
   if (!worst_jacobian.empty()) {
     os << "  worst entries:  value        reference    rel.error  row / column\n";
     AppendEntries(os, worst_jacobian);
   }
   if (hessian_checked) {
     os << "Hessian of the Lagrangian (lower triangle): " << num_hessian_entries
-       << " entries, max rel error " << max_rel_error_hessian << ", "
-       << num_pattern_errors_hessian << " nonzeros outside the pattern\n";
+       << " entries, max rel error " << max_rel_error_hessian << ", " << num_pattern_errors_hessian
+       << " nonzeros outside the pattern\n";
     if (!worst_hessian.empty()) {
       os << "  worst entries:  value        reference    rel.error  row / column\n";
       AppendEntries(os, worst_hessian);
@@ -189,7 +187,8 @@ DerivativeCheckReport CheckDerivatives(Nlp& nlp, const Eigen::VectorXd& x,
   std::vector<double> jac_work(jp.nnz());
   auto lagrangian_gradient = [&](const double* xp, double* grad) {
     if (!nlp.EvalGradient(xp, grad) || !nlp.EvalJacobianExact(xp, jac_work.data())) return false;
-    for (int s = 0; s < jp.nnz(); ++s) grad[jp.col_index()[s]] += jac_work[s] * lambda[jp.row_index()[s]];
+    for (int s = 0; s < jp.nnz(); ++s)
+      grad[jp.col_index()[s]] += jac_work[s] * lambda[jp.row_index()[s]];
     return true;
   };
   auto variable_label = [&](int i) { return nlp.variable_label(i); };

@@ -26,9 +26,8 @@ SparsityPattern SparsityPattern::Build(int num_rows, int num_cols, const std::ve
   }
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return c[a] != c[b] ? c[a] < c[b] : r[a] < r[b];
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return c[a] != c[b] ? c[a] < c[b] : r[a] < r[b]; });
 
   SparsityPattern p;
   p.num_rows_ = num_rows;
@@ -37,8 +36,8 @@ SparsityPattern SparsityPattern::Build(int num_rows, int num_cols, const std::ve
   if (slot_of_entry) slot_of_entry->assign(n, -1);
   for (int i = 0; i < n; ++i) {
     const int k = order[i];
-    const bool fresh = p.row_index_.empty() || p.col_index_.back() != c[k] ||
-                       p.row_index_.back() != r[k];
+    const bool fresh =
+        p.row_index_.empty() || p.col_index_.back() != c[k] || p.row_index_.back() != r[k];
     if (fresh) {
       p.row_index_.push_back(r[k]);
       p.col_index_.push_back(c[k]);

@@ -179,8 +179,7 @@ bool MinimumNormStep(CholmodSubmatrix& a, const std::vector<SuiteSparse_long>& s
 
 std::string ProjectionOptions::Validate() const {
   if (max_iterations < 0) {
-    return "ProjectionOptions.max_iterations = " + std::to_string(max_iterations) +
-           " must be >= 0";
+    return "ProjectionOptions.max_iterations = " + std::to_string(max_iterations) + " must be >= 0";
   }
   if (!(tolerance > 0.0)) return "ProjectionOptions.tolerance must be > 0";
   if (!(regularization > 0.0) || regularization > kMaxRegularization) {
@@ -229,8 +228,8 @@ ProjectionResult ProjectOntoEqualities(Nlp& nlp, const Eigen::VectorXd& x0,
   const Eigen::VectorXd& lower = nlp.variable_lower();
   const Eigen::VectorXd& upper = nlp.variable_upper();
   CholmodCommon common;
-  CholmodSubmatrix a(nlp.jacobian_pattern(), residual.rows(),
-                     CholmodSubmatrix::Layout::kRows, &common);
+  CholmodSubmatrix a(nlp.jacobian_pattern(), residual.rows(), CholmodSubmatrix::Layout::kRows,
+                     &common);
   std::vector<double> jac(nlp.jacobian_pattern().nnz());
   Eigen::VectorXd dx(n), trial(n);
   std::vector<SuiteSparse_long> free_set;

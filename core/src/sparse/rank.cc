@@ -20,8 +20,8 @@ using internal::CholmodSubmatrix;
 void CheckPoint(const Nlp& nlp, const Eigen::VectorXd& x, const char* who) {
   if (!nlp.finalized()) throw InputError(std::string(who) + ": the Nlp is not finalized");
   if (x.size() != nlp.num_variables()) {
-    throw InputError(std::string(who) + ": x has size " + std::to_string(x.size()) +
-                     ", expected " + std::to_string(nlp.num_variables()));
+    throw InputError(std::string(who) + ": x has size " + std::to_string(x.size()) + ", expected " +
+                     std::to_string(nlp.num_variables()));
   }
 }
 
@@ -81,11 +81,11 @@ RankReport DiagnoseEqualityRank(Nlp& nlp, const Eigen::VectorXd& x, double tol) 
   cholmod_sparse* R = nullptr;
   SuiteSparse_long* E = nullptr;
   const double spqr_tol = tol < 0.0 ? SPQR_DEFAULT_TOL : tol;
-  const SuiteSparse_long rank = SuiteSparseQR<double>(SPQR_ORDERING_DEFAULT, spqr_tol, 0,
-                                                      at.get(), &R, &E, common.get());
+  const SuiteSparse_long rank =
+      SuiteSparseQR<double>(SPQR_ORDERING_DEFAULT, spqr_tol, 0, at.get(), &R, &E, common.get());
   if (rank < 0 || !R) {
-    report.failure = "SuiteSparseQR failed (CHOLMOD status " +
-                     std::to_string(common.get()->status) + ")";
+    report.failure =
+        "SuiteSparseQR failed (CHOLMOD status " + std::to_string(common.get()->status) + ")";
     if (R) cholmod_l_free_sparse(&R, common.get());
     if (E) cholmod_l_free(m_eq, sizeof(SuiteSparse_long), E, common.get());
     return report;
@@ -156,8 +156,8 @@ std::string RankReport::ToString() const {
     }
     os << " ~ combination of";
     for (size_t i = 0; i < rows.size() && i < kMaxListed; ++i) {
-      os << (i ? ", " : " ") << combination_coefficients[d][i] << " * "
-         << combination_labels[d][i] << " (row " << rows[i] << ")";
+      os << (i ? ", " : " ") << combination_coefficients[d][i] << " * " << combination_labels[d][i]
+         << " (row " << rows[i] << ")";
     }
     if (rows.size() > kMaxListed) os << ", ... (" << rows.size() - kMaxListed << " more)";
     os << "\n";

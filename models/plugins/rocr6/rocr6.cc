@@ -38,9 +38,9 @@ DhTable Rocr6DhTable() {
       "Nominal ROCR6 (Si Valley 6-axis cobot of the paper, parameters unpublished): UR-class 6R "
       "geometry solved for fKine(q0) = (350, 350, 300) mm, dynamics scaled from the UR5";
   t.convention = DhConvention::kStandard;
-  t.links = {Row("joint1", 0.0, h, d1, 0.0), Row("joint2", a2, 0.0, 0.0, -h),
+  t.links = {Row("joint1", 0.0, h, d1, 0.0),   Row("joint2", a2, 0.0, 0.0, -h),
              Row("joint3", a3, 0.0, 0.0, 0.0), Row("joint4", 0.0, h, d4, -h),
-             Row("joint5", 0.0, -h, d5, 0.0), Row("joint6", 0.0, 0.0, d6, 0.0)};
+             Row("joint5", 0.0, -h, d5, 0.0),  Row("joint6", 0.0, 0.0, d6, 0.0)};
   // Masses: UR5 link masses, with upper arm and forearm scaled by the length ratio to the UR5
   // (|a2| / 0.425 and |a3| / 0.39225). COMs: the UR5's, with the along-link coordinate scaled the
   // same way. Rotational inertia: solid cylinders r = 0.06 m (0.0375 m for the flange link).
@@ -65,10 +65,11 @@ DhTable Rocr6DhTable() {
     t.links[i].limits.effort = effort[i];
   }
   t.sources = {
-      {"geometry", "UR-class 6R (UR5 CB3 standard DH structure, universal-robots.com 'DH parameters "
-                   "for calculations of kinematics and dynamics'); d1 = 0.089159, d5 = 0.09465, "
-                   "d6 = 0.0823 m from the UR5; a2 = -0.2883596, a3 = -0.2563447, d4 = 0.1242174 m "
-                   "solved so that fKine(q0) = (350, 350, 300) mm (paper eq. 65/67)"},
+      {"geometry",
+       "UR-class 6R (UR5 CB3 standard DH structure, universal-robots.com 'DH parameters "
+       "for calculations of kinematics and dynamics'); d1 = 0.089159, d5 = 0.09465, "
+       "d6 = 0.0823 m from the UR5; a2 = -0.2883596, a3 = -0.2563447, d4 = 0.1242174 m "
+       "solved so that fKine(q0) = (350, 350, 300) mm (paper eq. 65/67)"},
       {"joint offsets", "theta2 = theta4 = -pi/2 (arm upright at q = 0): assumption chosen so that "
                         "q0 = [-2.61, 0.47, 0.96, 0.14, -1.57, -2.61] has the tool axis vertical"},
       {"position limits", "|q| <= qmax = [3.12, 2.55, 2.55, 3.12, 3.12, 3.12] rad (paper eq. 69)"},

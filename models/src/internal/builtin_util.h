@@ -11,7 +11,8 @@ constexpr double kDeg = kPi / 180.0;
 
 /// Solid-cylinder inertia about its centre: radius r (m), length L (m), axis 0/1/2 = x/y/z of the
 /// link frame.
-inline Inertia CylinderInertia(double mass, const Eigen::Vector3d& com, double r, double L, int axis) {
+inline Inertia CylinderInertia(double mass, const Eigen::Vector3d& com, double r, double L,
+                               int axis) {
   Inertia in;
   in.mass = mass;
   in.com = com;

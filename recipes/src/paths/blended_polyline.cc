@@ -95,14 +95,13 @@ std::unique_ptr<Path> MakeBlendedPolylinePath(const std::vector<Eigen::Vector3d>
     const double need = trim[i] + trim[i + 1];
     if (need > seg[i] * (1.0 + 1e-12)) {
       // Largest radius that fits this segment given the two corner angles.
-      const double k = (i > 0 ? std::tan(0.5 * phi[i]) : 0.0) +
-                       (i + 2 < n ? std::tan(0.5 * phi[i + 1]) : 0.0);
+      const double k =
+          (i > 0 ? std::tan(0.5 * phi[i]) : 0.0) + (i + 2 < n ? std::tan(0.5 * phi[i + 1]) : 0.0);
       internal::Fail("blend_radius", Num(blend_radius),
                      "too big: the blends at both ends of segment " + std::to_string(i) +
                          " (waypoints[" + std::to_string(i) + "] -> waypoints[" +
-                         std::to_string(i + 1) + "], length " + Num(seg[i]) +
-                         " mm) need " + Num(need) + " mm; at most " + Num(seg[i] / k) +
-                         " fits");
+                         std::to_string(i + 1) + "], length " + Num(seg[i]) + " mm) need " +
+                         Num(need) + " mm; at most " + Num(seg[i] / k) + " fits");
     }
   }
 

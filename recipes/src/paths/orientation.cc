@@ -31,7 +31,8 @@ Eigen::Quaterniond ReadRotation(const YAML::Node& n, const std::string& key,
   if (given != 1) throw InputError(key + ": give exactly one of rpy, quaternion or matrix");
   if (n["rpy"]) {
     const auto r = ReadList(n["rpy"], key + ".rpy", 3);
-    for (int i = 0; i < 3; ++i) internal::RequireFinite(key + ".rpy[" + std::to_string(i) + "]", r[i]);
+    for (int i = 0; i < 3; ++i)
+      internal::RequireFinite(key + ".rpy[" + std::to_string(i) + "]", r[i]);
     return Eigen::Quaterniond(RotationFromRpy(r[0], r[1], r[2]));
   }
   if (n["quaternion"]) {

@@ -46,7 +46,6 @@ bool ParseDouble(const std::string& text, double* v) {
   return end != text.c_str() && *end == '\0' && errno != ERANGE;
 }
 
-
 template <typename T>
 const T& Required(const std::optional<T>& v, const std::string& field, const std::string& type) {
   if (!v) throw InputError("path." + field + ": required for path type '" + type + "'");
@@ -77,8 +76,8 @@ std::unique_ptr<Path> MakePathUnprefixed(const PathConfig& c) {
   if (t == "circle") return MakeArcOrCircle(c, c.clockwise ? -2.0 * M_PI : 2.0 * M_PI);
   if (t == "arc") return MakeArcOrCircle(c, Required(c.sweep, "sweep", t));
   if (t == "helix")
-    return MakeHelixPath(Required(c.center, "center", t), Required(c.radius, "radius", t),
-                         c.pitch, c.turns, c.normal, c.start_angle.value_or(0.0));
+    return MakeHelixPath(Required(c.center, "center", t), Required(c.radius, "radius", t), c.pitch,
+                         c.turns, c.normal, c.start_angle.value_or(0.0));
   if (t == "polyline")
     return MakeBlendedPolylinePath(c.waypoints, Required(c.blend_radius, "blend_radius", t));
   if (t == "spline") return MakeSplinePath(c.waypoints);
@@ -104,7 +103,6 @@ std::unique_ptr<Path> MakePath(const PathConfig& config) {
     throw InputError("path." + what);
   }
 }
-
 
 std::vector<Eigen::Vector3d> ReadWaypointsCsv(const std::string& filename) {
   std::error_code ec;
@@ -148,8 +146,8 @@ std::vector<Eigen::Vector3d> ReadWaypointsCsv(const std::string& filename) {
     const Eigen::Vector3d p(xyz[0], xyz[1], xyz[2]);
     if (!p.allFinite()) throw InputError(where + ": non-finite coordinate in '" + line + "'");
     if (p.cwiseAbs().maxCoeff() > internal::kMaxCoordinateMm) {
-      throw InputError(where + ": coordinate beyond +-" + internal::Num(internal::kMaxCoordinateMm) +
-                       " mm in '" + line + "'");
+      throw InputError(where + ": coordinate beyond +-" +
+                       internal::Num(internal::kMaxCoordinateMm) + " mm in '" + line + "'");
     }
     points.push_back(p);
   }
@@ -170,7 +168,8 @@ PathConfig ParsePathConfig(const std::string& yaml_text, const std::string& base
       {"spline", {"type", "waypoints"}},
       {"csv", {"type", "file"}},
   };
-  if (!node["type"]) throw InputError("path.type: required (line, arc, circle, helix, polyline, csv, spline)");
+  if (!node["type"])
+    throw InputError("path.type: required (line, arc, circle, helix, polyline, csv, spline)");
   PathConfig c;
   c.base_dir = base_dir;
   c.type = node["type"].IsScalar() ? node["type"].Scalar() : "";

@@ -1,6 +1,7 @@
 /// @file primitive_paths.cc
-/// The Path base class (clamping, wrapping, sampling) and the closed-form paths: straight line, circular arc (and the paper's eq. 65 circle) and helix. All
-/// are exactly arc-length parametrized, so no re-parametrization is needed.
+/// The Path base class (clamping, wrapping, sampling) and the closed-form paths: straight line,
+/// circular arc (and the paper's eq. 65 circle) and helix. All are exactly arc-length parametrized,
+/// so no re-parametrization is needed.
 
 #include <algorithm>
 #include <cmath>
@@ -65,8 +66,8 @@ class HelixLikePath final : public Path {
                 double start_angle, double sweep, std::string name)
       : Path(std::abs(sweep) * std::sqrt(r * r + c * c),
              c == 0.0 && std::abs(std::abs(sweep) - kTwoPi) < 1e-12),
-        center_(center), n_(n), r_(r), c_(c), a_(start_angle),
-        sigma_(sweep > 0 ? 1.0 : -1.0), ell_(std::sqrt(r * r + c * c)), name_(std::move(name)) {
+        center_(center), n_(n), r_(r), c_(c), a_(start_angle), sigma_(sweep > 0 ? 1.0 : -1.0),
+        ell_(std::sqrt(r * r + c * c)), name_(std::move(name)) {
     internal::PlaneAxes(n_, &u_, &v_);
   }
   std::string Describe() const override {
@@ -114,8 +115,7 @@ std::unique_ptr<Path> MakeLinePath(const Eigen::Vector3d& start, const Eigen::Ve
 }
 
 std::unique_ptr<Path> MakeArcPath(const Eigen::Vector3d& center, double radius,
-                                  const Eigen::Vector3d& normal, double start_angle,
-                                  double sweep) {
+                                  const Eigen::Vector3d& normal, double start_angle, double sweep) {
   internal::RequireFinite("center", center);
   internal::RequirePositive("radius", radius);
   const Eigen::Vector3d n = internal::RequireDirection("normal", normal);
@@ -154,8 +154,7 @@ std::unique_ptr<Path> MakePaperCirclePath() {
 }
 
 std::unique_ptr<Path> MakeHelixPath(const Eigen::Vector3d& center, double radius, double pitch,
-                                    double turns, const Eigen::Vector3d& axis,
-                                    double start_angle) {
+                                    double turns, const Eigen::Vector3d& axis, double start_angle) {
   internal::RequireFinite("center", center);
   internal::RequirePositive("radius", radius);
   internal::RequireFinite("pitch", pitch);

@@ -62,8 +62,8 @@ class SplinePath final : public Path {
  protected:
   PathPoint DoEvaluate(double s) const override {
     // Sub-interval j with sub_s_[j] <= s < sub_s_[j+1].
-    size_t j = static_cast<size_t>(
-        std::upper_bound(sub_s_.begin(), sub_s_.end(), s) - sub_s_.begin());
+    size_t j =
+        static_cast<size_t>(std::upper_bound(sub_s_.begin(), sub_s_.end(), s) - sub_s_.begin());
     j = std::min(std::max<size_t>(j, 1), sub_s_.size() - 1) - 1;
     const Piece& p = pieces_[j / kSub];
     const double ua = sub_u_[j], ub = sub_u_[j + 1];
@@ -73,7 +73,8 @@ class SplinePath final : public Path {
     double u = ua + (ub - ua) * (span > 0.0 ? target / span : 0.0);
     for (int it = 0; it < 50; ++it) {
       const double f = ArcLength(p, ua, u) - target;
-      if (f > 0.0) hi = u; else lo = u;
+      if (f > 0.0) hi = u;
+      else lo = u;
       double un = u - f / Speed(p, u - p.u0).norm();
       // Once close, one more Newton step is exact to rounding (quadratic convergence).
       if (std::abs(f) <= 1e-9 * (1.0 + span)) {
@@ -189,8 +190,8 @@ std::unique_ptr<Path> MakeSplinePath(const std::vector<Eigen::Vector3d>& waypoin
       sub_s.push_back(sub_s.back() + SplinePath::ArcLength(p, ua, ub));
     }
   }
-  return std::make_unique<SplinePath>(std::move(pieces), std::move(sub_u), std::move(sub_s),
-                                      closed, n);
+  return std::make_unique<SplinePath>(std::move(pieces), std::move(sub_u), std::move(sub_s), closed,
+                                      n);
 }
 
 }  // namespace sotp::recipes

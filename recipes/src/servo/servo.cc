@@ -22,10 +22,11 @@ void CheckInputs(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, const Eigen
   const Eigen::Index K = t.size();
   if (K < 2) internal::Fail("t", std::to_string(K) + " samples", "need at least 2");
   if (q.rows() != K || qd.rows() != K || qd.cols() != q.cols())
-    throw InputError("q/qd: expected " + std::to_string(K) + " rows (one per time) and equal "
-                     "columns, got q " + std::to_string(q.rows()) + "x" +
-                     std::to_string(q.cols()) + ", qd " + std::to_string(qd.rows()) + "x" +
-                     std::to_string(qd.cols()));
+    throw InputError("q/qd: expected " + std::to_string(K) +
+                     " rows (one per time) and equal "
+                     "columns, got q " +
+                     std::to_string(q.rows()) + "x" + std::to_string(q.cols()) + ", qd " +
+                     std::to_string(qd.rows()) + "x" + std::to_string(qd.cols()));
   if (tau && (tau->rows() != K || tau->cols() != q.cols()))
     throw InputError("tau: expected " + std::to_string(K) + "x" + std::to_string(q.cols()) +
                      ", got " + std::to_string(tau->rows()) + "x" + std::to_string(tau->cols()));
@@ -33,12 +34,13 @@ void CheckInputs(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, const Eigen
   for (Eigen::Index k = 0; k < K; ++k) {
     internal::RequireFinite("t[" + std::to_string(k) + "]", t[k]);
     if (k > 0 && t[k] < t[k - 1])
-      internal::Fail("t[" + std::to_string(k) + "]", Num(t[k]),
-                     "times must not decrease (t[" + std::to_string(k - 1) +
-                         "] = " + Num(t[k - 1]) + ")");
+      internal::Fail(
+          "t[" + std::to_string(k) + "]", Num(t[k]),
+          "times must not decrease (t[" + std::to_string(k - 1) + "] = " + Num(t[k - 1]) + ")");
   }
-  if (!(t[K - 1] > t[0])) internal::Fail("t", "[" + Num(t[0]) + ", " + Num(t[K - 1]) + "]",
-                                         "the trajectory must have positive duration");
+  if (!(t[K - 1] > t[0]))
+    internal::Fail("t", "[" + Num(t[0]) + ", " + Num(t[K - 1]) + "]",
+                   "the trajectory must have positive duration");
   if (!q.allFinite() || !qd.allFinite() || (tau && !tau->allFinite()))
     throw InputError("q/qd/tau: non-finite sample values");
 }
@@ -134,7 +136,8 @@ PathProjection ProjectOntoPathGlobal(const Path& path, const Eigen::Vector3d& p)
   for (int i = 0; i <= n; ++i) {
     const double left = i > 0 ? d[static_cast<size_t>(i - 1)] : INFINITY;
     const double right = i < n ? d[static_cast<size_t>(i) + 1] : INFINITY;
-    if (d[static_cast<size_t>(i)] <= left && d[static_cast<size_t>(i)] <= right) minima.push_back(i);
+    if (d[static_cast<size_t>(i)] <= left && d[static_cast<size_t>(i)] <= right)
+      minima.push_back(i);
   }
   std::sort(minima.begin(), minima.end(),
             [&](int a, int b) { return d[static_cast<size_t>(a)] < d[static_cast<size_t>(b)]; });

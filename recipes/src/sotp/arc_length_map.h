@@ -36,5 +36,4 @@ class AffineArcLength final : public ArcLengthMap {
   double offset_, scale_;
 };
 
-
 }  // namespace sotp::recipes::internal

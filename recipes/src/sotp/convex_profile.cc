@@ -167,8 +167,7 @@ double Profile::Speed(int i, double th) const {
   switch (grid->Kind(i)) {
     case SegmentKind::kRegular:
     case SegmentKind::kJerkRestLeft:
-    case SegmentKind::kJerkRestRight:
-      return std::sqrt(std::max(v.B(ds, th), 0.0));
+    case SegmentKind::kJerkRestRight: return std::sqrt(std::max(v.B(ds, th), 0.0));
     case SegmentKind::kRestLeft: {
       const double u = std::sqrt(std::max(th, 0.0));
       return u * std::sqrt(std::max(v.RestC2(SegmentKind::kRestLeft, ds, u), 0.0));
@@ -192,13 +191,10 @@ double Profile::TimeTo(int i, double th) const {
   };
   switch (kind) {
     case SegmentKind::kRegular:
-      return ds * Integrate(th, [&](double x) {
-               return 1.0 / std::sqrt(std::max(v.B(ds, x), kTiny));
-             });
-    case SegmentKind::kRestLeft:
-      return rest(std::sqrt(std::max(th, 0.0)));
-    case SegmentKind::kRestRight:
-      return rest(1.0) - rest(std::sqrt(std::max(1.0 - th, 0.0)));
+      return ds *
+             Integrate(th, [&](double x) { return 1.0 / std::sqrt(std::max(v.B(ds, x), kTiny)); });
+    case SegmentKind::kRestLeft: return rest(std::sqrt(std::max(th, 0.0)));
+    case SegmentKind::kRestRight: return rest(1.0) - rest(std::sqrt(std::max(1.0 - th, 0.0)));
     case SegmentKind::kJerkRestLeft:  // ds ∫ dθ / (sqrt(b_r) θ^(2/3)) = 3 ds θ^(1/3) / sqrt(b_r)
       return 3.0 * ds * std::cbrt(std::max(th, 0.0)) / std::sqrt(std::max(v.br, kTiny));
     case SegmentKind::kJerkRestRight:
@@ -238,7 +234,8 @@ void Profile::At(int i, double tau, double* theta, double* sd, double* sdd) cons
   for (int it = 0; it < 60; ++it) {
     const double fx = f(x);
     if (std::abs(fx) <= 1e-15 * std::max(T, 1e-12)) break;
-    if ((fx < 0) == increasing) lo = x; else hi = x;
+    if ((fx < 0) == increasing) lo = x;
+    else hi = x;
     double next = x - fx / df(x);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::abs(next - x) < 1e-16) break;
@@ -303,8 +300,8 @@ LimitCertificate Certify(const PlannedTrajectory& d, const Eigen::VectorXd& limi
       take(tool.tool_row, v.row(k).norm() / tool.speed_mm_s, k, false);
       const double dt = k > 0 ? d.t[k] - d.t[k - 1] : 0.0;
       if (!(dt > 1e-12)) continue;
-      take(tool.tool_row + 1, (v.row(k) - v.row(k - 1)).norm() / dt / tool.acceleration_mm_s2,
-           k, true);
+      take(tool.tool_row + 1, (v.row(k) - v.row(k - 1)).norm() / dt / tool.acceleration_mm_s2, k,
+           true);
     }
   }
   if (tool.jerk_row >= 0) {
@@ -318,8 +315,8 @@ LimitCertificate Certify(const PlannedTrajectory& d, const Eigen::VectorXd& limi
       if (prev_mean.size() > 0) {
         for (int i = 0; i < n; ++i) {
           if (!std::isfinite(tool.jerk[i])) continue;
-          take(tool.jerk_row + i, std::abs(mean[i] - prev_mean[i]) / (mid - prev_mid) / tool.jerk[i],
-               k, true);
+          take(tool.jerk_row + i,
+               std::abs(mean[i] - prev_mean[i]) / (mid - prev_mid) / tool.jerk[i], k, true);
         }
       }
       prev_mean = mean;
@@ -327,8 +324,8 @@ LimitCertificate Certify(const PlannedTrajectory& d, const Eigen::VectorXd& limi
     }
   }
   const auto it = std::upper_bound(key_s.begin(), key_s.end(), c.s);
-  const int phase = std::clamp(static_cast<int>(it - key_s.begin()) - 1, 0,
-                               static_cast<int>(key_s.size()) - 2);
+  const int phase =
+      std::clamp(static_cast<int>(it - key_s.begin()) - 1, 0, static_cast<int>(key_s.size()) - 2);
   char buf[96];
   const std::string name = tool.jerk_row >= 0 && worst_row >= tool.jerk_row
                                ? "qddd" + std::to_string(worst_row - tool.jerk_row + 1)

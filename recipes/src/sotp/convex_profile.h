@@ -18,16 +18,16 @@ namespace sotp::recipes::internal {
 /// profile; a at every node of every non-cruise phase (one value per side at a key node, so a
 /// may jump there), none on cruise phases (a = 0).
 struct Grid {
-  std::vector<double> s;       ///< nodes, M + 1
-  std::vector<int> phase;      ///< per segment: its key-node interval
-  std::vector<int> key_node;   ///< per key node: its grid node
-  std::vector<int> bvar;       ///< per node: b variable, -1 at rest
-  std::vector<int> al, ar;     ///< per segment: a variable at its left / right end, -1: a = 0
-  std::vector<char> cruise;    ///< per segment: on a constant-speed phase (a = 0)
+  std::vector<double> s;      ///< nodes, M + 1
+  std::vector<int> phase;     ///< per segment: its key-node interval
+  std::vector<int> key_node;  ///< per key node: its grid node
+  std::vector<int> bvar;      ///< per node: b variable, -1 at rest
+  std::vector<int> al, ar;    ///< per segment: a variable at its left / right end, -1: a = 0
+  std::vector<char> cruise;   ///< per segment: on a constant-speed phase (a = 0)
   /// With a jerk limit: a is continuous (one variable per node, 0 at rest and where a ramp
   /// meets the cruise) and the segments at rest have the kJerkRest* shapes.
   bool jerk = false;
-  int num_b = 0, num_a = 0;    ///< variables: b first, then a
+  int num_b = 0, num_a = 0;  ///< variables: b first, then a
   int segments() const { return static_cast<int>(phase.size()); }
   bool Cruise(int i) const { return cruise[i]; }
   double Length(int i) const { return s[i + 1] - s[i]; }

@@ -89,11 +89,11 @@ inline std::vector<QuadraturePoint> SegmentQuadrature(SegmentKind kind) {
   std::vector<QuadraturePoint> q;
   for (int k = 0; k < G::kPoints; ++k) {
     const double x = 0.5 * (1.0 + G::kNodes[k]), w = 0.5 * G::kWeights[k];
-    const double th = kind == SegmentKind::kRegular         ? x
-                      : kind == SegmentKind::kRestLeft      ? x * x
-                      : kind == SegmentKind::kRestRight     ? 1.0 - x * x
-                      : kind == SegmentKind::kJerkRestLeft  ? x * x * x
-                                                            : 1.0 - x * x * x;
+    const double th = kind == SegmentKind::kRegular        ? x
+                      : kind == SegmentKind::kRestLeft     ? x * x
+                      : kind == SegmentKind::kRestRight    ? 1.0 - x * x
+                      : kind == SegmentKind::kJerkRestLeft ? x * x * x
+                                                           : 1.0 - x * x * x;
     q.push_back({th, x, w});
   }
   return q;

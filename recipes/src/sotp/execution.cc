@@ -66,8 +66,10 @@ Eigen::VectorXd CheckLimit(const std::string& field, const Eigen::VectorXd& v, i
                            bool positive) {
   if (v.size() == 0) return Eigen::VectorXd::Constant(n, none);
   if (v.size() != n)
-    throw InputError(field + ": expected " + std::to_string(n) + " entries (one per joint) or "
-                     "none, got " + std::to_string(v.size()));
+    throw InputError(field + ": expected " + std::to_string(n) +
+                     " entries (one per joint) or "
+                     "none, got " +
+                     std::to_string(v.size()));
   for (int i = 0; i < n; ++i) {
     const std::string name = field + "[" + std::to_string(i) + "]";
     if (std::isnan(v[i])) internal::Fail(name, Num(v[i]), "must be a number");

@@ -202,8 +202,7 @@ void SimulateTracking(const models::RobotModel& model, const Path& path,
   report->sim_q.conservativeResize(recorded, n);
   report->sim_tau.conservativeResize(recorded, n);
   report->sim_tracking_error_mm.conservativeResize(recorded);
-  report->sim_max_tracking_error_mm =
-      recorded ? report->sim_tracking_error_mm.maxCoeff() : 0.0;
+  report->sim_max_tracking_error_mm = recorded ? report->sim_tracking_error_mm.maxCoeff() : 0.0;
   for (Eigen::Index k = 0; k < recorded; ++k)
     for (int i = 0; i < n; ++i) {
       if (std::isinf(torque_limit[i])) continue;

@@ -40,8 +40,8 @@ IntervalPathErrors MeasurePathErrors(const models::RobotModel& model, const Path
     for (int g = 0; g < GaussLegendre8::kPoints; ++g) {
       const double s = 0.5 * (a + b) + 0.5 * h * GaussLegendre8::kNodes[g];
       const Eigen::VectorXd q = q_of_s(s);
-      const auto ideal = models::SolveIk(model, PathTarget(path, orientation, R0, s), q, ik,
-                                         !orientation);
+      const auto ideal =
+          models::SolveIk(model, PathTarget(path, orientation, R0, s), q, ik, !orientation);
       if (!ideal.ok) {
         dev.setConstant(INFINITY);
         break;

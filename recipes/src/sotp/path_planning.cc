@@ -10,13 +10,13 @@
 #include "path_error.h"
 #include "pose_constraint.h"
 #include "projected_function.h"
-#include "tp_functions.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/point_function.h"
 #include "sotp/models/ik.h"
 #include "sotp/models/kinematics.h"
 #include "sotp/solvers/registry.h"
 #include "sotp/transcription/transcription.h"
+#include "tp_functions.h"
 
 namespace sotp::recipes {
 namespace {
@@ -25,7 +25,6 @@ using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
 
 struct JointRate {  // dq/ds = u
   int n;
@@ -129,15 +128,14 @@ std::string PathPlanningOptions::Validate() const {
 
 std::vector<Eigen::VectorXd> IdealJointPath(const models::RobotModel& model, const Path& path,
                                             const std::optional<OrientationProfile>& orientation,
-                                            const Eigen::VectorXd& q0,
-                                            const std::vector<double>& s,
+                                            const Eigen::VectorXd& q0, const std::vector<double>& s,
                                             const Eigen::VectorXd& qmax) {
   const Eigen::Matrix3d R0 = models::tool_pose<double>(model, q0).R;
   models::IkOptions ik;
   ik.max_joint_step = 0.5;
   auto q = models::FollowPath(
-      model, [&](double si) { return internal::PathTarget(path, orientation, R0, si); }, s, q0,
-      ik, !orientation);
+      model, [&](double si) { return internal::PathTarget(path, orientation, R0, si); }, s, q0, ik,
+      !orientation);
   if (qmax.size() == model.dof()) {
     for (size_t k = 0; k < s.size(); ++k) CheckLimits(q[k], -qmax, qmax, s[k]);
   }
@@ -147,7 +145,8 @@ std::vector<Eigen::VectorXd> IdealJointPath(const models::RobotModel& model, con
 PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
                             std::shared_ptr<const Path> path,
                             const std::optional<OrientationProfile>& orientation,
-                            const Eigen::VectorXd& q0_in, const std::optional<Eigen::VectorXd>& qf_in,
+                            const Eigen::VectorXd& q0_in,
+                            const std::optional<Eigen::VectorXd>& qf_in,
                             const PathPlanningOptions& options, std::ostream* progress) {
   const auto start = Clock::now();
   if (const std::string e = options.Validate(); !e.empty()) throw InputError(e);
@@ -308,8 +307,8 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
                     "PP iteration %2d: %4d nodes, max joint error %.3e rad (tol %.1e), max "
                     "Cartesian error %.3e mm (tol %.1e), %s in %d iterations, %.3f s\n",
                     it, rec.nodes, rec.max_joint_error_rad, options.tol_joint_rad,
-                    rec.max_cartesian_error_mm, options.tol_cartesian_mm,
-                    rec.solver_status.c_str(), rec.solver_iterations, rec.solve_time_s);
+                    rec.max_cartesian_error_mm, options.tol_cartesian_mm, rec.solver_status.c_str(),
+                    rec.solver_iterations, rec.solve_time_s);
       *progress << line << std::flush;
     }
     result.iterations.push_back(rec);

@@ -41,7 +41,8 @@ PathPoint PathPointEvaluator::At(int phase, double s) {
     }
     p.tool = true;
     p.tool_t = dp.norm();
-    const Eigen::Vector3d e1 = p.tool_t > 0 ? Eigen::Vector3d(dp / p.tool_t) : Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d e1 =
+        p.tool_t > 0 ? Eigen::Vector3d(dp / p.tool_t) : Eigen::Vector3d::UnitX();
     p.tool_c1 = ddp.dot(e1);
     p.tool_c2 = (ddp - p.tool_c1 * e1).norm();
   }

@@ -100,7 +100,8 @@ void JointTerms(const models::RobotModel* friction_model, const PathPoint& p, co
   const int n = static_cast<int>(p.dq.size());
   for (int i = 0; i < n; ++i) {
     T tau = a * p.A[i] + b * p.B[i] + p.g[i];
-    if (friction_model && speed) tau += models::friction_torque(*friction_model, i, *speed * p.dq[i]);
+    if (friction_model && speed)
+      tau += models::friction_torque(*friction_model, i, *speed * p.dq[i]);
     out[i] = tau;
     out[n + i] = b * (p.dq[i] * p.dq[i]);
     out[2 * n + i] = b * p.ddq[i] + a * p.dq[i];
@@ -116,8 +117,7 @@ void JointTerms(const models::RobotModel* friction_model, const PathPoint& p, co
 /// The joint jerks d3q/dt3 = q~''' sd^3 + 3 q~'' sd sdd + q~' d3s/dt3 (n) at a path point, for
 /// b = sd^2, a = sdd, speed = sd and sjerk = d3s/dt3.
 template <typename T>
-void JerkTerms(const PathPoint& p, const T& a, const T& b, const T& speed, const T& sjerk,
-               T* out) {
+void JerkTerms(const PathPoint& p, const T& a, const T& b, const T& speed, const T& sjerk, T* out) {
   for (int i = 0; i < static_cast<int>(p.dq.size()); ++i) {
     out[i] = speed * (b * p.dddq[i] + a * (3.0 * p.ddq[i])) + sjerk * p.dq[i];
   }

@@ -197,8 +197,7 @@ bool FixedArcLengthFunction::EvaluateJacobian(const double* q, double* out, doub
   return true;
 }
 
-bool FixedArcLengthFunction::EvaluateHessian(const double* q, const double* w,
-                                             double* hess) const {
+bool FixedArcLengthFunction::EvaluateHessian(const double* q, const double* w, double* hess) const {
   std::copy(q, q + n_, z_.begin());
   z_[n_] = s_;
   if (!c_->EvaluateHessian(z_.data(), w, hess_.data())) return false;
@@ -280,8 +279,9 @@ bool PathRateConstraint::EvaluateHessian(const double* z, const double* w, doubl
   if (!c_->EvaluateHessian(zp.data(), w, hess2_.data())) return false;
   for (int a = 0; a < n_; ++a) {
     for (int b = 0; b <= a; ++b) {
-      const double d = (hess_[a * nz + b] - hess2_[a * nz + b] + hess_[b * nz + a] -
-                        hess2_[b * nz + a]) / (4 * kRateHessianStep);
+      const double d =
+          (hess_[a * nz + b] - hess2_[a * nz + b] + hess_[b * nz + a] - hess2_[b * nz + a]) /
+          (4 * kRateHessianStep);
       hess[a * ni + b] = hess[b * ni + a] = d;
     }
   }

@@ -22,8 +22,7 @@ namespace sotp::recipes::internal {
 
 class PoseConstraint final : public NlpFunction {
  public:
-  PoseConstraint(std::shared_ptr<const models::RobotModel> model,
-                 std::shared_ptr<const Path> path,
+  PoseConstraint(std::shared_ptr<const models::RobotModel> model, std::shared_ptr<const Path> path,
                  std::optional<OrientationProfile> orientation, int num_inputs,
                  std::shared_ptr<const ArcLengthMap> arc_length);
 

@@ -17,7 +17,8 @@ using PoseJet2 = ad::Jet2<kPoseChunk>;
 
 struct PoseFeatures {
   struct Workspaces {
-    explicit Workspaces(const models::RobotModel& m) : d0(m), d1(m), d2(m), q0(m.dof()), q1(m.dof()), q2(m.dof()) {}
+    explicit Workspaces(const models::RobotModel& m)
+        : d0(m), d1(m), d2(m), q0(m.dof()), q1(m.dof()), q2(m.dof()) {}
     models::RobotData<double> d0;
     models::RobotData<PoseJet1> d1;
     models::RobotData<PoseJet2> d2;

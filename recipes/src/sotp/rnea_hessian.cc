@@ -328,8 +328,8 @@ class InverseDynamicsDerivatives::Impl {
   virtual ~Impl() = default;
   virtual void Jacobian(const double* q, const double* qd, const double* a, double* tau,
                         double* jac) = 0;
-  virtual void WeightedHessian(const double* q, const double* qd, const double* a,
-                               const double* w, double* hess) = 0;
+  virtual void WeightedHessian(const double* q, const double* qd, const double* a, const double* w,
+                               double* hess) = 0;
 };
 
 namespace {
@@ -363,8 +363,8 @@ class DerivativesN final : public InverseDynamicsDerivatives::Impl {
     const int ny = 3 * n;
     for (int i = 0; i < n; ++i) {
       const double x = qd[i] / chain_.smoothing[i], t = std::tanh(x);
-      tau[i] = tj[i].a + chain_.armature[i] * a[i] + chain_.viscous[i] * qd[i] +
-               chain_.coulomb[i] * t;
+      tau[i] =
+          tj[i].a + chain_.armature[i] * a[i] + chain_.viscous[i] * qd[i] + chain_.coulomb[i] * t;
       double* row = jac + i * ny;
       for (int k = 0; k < n; ++k) {
         row[k] = tj[i].v[k];
@@ -440,8 +440,8 @@ class DerivativesN final : public InverseDynamicsDerivatives::Impl {
       for (int i = 0; i < n; ++i) {
         const double x = qd[i] / chain_.smoothing[i], th = std::tanh(x);
         const double s = chain_.smoothing[i];
-        H(n + i, n + i) = 2.0 * pi[i] - w[i] * chain_.coulomb[i] * 2.0 * th * (1.0 - th * th) /
-                                            (s * s);
+        H(n + i, n + i) =
+            2.0 * pi[i] - w[i] * chain_.coulomb[i] * 2.0 * th * (1.0 - th * th) / (s * s);
         for (int j = 0; j < i; ++j) {
           v[i] = v[j] = 1.0;
           const double hij = psi() - pi[i] - pi[j];
@@ -477,9 +477,8 @@ void InverseDynamicsDerivatives::Jacobian(const double* q, const double* qd, con
   impl_->Jacobian(q, qd, a, tau, jac);
 }
 
-void InverseDynamicsDerivatives::WeightedHessian(const double* q, const double* qd,
-                                                 const double* a, const double* w,
-                                                 double* hess) const {
+void InverseDynamicsDerivatives::WeightedHessian(const double* q, const double* qd, const double* a,
+                                                 const double* w, double* hess) const {
   impl_->WeightedHessian(q, qd, a, w, hess);
 }
 

@@ -34,8 +34,7 @@ class InverseDynamicsDerivatives {
   InverseDynamicsDerivatives& operator=(const InverseDynamicsDerivatives&) = delete;
 
   /// tau = ID(q, qd, a) (n) and its Jacobian (n x 3n, row-major, columns [q, qd, a]).
-  void Jacobian(const double* q, const double* qd, const double* a, double* tau,
-                double* jac) const;
+  void Jacobian(const double* q, const double* qd, const double* a, double* tau, double* jac) const;
   /// Dense Hessian (3n x 3n, row-major, [q, qd, a]) of w^T ID(q, qd, a).
   void WeightedHessian(const double* q, const double* qd, const double* a, const double* w,
                        double* hess) const;

@@ -53,7 +53,6 @@ class StateRate final : public NlpFunction {
   std::vector<int> src_;
 };
 
-
 // ID(q, qd, a) - tau on the full point inputs; the derivatives are taken over [q, qd, a] only.
 // Up to InverseDynamicsDerivatives::kMaxDof joints they come from its structure-exploiting exact
 // passes (rnea_hessian.h; on ROCR6 the Hessian is ~20x, the Jacobian ~3x faster than the
@@ -63,8 +62,8 @@ class DynamicsResidual final : public NlpFunction {
  public:
   DynamicsResidual(std::shared_ptr<const models::RobotModel> model, const FullPointLayout& l)
       : n_(model->dof()), l_(l),
-        rnea_(RneaFunctor<kChunk>{model, std::make_shared<ModelWorkspaces<kChunk>>(*model)},
-              3 * n_, n_),
+        rnea_(RneaFunctor<kChunk>{model, std::make_shared<ModelWorkspaces<kChunk>>(*model)}, 3 * n_,
+              n_),
         y_(3 * n_), jac_(3 * n_ * n_), hess_(9 * n_ * n_) {
     // The model outlives derivs_: rnea_'s functor holds it.
     if (InverseDynamicsDerivatives::Supports(*model)) {

@@ -1,16 +1,16 @@
 #pragma once
 // Internal: what the two TP formulations share: their inputs, and the solve-and-report step.
 
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <initializer_list>
-#include <utility>
 #include <iosfwd>
-#include <chrono>
 #include <memory>
-#include <stdexcept>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sotp/core/ocp.h"
@@ -149,10 +149,9 @@ LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
 /// Turns a solution into trajectory samples, key-node times and the cruise speed. With
 /// period <= 0 the samples are the collocation points (node, midpoint, node, ...); otherwise
 /// each phase is sampled every `period` seconds with the method's own interpolants.
-using TpExtractor =
-    std::function<void(const Solution&, double period, PlannedTrajectory*,
-                       std::vector<double>* key_times, std::vector<double>* key_speeds,
-                       double* cruise_speed)>;
+using TpExtractor = std::function<void(const Solution&, double period, PlannedTrajectory*,
+                                       std::vector<double>* key_times,
+                                       std::vector<double>* key_speeds, double* cruise_speed)>;
 
 /// Sample times of one phase: its collocation points, or every `period` s; the phase start is
 /// skipped for all but the first phase (it equals the previous phase's end).
@@ -195,8 +194,8 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
 /// solution `reduced` (same phases and meshes) is likely to reach: every interval and control
 /// limit (tau, qdd) where the reduced plan's values at the three points, or the inner Bernstein
 /// coefficients of their quadratic, reach `fraction` of the limit.
-std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c,
-                                                       const Solution& reduced, double fraction);
+std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c, const Solution& reduced,
+                                                        double fraction);
 
 TrajectoryPlanningResult PlanFull(const TpContext& c);
 TrajectoryPlanningResult PlanReduced(const TpContext& c);

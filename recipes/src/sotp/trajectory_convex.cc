@@ -151,8 +151,8 @@ void IntervalOf(double coef, double gamma, double lower, double upper, double* l
 // tie).
 template <typename Coef>
 void KeepTightest1D(const std::vector<LimitRow>& rows, Coef coef, double lb_floor,
-                    std::vector<char>* lo, std::vector<char>* hi, double tight_lb,
-                    double tight_ub, bool* ub_taken, bool* lb_taken) {
+                    std::vector<char>* lo, std::vector<char>* hi, double tight_lb, double tight_ub,
+                    bool* ub_taken, bool* lb_taken) {
   for (size_t r = 0; r < rows.size(); ++r) {
     if (!std::isfinite(rows[r].upper) && !std::isfinite(rows[r].lower)) continue;
     const double k = coef(rows[r]);
@@ -297,9 +297,9 @@ RowSelection SelectRows(const ConvexSetup& cs, const std::vector<std::vector<Lim
         std::fill(hi.begin(), hi.end(), 0);
       }
       for (int r = cs.jerk_row; r >= 0 && r < cs.jerk_row + n; ++r) {
-        const bool keep = cs.Limited(r) && (!g.Cruise(i) || (i == jerk_i &&
-                                                              static_cast<int>(k) == jerk_k &&
-                                                              r == jerk_r));
+        const bool keep =
+            cs.Limited(r) &&
+            (!g.Cruise(i) || (i == jerk_i && static_cast<int>(k) == jerk_k && r == jerk_r));
         lo[r] = hi[r] = keep;
       }
       // With friction the torque is not linear in b (off rest): keep every torque row.
@@ -360,8 +360,8 @@ void CheckFixedCruise(const ConvexSetup& cs) {
   const double b = cs.fixed_cruise_b;
   auto fail = [&](int r, double s, double bound, const char* side) {
     const std::string what =
-        r < 3 * cs.n   ? LimitRowName(r, cs.n) + " (joint " + std::to_string(r % cs.n + 1) + ")"
-        : cs.JerkRow(r) ? "tp.limits.jerk (joint " + std::to_string(r - cs.jerk_row + 1) + ")"
+        r < 3 * cs.n       ? LimitRowName(r, cs.n) + " (joint " + std::to_string(r % cs.n + 1) + ")"
+        : cs.JerkRow(r)    ? "tp.limits.jerk (joint " + std::to_string(r - cs.jerk_row + 1) + ")"
         : r == cs.tool_row ? std::string("tp.limits.tool_speed_mm_s")
                            : std::string("tp.limits.tool_acceleration_mm_s2");
     char msg[400];
@@ -424,8 +424,8 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
   for (int i = 0; i < M; ++i) {
     const SegmentInputs in = g.Inputs(i, cs.b_ref, cs.a_ref);
     const int ni = static_cast<int>(in.vars.size());
-    const std::string seg = "phase " + std::to_string(g.phase[i]) + " / segment " +
-                            std::to_string(i);
+    const std::string seg =
+        "phase " + std::to_string(g.phase[i]) + " / segment " + std::to_string(i);
     const SegmentKind kind = g.Kind(i);
     const double k = g.Length(i) * cs.a_ref / cs.b_ref;
     if (kind == SegmentKind::kJerkRestLeft || kind == SegmentKind::kJerkRestRight) {
@@ -466,14 +466,14 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
       char where[96];
       std::snprintf(where, sizeof(where), "phase %d / s = %.6g mm / ", g.phase[i], f.point.s);
       // Without friction the rows are linear in the variables.
-      const int lid = nlp->AddFunction(Differentiate(f, ni, R, !cs.friction_model && cs.jerk_row < 0), in.vars,
-                                       where);
+      const int lid = nlp->AddFunction(
+          Differentiate(f, ni, R, !cs.friction_model && cs.jerk_row < 0), in.vars, where);
       for (int r = 0; r < R; ++r) {
         if (!lo[r] && !hi[r]) continue;
         const double scale = pts[i][pt].scale[r];
-        const int row = nlp->AddConstraint(lo[r] ? cs.Lower(r, scale) : -kInf,
-                                           hi[r] ? cs.Upper(r, scale) : kInf,
-                                           where + cs.RowName(r));
+        const int row =
+            nlp->AddConstraint(lo[r] ? cs.Lower(r, scale) : -kInf,
+                               hi[r] ? cs.Upper(r, scale) : kInf, where + cs.RowName(r));
         nlp->AddTerm(row, lid, r, 1.0);
       }
     }
@@ -532,8 +532,7 @@ void BackOff(const ConvexSetup& cs, int i, int r, double ratio, double theta,
   }
   if (exchange_only) f = 1.0;
   if (!present) {
-    LimitPoint lp{theta, ev.At(g.phase[i], g.At(i, theta)),
-                  std::vector<double>(cs.R, 1.0)};
+    LimitPoint lp{theta, ev.At(g.phase[i], g.At(i, theta)), std::vector<double>(cs.R, 1.0)};
     for (int k = 0; k < cs.R; ++k) {
       for (const LimitPoint& o : seg) lp.scale[k] = std::min(lp.scale[k], o.scale[k]);
     }
@@ -569,7 +568,7 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
       double out3[4 * 16 + 2 + kToolDirections];
       cs.Terms(pt, a, b, sd, v.SJerk(g.Length(i), sd), out3);
       for (int r = 0; r < R; ++r) {
-        const double val = cs.SpeedRow(r) ? std::sqrt(std::max(out3[r], 0.0))
+        const double val = cs.SpeedRow(r)   ? std::sqrt(std::max(out3[r], 0.0))
                            : cs.OneSided(r) ? std::max(out3[r], 0.0) / ToolPolygonFactor()
                                             : std::abs(out3[r]);
         ratio[r] = cs.Limited(r) ? val / cs.limits[r] : 0.0;
@@ -595,7 +594,8 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
           ratios_at(m1);
           const double f1 = ratio[r];
           ratios_at(m2);
-          if (f1 > ratio[r]) hi = m2; else lo = m1;
+          if (f1 > ratio[r]) hi = m2;
+          else lo = m1;
         }
         ratios_at(0.5 * (lo + hi));
         if (ratio[r] > val) val = ratio[r], th = 0.5 * (lo + hi);
@@ -638,7 +638,8 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
   if (cs.n > 16) throw InputError("tp.formulation: convex supports up to 16 joints");
   cs.grid = MakeGrid(c, c.options.grid_per_phase);
   const JointLimits& lim = c.options.limits;
-  const bool tool = std::isfinite(lim.tool_speed_mm_s) || std::isfinite(lim.tool_acceleration_mm_s2);
+  const bool tool =
+      std::isfinite(lim.tool_speed_mm_s) || std::isfinite(lim.tool_acceleration_mm_s2);
   cs.R = 3 * cs.n;
   if (tool) cs.tool_row = cs.R, cs.R += 1 + kToolDirections;
   if (c.options.cruise_speed_mm_s > 0) cs.arc_row = cs.R++;
@@ -657,9 +658,8 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
                           : -1.0;
   if (cs.fixed_cruise_b > 0 &&
       std::none_of(g.al.begin(), g.al.end(), [](int v) { return v < 0; })) {
-    throw InputError(
-        "tp.cruise_speed_mm_s: the path has no constant-speed phase (the ramps of "
-        "tp.ramp_length_mm cover it all); shorten the ramps or drop the fixed speed");
+    throw InputError("tp.cruise_speed_mm_s: the path has no constant-speed phase (the ramps of "
+                     "tp.ramp_length_mm cover it all); shorten the ramps or drop the fixed speed");
   }
   cs.friction_model = ev.friction() ? &model : nullptr;
   cs.b_ref = c.law.v * c.law.v;
@@ -731,9 +731,9 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     r.constraints = nlp.num_constraints();
     if (c.progress && round == 0) {
       *c.progress << "TP (convex): " << phases << " phases, " << M << " grid segments, "
-                  << r.variables << " variables, " << r.constraints << " constraints ("
-                  << sel.kept << " of " << sel.candidates
-                  << " limit rows can bind), solver " << c.options.solver << "\n"
+                  << r.variables << " variables, " << r.constraints << " constraints (" << sel.kept
+                  << " of " << sel.candidates << " limit rows can bind), solver "
+                  << c.options.solver << "\n"
                   << std::flush;
     }
     if (c.options.check_derivatives && round == 0) {
@@ -759,7 +759,8 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
         throw InputError("tp.cruise_speed_mm_s: " + std::to_string(c.options.cruise_speed_mm_s) +
                          " mm/s cannot be reached from rest within the ramps (tp.ramp_length_mm, "
                          "rounded out to whole key-node intervals) under the limits; the "
-                         "solver's worst constraint: " + sr.max_violation_label);
+                         "solver's worst constraint: " +
+                         sr.max_violation_label);
       }
       if (!solved) {  // the first solve failed: report it
         r.status = ToString(sr.status);
@@ -789,8 +790,8 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     const bool may_add = round < c.options.limit_rounds;
     PointwiseCheck pw = CheckPointwise(cs, prof, ev, may_add, &pts);
     CheckSamples(c, prof.t.back(), c.options.check_period_s, "tp.check_period_s");
-    const LimitCertificate cert = Certify(sampler.Sample(prof, c.options.check_period_s),
-                                          cs.limits, c.key_s, tool_check);
+    const LimitCertificate cert =
+        Certify(sampler.Sample(prof, c.options.check_period_s), cs.limits, c.key_s, tool_check);
     if (const int i = g.SegmentOf(cert.s); cert.ratio > 1 + kLimitRatioSlack && may_add &&
                                            pw.added == 0 &&
                                            !(g.Cruise(i) && cs.fixed_cruise_b > 0)) {
@@ -806,14 +807,14 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     r.max_limit_label = cert.label;
     if (c.progress) {
       char line[512];
-      std::snprintf(line, sizeof(line),
-                    "TP (convex) solve %d: %s in %d iterations, %.4f s; duration %.6f s; limits: "
-                    "pointwise %.7f (%s at s = %.4f mm), every %.4g s %.7f (%s)%s\n",
-                    round + 1, r.status.c_str(), sr.iterations, sr.wall_time_s, prof.t.back(),
-                    pw.max_ratio, cs.RowName(pw.worst_row).c_str(), pw.worst_s,
-                    c.options.check_period_s, cert.ratio, cert.label.c_str(),
-                    pw.added ? (", adding " + std::to_string(pw.added) + " limit points").c_str()
-                             : "");
+      std::snprintf(
+          line, sizeof(line),
+          "TP (convex) solve %d: %s in %d iterations, %.4f s; duration %.6f s; limits: "
+          "pointwise %.7f (%s at s = %.4f mm), every %.4g s %.7f (%s)%s\n",
+          round + 1, r.status.c_str(), sr.iterations, sr.wall_time_s, prof.t.back(), pw.max_ratio,
+          cs.RowName(pw.worst_row).c_str(), pw.worst_s, c.options.check_period_s, cert.ratio,
+          cert.label.c_str(),
+          pw.added ? (", adding " + std::to_string(pw.added) + " limit points").c_str() : "");
       *c.progress << line << std::flush;
     }
     if (pw.added == 0) break;
@@ -861,8 +862,7 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
                  "sample_period_s (sotp plan: execution.servo_period_s)");
   }
   r.trajectory = sampler.Sample(prof, c.options.sample_period_s);
-  r.total_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (c.progress) {
     char line[256];
     std::snprintf(line, sizeof(line),

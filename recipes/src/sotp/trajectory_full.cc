@@ -19,8 +19,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c,
-                                                       const Solution& reduced, double fraction) {
+std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c, const Solution& reduced,
+                                                        double fraction) {
   const int n = c.model->dof(), phases = static_cast<int>(c.key_s.size()) - 1;
   const int N = c.options.intervals_per_phase;
   std::vector<Eigen::MatrixXi> flags(phases, Eigen::MatrixXi::Zero(N, 3 * n));
@@ -46,10 +46,9 @@ std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c,
         for (int i = 0; i < n; ++i) {
           const int e = b * n + i, r = (b == 0 ? 0 : 2 * n) + i;
           if (!std::isfinite(limits[r])) continue;
-          const double reach =
-              std::max({std::abs(u0[e]), std::abs(um[e]), std::abs(u1[e]),
-                        std::abs(0.25 * u0[e] + um[e] - 0.25 * u1[e]),
-                        std::abs(-0.25 * u0[e] + um[e] + 0.25 * u1[e])});
+          const double reach = std::max({std::abs(u0[e]), std::abs(um[e]), std::abs(u1[e]),
+                                         std::abs(0.25 * u0[e] + um[e] - 0.25 * u1[e]),
+                                         std::abs(-0.25 * u0[e] + um[e] + 0.25 * u1[e])});
           if (reach >= fraction * limits[r]) flags[j](k, r) = 1;
         }
       }
@@ -110,9 +109,9 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
     ph.path.push_back(id);
     BoundedFunction pose;
     pose.name = "path";
-    pose.function = std::make_shared<PoseConstraint>(
-        c.model, c.path, c.orientation, lay.num_inputs,
-        std::make_shared<AffineArcLength>(lay.s, 0.0, 1.0));
+    pose.function =
+        std::make_shared<PoseConstraint>(c.model, c.path, c.orientation, lay.num_inputs,
+                                         std::make_shared<AffineArcLength>(lay.s, 0.0, 1.0));
     {
       Eigen::VectorXd z0 = Eigen::VectorXd::Zero(lay.num_inputs);
       z0.head(n) = qa;
@@ -223,35 +222,37 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
     }
   };
 
-  return SolveTp(c, problem, [&](const Solution& sol, double period, PlannedTrajectory* traj,
-                                 std::vector<double>* key_times, std::vector<double>* key_speeds,
-                                 double* cruise_speed) {
-    std::vector<double> t, s;
-    std::vector<Eigen::VectorXd> qs, qds, taus;
-    *cruise_speed = 0.0;
-    key_times->clear();
-    key_speeds->clear();
-    for (int j = 0; j < phases; ++j) {
-      const PhaseSolution& ps = sol.phases[j];
-      key_times->push_back(ps.t0);
-      key_speeds->push_back(ps.x(lay.sd, 0));
-      if (c.constant_speed && !c.ramps.IsRamp(j, phases) && *cruise_speed == 0.0) {
-        *cruise_speed = ps.x(lay.sd, 0);
-      }
-      for (double tt : PhaseSampleTimes(ps, period, j == 0)) {
-        const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
-        t.push_back(tt);
-        s.push_back(x[lay.s]);
-        qs.push_back(x.head(n));
-        qds.push_back(x.segment(n, n));
-        taus.push_back(u.head(n));
-      }
-    }
-    const PhaseSolution& last = sol.phases.back();
-    key_times->push_back(last.tf);
-    key_speeds->push_back(last.x(lay.sd, last.intervals()));
-    FillTrajectory(t, s, qs, qds, taus, traj);
-  }, extend);
+  return SolveTp(
+      c, problem,
+      [&](const Solution& sol, double period, PlannedTrajectory* traj,
+          std::vector<double>* key_times, std::vector<double>* key_speeds, double* cruise_speed) {
+        std::vector<double> t, s;
+        std::vector<Eigen::VectorXd> qs, qds, taus;
+        *cruise_speed = 0.0;
+        key_times->clear();
+        key_speeds->clear();
+        for (int j = 0; j < phases; ++j) {
+          const PhaseSolution& ps = sol.phases[j];
+          key_times->push_back(ps.t0);
+          key_speeds->push_back(ps.x(lay.sd, 0));
+          if (c.constant_speed && !c.ramps.IsRamp(j, phases) && *cruise_speed == 0.0) {
+            *cruise_speed = ps.x(lay.sd, 0);
+          }
+          for (double tt : PhaseSampleTimes(ps, period, j == 0)) {
+            const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
+            t.push_back(tt);
+            s.push_back(x[lay.s]);
+            qs.push_back(x.head(n));
+            qds.push_back(x.segment(n, n));
+            taus.push_back(u.head(n));
+          }
+        }
+        const PhaseSolution& last = sol.phases.back();
+        key_times->push_back(last.tf);
+        key_speeds->push_back(last.x(lay.sd, last.intervals()));
+        FillTrajectory(t, s, qs, qds, taus, traj);
+      },
+      extend);
 }
 
 }  // namespace sotp::recipes::internal

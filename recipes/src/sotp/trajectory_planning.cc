@@ -9,10 +9,10 @@
 #include <unordered_map>
 
 #include "sotp/core/errors.h"
-#include "sotp/models/kinematics.h"
 #include "sotp/core/sparse/derivative_check.h"
 #include "sotp/core/sparse/rank.h"
 #include "sotp/models/dynamics.h"
+#include "sotp/models/kinematics.h"
 #include "sotp/solvers/registry.h"
 #include "sotp/transcription/transcription.h"
 #include "tp_convex.h"
@@ -57,8 +57,7 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
   if (limit_points_between > 0 && formulation != TpFormulation::kReduced) {
     return "tp.limit_points_between applies to the reduced formulation only (the convex and "
            "full ones check the limits between their points themselves), got " +
-           std::to_string(limit_points_between) + " with tp.formulation " +
-           ToString(formulation);
+           std::to_string(limit_points_between) + " with tp.formulation " + ToString(formulation);
   }
   if (limit_rounds < 0) return "tp.limit_rounds must be >= 0";
   if (!std::isfinite(cruise_speed_mm_s) || cruise_speed_mm_s < 0) {
@@ -74,9 +73,9 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
     return "tp.cruise_speed_mm_s is supported by tp.formulation: convex only, got " +
            ToString(formulation);
   }
-  for (const auto& [name, v] : {std::pair<const char*, double>{"tool_speed_mm_s",
-                                                               limits.tool_speed_mm_s},
-                                {"tool_acceleration_mm_s2", limits.tool_acceleration_mm_s2}}) {
+  for (const auto& [name, v] :
+       {std::pair<const char*, double>{"tool_speed_mm_s", limits.tool_speed_mm_s},
+        {"tool_acceleration_mm_s2", limits.tool_acceleration_mm_s2}}) {
     if (!(v > 0)) {
       return std::string("tp.limits.") + name + " must be positive (or none), got " +
              std::to_string(v);
@@ -88,8 +87,8 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
   }
   if (cruise_speed_mm_s > 0 && cruise_speed_mm_s > limits.tool_speed_mm_s) {
     return "tp.limits.tool_speed_mm_s (" + std::to_string(limits.tool_speed_mm_s) +
-           " mm/s) is below the fixed tp.cruise_speed_mm_s (" +
-           std::to_string(cruise_speed_mm_s) + " mm/s)";
+           " mm/s) is below the fixed tp.cruise_speed_mm_s (" + std::to_string(cruise_speed_mm_s) +
+           " mm/s)";
   }
   if (limits.jerk.size() > 0) {
     if (limits.jerk.size() != dof) {
@@ -103,7 +102,8 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
     }
     if (limits.jerk.array().isFinite().any() && !convex) {
       return "tp.limits.jerk is supported by tp.formulation: convex only (the reduced and full "
-             "forms have no jerk variable), got " + ToString(formulation);
+             "forms have no jerk variable), got " +
+             ToString(formulation);
     }
   }
   if (!(check_period_s > 0)) return "tp.check_period_s must be > 0";
@@ -127,11 +127,10 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
     }
     return "";
   };
-  for (auto e : {check(limits.velocity, "velocity", true),
-                 check(limits.acceleration, "acceleration", true),
-                 check(limits.torque, "torque", true),
-                 check(limits.position_lower, "position_lower", false),
-                 check(limits.position_upper, "position_upper", false)}) {
+  for (auto e :
+       {check(limits.velocity, "velocity", true), check(limits.acceleration, "acceleration", true),
+        check(limits.torque, "torque", true), check(limits.position_lower, "position_lower", false),
+        check(limits.position_upper, "position_upper", false)}) {
     if (!e.empty()) return e;
   }
   return solver_options.Validate();
@@ -268,7 +267,8 @@ void SetInitialMultipliers(const TpMultipliers& guess, Nlp* nlp) {
     return;
   }
   bool same_rows = rows == m;
-  for (int i = 0; i < m && same_rows; ++i) same_rows = guess.row_labels[i] == nlp->constraint_label(i);
+  for (int i = 0; i < m && same_rows; ++i)
+    same_rows = guess.row_labels[i] == nlp->constraint_label(i);
   NlpMultipliers start = guess.nlp;
   if (!same_rows) {
     std::unordered_map<std::string, double> by_label;
@@ -308,7 +308,8 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
     const sparse::DerivativeCheckReport check = sparse::CheckDerivatives(nlp, nlp.initial_point());
     r.derivative_error = std::max(check.max_rel_error_jacobian, check.max_rel_error_hessian);
     if (c.progress) {
-      *c.progress << "TP derivative check at the guess:\n" << check.ToString() << "\n"
+      *c.progress << "TP derivative check at the guess:\n"
+                  << check.ToString() << "\n"
                   << "TP equality-constraint rank at the guess:\n"
                   << sparse::DiagnoseEqualityRank(nlp, nlp.initial_point()).ToString() << "\n";
     }
@@ -389,7 +390,7 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                                              TrajectoryPlanningResult (*plan)(const TpContext&)) {
   const int n = c.model->dof(), phases = static_cast<int>(c.key_s.size()) - 1;
   constexpr double kSlack = kLimitRatioSlack;  // the ratio a check passes with
-  constexpr double kMargin = 1e-5;   // extra tightening, so one round usually suffices
+  constexpr double kMargin = 1e-5;             // extra tightening, so one round usually suffices
   const int N = c.options.intervals_per_phase;
   c.limit_scale.assign(phases, Eigen::MatrixXd::Ones(2 * N + 1, 3 * n));
   // The full form's controls (tau, qdd) can carry a limit on the whole interval
@@ -438,8 +439,8 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                     << round << " ended " << r.status << "; keeping the previous plan\n";
       }
       r = kept;
-      r.message += " (limit check: re-solve " + std::to_string(round) + " failed, " +
-                   "previous plan kept)";
+      r.message +=
+          " (limit check: re-solve " + std::to_string(round) + " failed, " + "previous plan kept)";
       check = kept_check;
       c.limit_scale = kept_scale;
       c.whole_interval = kept_whole;
@@ -529,8 +530,8 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
       // interior by bound_push and begins at mu_init = 0.1): circle re-solves 19 -> 9, 7, 5
       // iterations. Not for the full problem: there it ended locally infeasible (1e-6, 34 mm
       // line) or crawled (1e-3, circle: 1087 iterations against 57 with Ipopt's defaults).
-      AddIpoptDefaults(&c.options, {{"mu_init", "1e-6"}, {"bound_push", "1e-6"},
-                                    {"bound_frac", "1e-6"}});
+      AddIpoptDefaults(&c.options,
+                       {{"mu_init", "1e-6"}, {"bound_push", "1e-6"}, {"bound_frac", "1e-6"}});
     }
   }
   r.solves = round + 1;
@@ -582,10 +583,11 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
     for (int i = 0; i < model->dof(); ++i) {
       if (std::abs(g[i]) > options.limits.torque[i]) {
         char msg[256];
-        std::snprintf(msg, sizeof(msg),
-                      "tp.limits.torque: joint %d needs %.3f N m to hold the arm against gravity at "
-                      "s = %.3f mm, above its limit %.3f N m: no time law can respect it",
-                      i + 1, std::abs(g[i]), pp.key_s[k], options.limits.torque[i]);
+        std::snprintf(
+            msg, sizeof(msg),
+            "tp.limits.torque: joint %d needs %.3f N m to hold the arm against gravity at "
+            "s = %.3f mm, above its limit %.3f N m: no time law can respect it",
+            i + 1, std::abs(g[i]), pp.key_s[k], options.limits.torque[i]);
         throw InputError(msg);
       }
     }
@@ -615,8 +617,9 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
         const double x = spline[k].s0 + (spline[k].s1 - spline[k].s0) * m / 8.0;
         internal::EvalCubic(spline[k], x, q1.data(), d.data(), dd.data());
         internal::EvalCubic(c.cubics[j], x, q2.data(), d.data(), dd.data());
-        dev = std::max(dev, (models::tool_position_mm(*c.model, q1) -
-                             models::tool_position_mm(*c.model, q2)).norm());
+        dev = std::max(
+            dev, (models::tool_position_mm(*c.model, q1) - models::tool_position_mm(*c.model, q2))
+                     .norm());
       }
     }
     c.cubics = std::move(spline);

@@ -23,7 +23,6 @@ struct ArcDynamics {  // [s, sd]' = [sd, sdd]
   }
 };
 
-
 }  // namespace
 
 TrajectoryPlanningResult PlanReduced(const TpContext& c) {
@@ -104,7 +103,8 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
           for (int b = 1; b <= between; ++b) {
             const double a = 0.5 * (half + static_cast<double>(b) / (between + 1));
             const std::string where = "phase '" + problem.phases[j].name + "' / interval " +
-                                      std::to_string(k) + " at " + std::to_string(a) + " / joint / ";
+                                      std::to_string(k) + " at " + std::to_string(a) +
+                                      " / joint / ";
             const int fid = nlp.AddFunction(functions[j].between(a, mesh.width(k)), in, where);
             for (int r = 0; r < 3 * n; ++r) {
               if (!std::isfinite(limits[r])) continue;
@@ -119,36 +119,38 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
     }
   };
 
-  return SolveTp(c, problem, [&](const Solution& sol, double period, PlannedTrajectory* traj,
-                                 std::vector<double>* key_times, std::vector<double>* key_speeds,
-                                 double* cruise_speed) {
-    std::vector<double> t, s;
-    std::vector<Eigen::VectorXd> qs, qds, taus;
-    *cruise_speed = 0.0;
-    key_times->clear();
-    key_speeds->clear();
-    for (int j = 0; j < phases; ++j) {
-      const PhaseSolution& ps = sol.phases[j];
-      key_times->push_back(ps.t0);
-      key_speeds->push_back(ps.x(1, 0));
-      if (c.constant_speed && !c.ramps.IsRamp(j, phases) && *cruise_speed == 0.0) {
-        *cruise_speed = ps.x(1, 0);
-      }
-      for (double tt : PhaseSampleTimes(ps, period, j == 0)) {
-        const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
-        Eigen::VectorXd qv, qdv, qddv;
-        JointMotion(c.cubics[j], x[0], x[1], u[0], &qv, &qdv, &qddv);
-        t.push_back(tt);
-        s.push_back(x[0]);
-        qs.push_back(qv);
-        qds.push_back(qdv);
-        taus.push_back(models::inverse_dynamics<double>(*c.model, qv, qdv, qddv));
-      }
-    }
-    key_times->push_back(sol.phases.back().tf);
-    key_speeds->push_back(sol.phases.back().x(1, sol.phases.back().intervals()));
-    FillTrajectory(t, s, qs, qds, taus, traj);
-  }, extend);
+  return SolveTp(
+      c, problem,
+      [&](const Solution& sol, double period, PlannedTrajectory* traj,
+          std::vector<double>* key_times, std::vector<double>* key_speeds, double* cruise_speed) {
+        std::vector<double> t, s;
+        std::vector<Eigen::VectorXd> qs, qds, taus;
+        *cruise_speed = 0.0;
+        key_times->clear();
+        key_speeds->clear();
+        for (int j = 0; j < phases; ++j) {
+          const PhaseSolution& ps = sol.phases[j];
+          key_times->push_back(ps.t0);
+          key_speeds->push_back(ps.x(1, 0));
+          if (c.constant_speed && !c.ramps.IsRamp(j, phases) && *cruise_speed == 0.0) {
+            *cruise_speed = ps.x(1, 0);
+          }
+          for (double tt : PhaseSampleTimes(ps, period, j == 0)) {
+            const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
+            Eigen::VectorXd qv, qdv, qddv;
+            JointMotion(c.cubics[j], x[0], x[1], u[0], &qv, &qdv, &qddv);
+            t.push_back(tt);
+            s.push_back(x[0]);
+            qs.push_back(qv);
+            qds.push_back(qdv);
+            taus.push_back(models::inverse_dynamics<double>(*c.model, qv, qdv, qddv));
+          }
+        }
+        key_times->push_back(sol.phases.back().tf);
+        key_speeds->push_back(sol.phases.back().x(1, sol.phases.back().intervals()));
+        FillTrajectory(t, s, qs, qds, taus, traj);
+      },
+      extend);
 }
 
 }  // namespace sotp::recipes::internal

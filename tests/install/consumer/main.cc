@@ -47,8 +47,8 @@ int main() {
   const double j = nlp->Objective(result.x);
   const double x_half = solution.phases[0].State(0.5)[0];
   std::printf("%s\nJ = %.12g, x(0.5) = %.12g\n", result.BriefReport().c_str(), j, x_half);
-  const bool ok = result.success() && std::abs(j - 12.0) <= 12.0 * 1e-6 &&
-                  std::abs(x_half - 0.5) <= 1e-8;
+  const bool ok =
+      result.success() && std::abs(j - 12.0) <= 12.0 * 1e-6 && std::abs(x_half - 0.5) <= 1e-8;
   std::printf("%s\n", ok ? "consumer: OK" : "consumer: FAILED");
   return ok ? 0 : 1;
 }

@@ -35,8 +35,8 @@ class AutoDiffFunction final : public NlpFunction {
   using Jet2 = ad::Jet2<kChunk>;
 
   AutoDiffFunction(Functor functor, int num_inputs, int num_outputs)
-      : functor_(std::move(functor)), n_(num_inputs), m_(num_outputs),
-        z1_(num_inputs), out1_(num_outputs), z2_(num_inputs), out2_(num_outputs) {}
+      : functor_(std::move(functor)), n_(num_inputs), m_(num_outputs), z1_(num_inputs),
+        out1_(num_outputs), z2_(num_inputs), out2_(num_outputs) {}
 
   int num_inputs() const override { return n_; }
   int num_outputs() const override { return m_; }

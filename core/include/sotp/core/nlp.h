@@ -109,8 +109,9 @@ class Nlp {
   /// @throws sotp::InputError for wrong sizes or non-finite entries.
   void set_initial_multipliers(const NlpMultipliers& m);
   void clear_initial_multipliers() { initial_multipliers_ = NlpMultipliers{}; }
-  bool has_initial_multipliers() const { return initial_multipliers_.lambda.size() > 0 ||
-                                                initial_multipliers_.z_lower.size() > 0; }
+  bool has_initial_multipliers() const {
+    return initial_multipliers_.lambda.size() > 0 || initial_multipliers_.z_lower.size() > 0;
+  }
   /// The guess (empty vectors when none was set).
   const NlpMultipliers& initial_multipliers() const { return initial_multipliers_; }
   const std::string& variable_label(int j) const { return x_labels_[j]; }
@@ -128,8 +129,8 @@ class Nlp {
   // Evaluation (what solver backends call). All return false on numerical failure.
 
   bool EvalObjective(const double* x, double* obj);
-  bool EvalGradient(const double* x, double* grad);       ///< dense, num_variables
-  bool EvalConstraints(const double* x, double* g);       ///< num_constraints
+  bool EvalGradient(const double* x, double* grad);  ///< dense, num_variables
+  bool EvalConstraints(const double* x, double* g);  ///< num_constraints
   /// Jacobian values in jacobian_pattern() slot order (nnz). Uses the override if one is set.
   bool EvalJacobian(const double* x, double* values);
   /// Jacobian from the functions' own derivatives, ignoring any override.
@@ -165,8 +166,8 @@ class Nlp {
     std::vector<int> inputs;
     std::string label;
     std::vector<std::string> output_names;
-    int out_offset = 0;   // into out_ buffer
-    int jac_offset = 0;   // into jac_ buffer (m*n)
+    int out_offset = 0;        // into out_ buffer
+    int jac_offset = 0;        // into jac_ buffer (m*n)
     int hess_slot_offset = 0;  // into hess_slots_ (n*n, -1 above diagonal handled)
   };
   struct Term {

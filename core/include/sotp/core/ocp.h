@@ -27,8 +27,8 @@ namespace sotp {
 struct BoundedFunction {
   std::string name;
   std::shared_ptr<const NlpFunction> function;
-  Eigen::VectorXd lower;  ///< size = outputs; -inf for none
-  Eigen::VectorXd upper;  ///< size = outputs; +inf for none
+  Eigen::VectorXd lower;                     ///< size = outputs; -inf for none
+  Eigen::VectorXd upper;                     ///< size = outputs; +inf for none
   std::vector<std::string> component_names;  ///< optional, size = outputs
   /// Path constraints only: skip the first / last collocation point of the phase (useful when
   /// the phase's end states are fixed by bounds, which would make those rows redundant).

@@ -12,7 +12,8 @@
 ///
 ///   struct Terminal {   // event: (x0, t0, xf, tf, p) -> out
 ///     template <typename T>
-///     bool operator()(const T* x0, const T& t0, const T* xf, const T& tf, const T* p, T* out) const;
+///     bool operator()(const T* x0, const T& t0, const T* xf, const T& tf, const T* p, T* out)
+///     const;
 ///   };
 ///   phase.mayer = MakeEventFunction<3, 0>(Terminal{}, 1);
 ///

@@ -46,7 +46,7 @@ struct InnerJet : ceres::Jet<double, N> {
   InnerJet() = default;
   template <typename A, std::enable_if_t<std::is_arithmetic_v<A>>* = nullptr>
   InnerJet(A value) : Base(static_cast<double>(value)) {}  // NOLINT(google-explicit-constructor)
-  InnerJet(const Base& jet) : Base(jet) {}                  // NOLINT(google-explicit-constructor)
+  InnerJet(const Base& jet) : Base(jet) {}                 // NOLINT(google-explicit-constructor)
   template <typename Derived>
   InnerJet(double value, const Eigen::DenseBase<Derived>& derivative) : Base(value, derivative) {}
 };
@@ -71,18 +71,18 @@ constexpr double AsScalar(const InnerJet<N>& x) noexcept {
 
 // Comparisons of an InnerJet with an InnerJet or a number compare values. (Ceres' own
 // comparison templates do not take InnerJet, see below.)
-#define SOTP_INNER_JET_COMPARISON(op)                                                     \
-  template <int N>                                                                        \
-  constexpr bool operator op(const InnerJet<N>& f, const InnerJet<N>& g) noexcept {       \
-    return f.a op g.a;                                                                    \
-  }                                                                                       \
-  template <int N, typename S, std::enable_if_t<std::is_arithmetic_v<S>>* = nullptr>      \
-  constexpr bool operator op(const InnerJet<N>& f, S g) noexcept {                        \
-    return f.a op g;                                                                      \
-  }                                                                                       \
-  template <int N, typename S, std::enable_if_t<std::is_arithmetic_v<S>>* = nullptr>      \
-  constexpr bool operator op(S f, const InnerJet<N>& g) noexcept {                        \
-    return f op g.a;                                                                      \
+#define SOTP_INNER_JET_COMPARISON(op)                                                \
+  template <int N>                                                                   \
+  constexpr bool operator op(const InnerJet<N>& f, const InnerJet<N>& g) noexcept {  \
+    return f.a op g.a;                                                               \
+  }                                                                                  \
+  template <int N, typename S, std::enable_if_t<std::is_arithmetic_v<S>>* = nullptr> \
+  constexpr bool operator op(const InnerJet<N>& f, S g) noexcept {                   \
+    return f.a op g;                                                                 \
+  }                                                                                  \
+  template <int N, typename S, std::enable_if_t<std::is_arithmetic_v<S>>* = nullptr> \
+  constexpr bool operator op(S f, const InnerJet<N>& g) noexcept {                   \
+    return f op g.a;                                                                 \
   }
 SOTP_INNER_JET_COMPARISON(<)
 SOTP_INNER_JET_COMPARISON(<=)
@@ -113,16 +113,14 @@ namespace ceres {
 template <typename T, typename S>
 inline constexpr bool kMixedScalar = std::is_arithmetic_v<S> && !std::is_same_v<S, T>;
 
-#define SOTP_JET_MIXED_OPERATOR(op)                                             \
-  template <typename T, int N, typename S,                                      \
-            std::enable_if_t<kMixedScalar<T, S>>* = nullptr>                    \
-  inline Jet<T, N> operator op(const Jet<T, N>& f, S s) {                       \
-    return f op T(s);                                                           \
-  }                                                                             \
-  template <typename T, int N, typename S,                                      \
-            std::enable_if_t<kMixedScalar<T, S>>* = nullptr>                    \
-  inline Jet<T, N> operator op(S s, const Jet<T, N>& f) {                       \
-    return T(s) op f;                                                           \
+#define SOTP_JET_MIXED_OPERATOR(op)                                                         \
+  template <typename T, int N, typename S, std::enable_if_t<kMixedScalar<T, S>>* = nullptr> \
+  inline Jet<T, N> operator op(const Jet<T, N>& f, S s) {                                   \
+    return f op T(s);                                                                       \
+  }                                                                                         \
+  template <typename T, int N, typename S, std::enable_if_t<kMixedScalar<T, S>>* = nullptr> \
+  inline Jet<T, N> operator op(S s, const Jet<T, N>& f) {                                   \
+    return T(s) op f;                                                                       \
   }
 SOTP_JET_MIXED_OPERATOR(+)
 SOTP_JET_MIXED_OPERATOR(-)
@@ -130,16 +128,14 @@ SOTP_JET_MIXED_OPERATOR(*)
 SOTP_JET_MIXED_OPERATOR(/)
 #undef SOTP_JET_MIXED_OPERATOR
 
-#define SOTP_JET_MIXED_BINARY(fn)                                               \
-  template <typename T, int N, typename S,                                      \
-            std::enable_if_t<std::is_arithmetic_v<S>>* = nullptr>               \
-  inline Jet<T, N> fn(const Jet<T, N>& f, S s) {                                \
-    return fn(f, Jet<T, N>(T(s)));                                              \
-  }                                                                             \
-  template <typename T, int N, typename S,                                      \
-            std::enable_if_t<std::is_arithmetic_v<S>>* = nullptr>               \
-  inline Jet<T, N> fn(S s, const Jet<T, N>& f) {                                \
-    return fn(Jet<T, N>(T(s)), f);                                              \
+#define SOTP_JET_MIXED_BINARY(fn)                                                                \
+  template <typename T, int N, typename S, std::enable_if_t<std::is_arithmetic_v<S>>* = nullptr> \
+  inline Jet<T, N> fn(const Jet<T, N>& f, S s) {                                                 \
+    return fn(f, Jet<T, N>(T(s)));                                                               \
+  }                                                                                              \
+  template <typename T, int N, typename S, std::enable_if_t<std::is_arithmetic_v<S>>* = nullptr> \
+  inline Jet<T, N> fn(S s, const Jet<T, N>& f) {                                                 \
+    return fn(Jet<T, N>(T(s)), f);                                                               \
   }
 SOTP_JET_MIXED_BINARY(atan2)
 SOTP_JET_MIXED_BINARY(hypot)
@@ -166,9 +162,8 @@ template <typename A, typename B>
 using MinMaxType = std::conditional_t<ceres::internal::IsJet_v<A>, A, B>;
 
 template <typename A, typename B>
-inline constexpr bool kJetAndNumber =
-    (ceres::internal::IsJet_v<A> && std::is_arithmetic_v<B>) ||
-    (std::is_arithmetic_v<A> && ceres::internal::IsJet_v<B>);
+inline constexpr bool kJetAndNumber = (ceres::internal::IsJet_v<A> && std::is_arithmetic_v<B>) ||
+                                      (std::is_arithmetic_v<A> && ceres::internal::IsJet_v<B>);
 
 /// max of a Jet and a number: the larger branch, with its derivatives (ties take `a`).
 template <typename A, typename B, std::enable_if_t<kJetAndNumber<A, B>>* = nullptr>

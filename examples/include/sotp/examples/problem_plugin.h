@@ -34,7 +34,7 @@
 extern "C" {
 
 struct SotpProblemPluginV1 {
-  int abi_version;            ///< SOTP_PROBLEM_PLUGIN_ABI_VERSION the plugin was built with
+  int abi_version;             ///< SOTP_PROBLEM_PLUGIN_ABI_VERSION the plugin was built with
   unsigned long problem_size;  ///< sizeof(sotp::examples::BuiltinProblem) in the plugin
   /// The plugin's problems, or nullptr on failure (then `last_error` says why).
   std::vector<sotp::examples::BuiltinProblem>* (*create)();
@@ -44,28 +44,28 @@ struct SotpProblemPluginV1 {
 
 }  // extern "C"
 
-#define SOTP_PROBLEM_PLUGIN(FACTORY)                                                         \
-  namespace {                                                                                \
-  std::string sotp_problem_plugin_error;                                                     \
-  std::vector<sotp::examples::BuiltinProblem>* SotpProblemPluginCreate() {                   \
-    try {                                                                                    \
-      return new std::vector<sotp::examples::BuiltinProblem>(FACTORY());                     \
-    } catch (const std::exception& e) {                                                      \
-      sotp_problem_plugin_error = e.what();                                                  \
-    } catch (...) {                                                                          \
-      sotp_problem_plugin_error = "unknown exception";                                       \
-    }                                                                                        \
-    return nullptr;                                                                          \
-  }                                                                                          \
+#define SOTP_PROBLEM_PLUGIN(FACTORY)                                                          \
+  namespace {                                                                                 \
+  std::string sotp_problem_plugin_error;                                                      \
+  std::vector<sotp::examples::BuiltinProblem>* SotpProblemPluginCreate() {                    \
+    try {                                                                                     \
+      return new std::vector<sotp::examples::BuiltinProblem>(FACTORY());                      \
+    } catch (const std::exception& e) {                                                       \
+      sotp_problem_plugin_error = e.what();                                                   \
+    } catch (...) {                                                                           \
+      sotp_problem_plugin_error = "unknown exception";                                        \
+    }                                                                                         \
+    return nullptr;                                                                           \
+  }                                                                                           \
   void SotpProblemPluginDestroy(std::vector<sotp::examples::BuiltinProblem>* p) { delete p; } \
-  const char* SotpProblemPluginError() { return sotp_problem_plugin_error.c_str(); }         \
-  const SotpProblemPluginV1 sotp_problem_plugin_table = {                                    \
-      SOTP_PROBLEM_PLUGIN_ABI_VERSION, sizeof(sotp::examples::BuiltinProblem),               \
-      &SotpProblemPluginCreate, &SotpProblemPluginDestroy, &SotpProblemPluginError};         \
-  }                                                                                          \
-  extern "C" __attribute__((visibility("default"))) const SotpProblemPluginV1*               \
-  sotp_problem_plugin() {                                                                    \
-    return &sotp_problem_plugin_table;                                                       \
+  const char* SotpProblemPluginError() { return sotp_problem_plugin_error.c_str(); }          \
+  const SotpProblemPluginV1 sotp_problem_plugin_table = {                                     \
+      SOTP_PROBLEM_PLUGIN_ABI_VERSION, sizeof(sotp::examples::BuiltinProblem),                \
+      &SotpProblemPluginCreate, &SotpProblemPluginDestroy, &SotpProblemPluginError};          \
+  }                                                                                           \
+  extern "C" __attribute__((visibility("default"))) const SotpProblemPluginV1*                \
+  sotp_problem_plugin() {                                                                     \
+    return &sotp_problem_plugin_table;                                                        \
   }
 
 namespace sotp::examples {

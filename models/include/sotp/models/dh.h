@@ -45,13 +45,13 @@ enum class DhConvention { kStandard, kModified };
 
 /// One DH row plus the link's physical data.
 struct DhLink {
-  std::string name;       ///< joint name
-  std::string link_name;  ///< link name (defaults to "<name>_link")
+  std::string name;                       ///< joint name
+  std::string link_name;                  ///< link name (defaults to "<name>_link")
   JointType type = JointType::kRevolute;  ///< revolute or prismatic
-  double a = 0.0;      ///< m
-  double alpha = 0.0;  ///< rad
-  double d = 0.0;      ///< m (offset for prismatic joints)
-  double theta = 0.0;  ///< rad (offset for revolute joints)
+  double a = 0.0;                         ///< m
+  double alpha = 0.0;                     ///< rad
+  double d = 0.0;                         ///< m (offset for prismatic joints)
+  double theta = 0.0;                     ///< rad (offset for revolute joints)
   JointLimits limits;
   JointDrive drive;
   Inertia inertia;  ///< in the DH link frame (see the file comment)

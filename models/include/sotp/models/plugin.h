@@ -28,9 +28,9 @@
 extern "C" {
 
 struct SotpModelPluginV1 {
-  int abi_version;         ///< SOTP_MODEL_PLUGIN_ABI_VERSION the plugin was built with
+  int abi_version;           ///< SOTP_MODEL_PLUGIN_ABI_VERSION the plugin was built with
   unsigned long model_size;  ///< sizeof(sotp::models::RobotModel) in the plugin
-  const char* name;        ///< registry-style name, e.g. "rocr6"
+  const char* name;          ///< registry-style name, e.g. "rocr6"
   const char* description;
   /// A new model, or nullptr on failure (then `last_error` says why).
   sotp::models::RobotModel* (*create)();
@@ -40,26 +40,29 @@ struct SotpModelPluginV1 {
 
 }  // extern "C"
 
-#define SOTP_MODEL_PLUGIN(NAME, DESCRIPTION, FACTORY)                                   \
-  namespace {                                                                           \
-  std::string sotp_plugin_error;                                                        \
-  sotp::models::RobotModel* SotpPluginCreate() {                                        \
-    try {                                                                               \
-      return new sotp::models::RobotModel(FACTORY());                                   \
-    } catch (const std::exception& e) {                                                 \
-      sotp_plugin_error = e.what();                                                     \
-    } catch (...) {                                                                     \
-      sotp_plugin_error = "unknown exception";                                          \
-    }                                                                                   \
-    return nullptr;                                                                     \
-  }                                                                                     \
-  void SotpPluginDestroy(sotp::models::RobotModel* m) { delete m; }                     \
-  const char* SotpPluginError() { return sotp_plugin_error.c_str(); }                   \
-  const SotpModelPluginV1 sotp_plugin_table = {                                         \
-      SOTP_MODEL_PLUGIN_ABI_VERSION, sizeof(sotp::models::RobotModel), NAME, DESCRIPTION, \
-      &SotpPluginCreate, &SotpPluginDestroy, &SotpPluginError};                         \
-  }                                                                                     \
-  extern "C" __attribute__((visibility("default"))) const SotpModelPluginV1*            \
-  sotp_model_plugin() {                                                                 \
-    return &sotp_plugin_table;                                                          \
+#define SOTP_MODEL_PLUGIN(NAME, DESCRIPTION, FACTORY)                                              \
+  namespace {                                                                                      \
+  std::string sotp_plugin_error;                                                                   \
+  sotp::models::RobotModel* SotpPluginCreate() {                                                   \
+    try {                                                                                          \
+      return new sotp::models::RobotModel(FACTORY());                                              \
+    } catch (const std::exception& e) {                                                            \
+      sotp_plugin_error = e.what();                                                                \
+    } catch (...) {                                                                                \
+      sotp_plugin_error = "unknown exception";                                                     \
+    }                                                                                              \
+    return nullptr;                                                                                \
+  }                                                                                                \
+  void SotpPluginDestroy(sotp::models::RobotModel* m) { delete m; }                                \
+  const char* SotpPluginError() { return sotp_plugin_error.c_str(); }                              \
+  const SotpModelPluginV1 sotp_plugin_table = {SOTP_MODEL_PLUGIN_ABI_VERSION,                      \
+                                               sizeof(sotp::models::RobotModel),                   \
+                                               NAME,                                               \
+                                               DESCRIPTION,                                        \
+                                               &SotpPluginCreate,                                  \
+                                               &SotpPluginDestroy,                                 \
+                                               &SotpPluginError};                                  \
+  }                                                                                                \
+  extern "C" __attribute__((visibility("default"))) const SotpModelPluginV1* sotp_model_plugin() { \
+    return &sotp_plugin_table;                                                                     \
   }

@@ -23,15 +23,15 @@ struct RobotData {
   int dof = 0;
 
   // Model constants in T. Index i is joint i (0-based).
-  std::vector<M3> origin_R;      ///< rotation of J_i in M_{i-1}
-  std::vector<V3> origin_p;      ///< position of J_i in M_{i-1}, m
-  std::vector<V3> axis;          ///< unit joint axis in J_i
-  std::vector<M3> axis_K;        ///< [axis]x
-  std::vector<M3> axis_K2;       ///< [axis]x^2
-  std::vector<bool> revolute;    ///< true for revolute, false for prismatic
-  std::vector<T> mass;           ///< kg
-  std::vector<V3> com;           ///< m, in M_i
-  std::vector<M3> inertia_com;   ///< kg m², about the COM, M_i axes
+  std::vector<M3> origin_R;     ///< rotation of J_i in M_{i-1}
+  std::vector<V3> origin_p;     ///< position of J_i in M_{i-1}, m
+  std::vector<V3> axis;         ///< unit joint axis in J_i
+  std::vector<M3> axis_K;       ///< [axis]x
+  std::vector<M3> axis_K2;      ///< [axis]x^2
+  std::vector<bool> revolute;   ///< true for revolute, false for prismatic
+  std::vector<T> mass;          ///< kg
+  std::vector<V3> com;          ///< m, in M_i
+  std::vector<M3> inertia_com;  ///< kg m², about the COM, M_i axes
   std::vector<T> armature, viscous, coulomb, coulomb_smoothing;
   M3 tool_R;
   V3 tool_p;
@@ -44,9 +44,11 @@ struct RobotData {
   V3 tool_world_p;
 
   // Recursive Newton-Euler buffers (body frame M_i).
-  std::vector<V3> w, dw, acc;    ///< angular velocity, angular and linear (origin) acceleration
-  std::vector<V3> force, moment; ///< force and moment (about the origin of M_i) that M_{i-1} exerts
-  // Composite-rigid-body buffers: mass, first moment m*c (m·kg) and inertia about the origin of M_i.
+  std::vector<V3> w, dw, acc;  ///< angular velocity, angular and linear (origin) acceleration
+  std::vector<V3> force,
+      moment;  ///< force and moment (about the origin of M_i) that M_{i-1} exerts
+  // Composite-rigid-body buffers: mass, first moment m*c (m·kg) and inertia about the origin of
+  // M_i.
   std::vector<T> comp_mass;
   std::vector<V3> comp_h;
   std::vector<M3> comp_I;

@@ -47,9 +47,9 @@ struct Transform {
 
 /// Inertial parameters of one rigid link.
 struct Inertia {
-  double mass = 0.0;                                          ///< kg, >= 0
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();              ///< centre of mass, m, in the link frame
-  Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();       ///< kg·m², about the COM, link-frame axes
+  double mass = 0.0;                                     ///< kg, >= 0
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();         ///< centre of mass, m, in the link frame
+  Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();  ///< kg·m², about the COM, link-frame axes
 
   /// The same body seen from a frame F where `link_in_F` is the link frame's pose in F.
   Inertia Transformed(const Transform& link_in_F) const;
@@ -59,11 +59,11 @@ struct Inertia {
 
 /// Joint limits. Infinity where there is none.
 struct JointLimits {
-  double lower = -std::numeric_limits<double>::infinity();     ///< rad or m
-  double upper = std::numeric_limits<double>::infinity();      ///< rad or m
-  double velocity = std::numeric_limits<double>::infinity();   ///< rad/s or m/s, symmetric
+  double lower = -std::numeric_limits<double>::infinity();        ///< rad or m
+  double upper = std::numeric_limits<double>::infinity();         ///< rad or m
+  double velocity = std::numeric_limits<double>::infinity();      ///< rad/s or m/s, symmetric
   double acceleration = std::numeric_limits<double>::infinity();  ///< rad/s² or m/s², symmetric
-  double effort = std::numeric_limits<double>::infinity();     ///< N·m or N, symmetric
+  double effort = std::numeric_limits<double>::infinity();        ///< N·m or N, symmetric
 };
 
 /// Optional drive terms, all expressed on the link side of the gearbox.
@@ -79,14 +79,14 @@ struct JointDrive {
 
 /// One joint and the link it moves.
 struct Joint {
-  std::string name;                                   ///< joint name (unique)
-  std::string link_name;                              ///< name of the link it moves
+  std::string name;       ///< joint name (unique)
+  std::string link_name;  ///< name of the link it moves
   JointType type = JointType::kRevolute;
-  Transform origin;                                   ///< pose of J_i in M_{i-1} (m, rad)
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();    ///< unit vector in J_i
+  Transform origin;                                 ///< pose of J_i in M_{i-1} (m, rad)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit vector in J_i
   JointLimits limits;
   JointDrive drive;
-  Inertia inertia;                                    ///< of the moved link, in M_i
+  Inertia inertia;  ///< of the moved link, in M_i
 };
 
 /// Where a parameter of a shipped model comes from (shown by `sotp model NAME --info`).
@@ -99,8 +99,8 @@ struct ParameterSource {
 struct RobotModelSpec {
   std::string name;
   std::string description;
-  std::vector<Joint> joints;                            ///< base to tip
-  Transform tool;                                       ///< tool frame in the last link's frame
+  std::vector<Joint> joints;  ///< base to tip
+  Transform tool;             ///< tool frame in the last link's frame
   std::string tool_name = "tool";
   std::string base_name = "base";
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  ///< m/s², in the base frame

@@ -91,18 +91,18 @@ ExecutionOptions::TorqueUpdate TorqueUpdateFromString(const std::string& value);
 /// What CheckExecution measured. Joint indices are 0-based; a ratio is 0 when the limit is +inf.
 struct ExecutionReport {
   // --- Servo check: along the trajectory resampled at the controller period. -------------------
-  int servo_samples = 0;                     ///< number of servo samples J
-  double max_cartesian_deviation_mm = 0.0;   ///< max distance of fk(q) to ℛ, mm
-  double rms_cartesian_deviation_mm = 0.0;   ///< root mean square of it over the samples, mm
-  double s_at_max_deviation_mm = 0.0;        ///< arc length of the nearest path point there, mm
-  double t_at_max_deviation_s = 0.0;         ///< time of the max deviation, s
-  bool within_accuracy = true;               ///< max_cartesian_deviation_mm ≤ accuracy_mm
+  int servo_samples = 0;                    ///< number of servo samples J
+  double max_cartesian_deviation_mm = 0.0;  ///< max distance of fk(q) to ℛ, mm
+  double rms_cartesian_deviation_mm = 0.0;  ///< root mean square of it over the samples, mm
+  double s_at_max_deviation_mm = 0.0;       ///< arc length of the nearest path point there, mm
+  double t_at_max_deviation_s = 0.0;        ///< time of the max deviation, s
+  bool within_accuracy = true;              ///< max_cartesian_deviation_mm ≤ accuracy_mm
 
   /// max over joints i and samples k of |τ_ik| / τmax_i, τ = ID(q, q̇, q̈) at the servo samples.
   double max_torque_ratio = 0.0;
-  int torque_ratio_joint = 0;                ///< joint of that maximum
-  double torque_ratio_time_s = 0.0;          ///< time of that maximum, s
-  double max_velocity_ratio = 0.0;           ///< max |q̇_ik| / q̇max_i (Hermite derivative)
+  int torque_ratio_joint = 0;        ///< joint of that maximum
+  double torque_ratio_time_s = 0.0;  ///< time of that maximum, s
+  double max_velocity_ratio = 0.0;   ///< max |q̇_ik| / q̇max_i (Hermite derivative)
   int velocity_ratio_joint = 0;
   double velocity_ratio_time_s = 0.0;
   /// max |q̈_ik| / q̈max_i. The Hermite q̈ is piecewise linear and jumps at the plan's samples, so
@@ -129,10 +129,10 @@ struct ExecutionReport {
   /// acceleration of period k, the jerk between consecutive periods is (ā_k+1 − ā_k) divided by
   /// the distance of their midpoints (the period). If |q⃛| ≤ j_max everywhere, |ā_k+1 − ā_k| ≤
   /// j_max · period, so the ratio below is ≤ 1 for a motion that respects a jerk limit.
-  double max_jerk = 0.0;                     ///< max over joints and periods, rad/s³
+  double max_jerk = 0.0;  ///< max over joints and periods, rad/s³
   int jerk_joint = 0;
-  double jerk_time_s = 0.0;                  ///< start of the later period of that maximum, s
-  double max_jerk_ratio = 0.0;               ///< max jerk / j_max (0 without a jerk limit)
+  double jerk_time_s = 0.0;     ///< start of the later period of that maximum, s
+  double max_jerk_ratio = 0.0;  ///< max jerk / j_max (0 without a jerk limit)
   int jerk_ratio_joint = 0;
   /// The largest acceleration step |ā_k+1 − ā_k| between consecutive servo periods, rad/s²
   /// (a step of the command at t = 0 counts: ā_-1 = 0, the arm is at rest before the plan).
@@ -152,19 +152,20 @@ struct ExecutionReport {
   double tool_acceleration_time_s = 0.0;
   double max_tool_acceleration_ratio = 0.0;
   /// The verdict: torque, velocity, mean-per-period acceleration and position ratios, and the
-  /// jerk and tool ratios where those limits are set, all ≤ 1 + kLimitRatioSlack. The Hermite peak acceleration (max_acceleration_ratio) is set by the
-  /// controller's interpolant rather than the plan and is reported only.
+  /// jerk and tool ratios where those limits are set, all ≤ 1 + kLimitRatioSlack. The Hermite peak
+  /// acceleration (max_acceleration_ratio) is set by the controller's interpolant rather than the
+  /// plan and is reported only.
   bool within_limits = true;
 
-  ServoTrajectory servo;              ///< the resampled trajectory (J samples; tau = planned, linear)
-  Eigen::VectorXd servo_deviation_mm; ///< J Cartesian deviations, mm
-  Eigen::VectorXd servo_s_mm;         ///< J arc lengths of the nearest path points, mm
-  Eigen::MatrixXd servo_tau;          ///< J × n inverse-dynamics torques, N·m
+  ServoTrajectory servo;  ///< the resampled trajectory (J samples; tau = planned, linear)
+  Eigen::VectorXd servo_deviation_mm;  ///< J Cartesian deviations, mm
+  Eigen::VectorXd servo_s_mm;          ///< J arc lengths of the nearest path points, mm
+  Eigen::MatrixXd servo_tau;           ///< J × n inverse-dynamics torques, N·m
 
   // --- Tracking simulation (if options.simulate). ------------------------------------------------
-  bool simulated = false;             ///< the simulation ran (to the end or until it failed)
-  bool simulation_ok = true;          ///< false: diverged or non-finite state (see message)
-  std::string simulation_message;     ///< "ok" or why it stopped, with the time
+  bool simulated = false;          ///< the simulation ran (to the end or until it failed)
+  bool simulation_ok = true;       ///< false: diverged or non-finite state (see message)
+  std::string simulation_message;  ///< "ok" or why it stopped, with the time
   double sim_max_cartesian_deviation_mm = 0.0;  ///< max distance of the simulated tool to ℛ, mm
   /// max distance of the simulated tool to the reference tool position at the same time, mm.
   double sim_max_tracking_error_mm = 0.0;
@@ -173,11 +174,11 @@ struct ExecutionReport {
   /// the simulation, so a ratio > 1 means the real drives would have clipped.
   double sim_max_torque_ratio = 0.0;
   int sim_torque_ratio_joint = 0;
-  Eigen::VectorXd sim_t;                 ///< S simulation times (one per step, both ends), s
-  Eigen::MatrixXd sim_q;                 ///< S × n simulated joint positions, rad
-  Eigen::MatrixXd sim_tau;               ///< S × n commanded torques at each step's start, N·m
-  Eigen::VectorXd sim_deviation_mm;      ///< S distances of the simulated tool to ℛ, mm
-  Eigen::VectorXd sim_tracking_error_mm; ///< S distances to the reference tool position, mm
+  Eigen::VectorXd sim_t;                  ///< S simulation times (one per step, both ends), s
+  Eigen::MatrixXd sim_q;                  ///< S × n simulated joint positions, rad
+  Eigen::MatrixXd sim_tau;                ///< S × n commanded torques at each step's start, N·m
+  Eigen::VectorXd sim_deviation_mm;       ///< S distances of the simulated tool to ℛ, mm
+  Eigen::VectorXd sim_tracking_error_mm;  ///< S distances to the reference tool position, mm
 
   /// One line: servo deviation, ratios and (if run) the simulated tracking error.
   std::string OneLine() const;

@@ -5,7 +5,8 @@
 ///
 /// YAML form of the `orientation:` section (ParseOrientationConfig):
 ///   type: constant                       # default; without a rotation: the tool orientation at q0
-///   rotation: {rpy: [r, p, y]}           # or {quaternion: [w, x, y, z]} or {matrix: [[..],[..],[..]]}
+///   rotation: {rpy: [r, p, y]}           # or {quaternion: [w, x, y, z]} or {matrix:
+///   [[..],[..],[..]]}
 ///   ---
 ///   type: slerp
 ///   keyframes: [{s: 0, rpy: [..]}, {s: 300, quaternion: [..]}, ...]   # s in mm, increasing
@@ -23,7 +24,7 @@ namespace sotp::recipes {
 
 /// One slerp keyframe.
 struct OrientationKeyframe {
-  double s = 0.0;  ///< arc length, mm.
+  double s = 0.0;                                                ///< arc length, mm.
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  ///< unit quaternion.
 };
 
@@ -34,7 +35,8 @@ class OrientationProfile {
   /// @throws sotp::InputError if `rotation` is not a rotation matrix (to 1e-6).
   static OrientationProfile Constant(const Eigen::Matrix3d& rotation);
   /// Shortest-arc slerp between consecutive keyframes, held before the first and after the last.
-  /// @throws sotp::InputError for no keyframes, non-increasing or non-finite s, or a zero quaternion
+  /// @throws sotp::InputError for no keyframes, non-increasing or non-finite s, or a zero
+  /// quaternion
   ///         ("keyframes[2].s = 10: must be greater than keyframes[1].s = 20").
   static OrientationProfile Slerp(std::vector<OrientationKeyframe> keyframes);
 

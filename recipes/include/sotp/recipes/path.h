@@ -19,9 +19,9 @@ namespace sotp::recipes {
 
 /// Position and its first two arc-length derivatives at one s.
 struct PathPoint {
-  Eigen::Vector3d position;    ///< ℛ(s), mm.
-  Eigen::Vector3d d_position;  ///< dℛ/ds, unit vector (dimensionless).
-  Eigen::Vector3d dd_position; ///< d²ℛ/ds², 1/mm; its norm is the curvature.
+  Eigen::Vector3d position;     ///< ℛ(s), mm.
+  Eigen::Vector3d d_position;   ///< dℛ/ds, unit vector (dimensionless).
+  Eigen::Vector3d dd_position;  ///< d²ℛ/ds², 1/mm; its norm is the curvature.
 };
 
 /// A Cartesian path parametrized by arc length. Arguments outside [0, length()] are clamped to the
@@ -73,10 +73,10 @@ std::unique_ptr<Path> MakeLinePath(const Eigen::Vector3d& start, const Eigen::Ve
 /// Circular arc of radius `radius` (mm) around `center` (mm) in the plane with unit normal
 /// `normal`, starting at angle `start_angle` (rad) and sweeping `sweep` (rad; positive is
 /// counter-clockwise about `normal`, |sweep| ≤ 2π). The in-plane reference axes are u = the
-/// projection of world x onto the plane (world y if normal ∥ x) and v = normal × u, so for normal = z
-/// the start point is center + radius·(cos a, sin a, 0).
-/// A sweep of ±2π gives a closed path.
-/// @throws sotp::InputError for radius ≤ 0, a zero normal, sweep = 0 or |sweep| > 2π, non-finite input.
+/// projection of world x onto the plane (world y if normal ∥ x) and v = normal × u, so for normal =
+/// z the start point is center + radius·(cos a, sin a, 0). A sweep of ±2π gives a closed path.
+/// @throws sotp::InputError for radius ≤ 0, a zero normal, sweep = 0 or |sweep| > 2π, non-finite
+/// input.
 std::unique_ptr<Path> MakeArcPath(const Eigen::Vector3d& center, double radius,
                                   const Eigen::Vector3d& normal, double start_angle, double sweep);
 
@@ -88,8 +88,8 @@ std::unique_ptr<Path> MakeArcPathFromStart(const Eigen::Vector3d& center,
                                            const Eigen::Vector3d& start, double sweep);
 
 /// The paper's eq. 65 circle: center (250, 350, 300) mm, radius 100 mm, plane z = 300,
-/// counter-clockwise from (350, 350, 300); ℛ(s) = (250 + 100 cos(s/100), 350 + 100 sin(s/100), 300),
-/// s ∈ [0, 200π].
+/// counter-clockwise from (350, 350, 300); ℛ(s) = (250 + 100 cos(s/100), 350 + 100 sin(s/100),
+/// 300), s ∈ [0, 200π].
 std::unique_ptr<Path> MakePaperCirclePath();
 
 /// Circular helix around the axis through `center` along `axis` (unit after normalization):
@@ -98,7 +98,8 @@ std::unique_ptr<Path> MakePaperCirclePath();
 /// r/(r² + c²) with c = pitch/2π.
 /// @throws sotp::InputError for radius ≤ 0, turns ≤ 0, a zero axis or non-finite input.
 std::unique_ptr<Path> MakeHelixPath(const Eigen::Vector3d& center, double radius, double pitch,
-                                    double turns, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(),
+                                    double turns,
+                                    const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(),
                                     double start_angle = 0.0);
 
 /// Polyline through `waypoints` (mm) with every corner replaced by a tangent circular arc of radius

@@ -6,10 +6,10 @@
 ///
 /// YAML forms (lengths in mm, angles in rad; `normal`/`axis` default to [0, 0, 1]):
 ///   type: line      start: [x,y,z]  end: [x,y,z]
-///   type: circle    center: [..] radius: r  [normal: [..]] [start: [..] | start_angle: a] [clockwise: bool]
-///   type: arc       center: [..] radius: r  [normal: [..]] [start: [..] | start_angle: a] sweep: rad
-///   type: helix     center: [..] radius: r  pitch: mm_per_turn  turns: n  [axis: [..]] [start_angle: a]
-///   type: polyline  waypoints: [[..], [..], ...]  blend_radius: r
+///   type: circle    center: [..] radius: r  [normal: [..]] [start: [..] | start_angle: a]
+///   [clockwise: bool] type: arc       center: [..] radius: r  [normal: [..]] [start: [..] |
+///   start_angle: a] sweep: rad type: helix     center: [..] radius: r  pitch: mm_per_turn  turns:
+///   n  [axis: [..]] [start_angle: a] type: polyline  waypoints: [[..], [..], ...]  blend_radius: r
 ///   type: csv       file: path.csv   (x,y,z per row; relative paths resolved against `base_dir`)
 ///   type: spline    waypoints: [[..], ...]   (the CSV path with inline points)
 /// With `start` given, the radius is |start − center| and `radius`, if also given, must match it.

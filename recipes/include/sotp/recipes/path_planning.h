@@ -110,8 +110,7 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
 /// @throws sotp::InputError naming s when unreachable or outside |q| <= qmax.
 std::vector<Eigen::VectorXd> IdealJointPath(const models::RobotModel& model, const Path& path,
                                             const std::optional<OrientationProfile>& orientation,
-                                            const Eigen::VectorXd& q0,
-                                            const std::vector<double>& s,
+                                            const Eigen::VectorXd& q0, const std::vector<double>& s,
                                             const Eigen::VectorXd& qmax);
 
 }  // namespace sotp::recipes

@@ -44,8 +44,8 @@ using PositionKinematics = std::function<Eigen::Vector3d(const Eigen::VectorXd& 
 
 /// The nearest point of a path to a given point.
 struct PathProjection {
-  double s = 0.0;         ///< arc length of the nearest point, mm.
-  double distance = 0.0;  ///< distance to it, mm.
+  double s = 0.0;                                   ///< arc length of the nearest point, mm.
+  double distance = 0.0;                            ///< distance to it, mm.
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the nearest path point ℛ(s), mm.
 };
 
@@ -63,10 +63,10 @@ PathProjection ProjectOntoPathGlobal(const Path& path, const Eigen::Vector3d& p)
 /// Deviation of a joint motion from the ideal path, sample by sample.
 struct PathDeviation {
   Eigen::VectorXd deviation;  ///< K distances from fk(q_k) to the path, mm.
-  Eigen::VectorXd s;          ///< K arc lengths of the nearest points, mm (continuous for closed paths).
-  double max = 0.0;           ///< max deviation, mm.
-  double rms = 0.0;           ///< root-mean-square deviation, mm.
-  double s_at_max = 0.0;      ///< s of the max deviation, mm.
+  Eigen::VectorXd s;  ///< K arc lengths of the nearest points, mm (continuous for closed paths).
+  double max = 0.0;   ///< max deviation, mm.
+  double rms = 0.0;   ///< root-mean-square deviation, mm.
+  double s_at_max = 0.0;          ///< s of the max deviation, mm.
   Eigen::Index index_at_max = 0;  ///< sample index of the max deviation.
 };
 

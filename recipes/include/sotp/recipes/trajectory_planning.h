@@ -131,31 +131,31 @@ struct TrajectoryPlanningResult {
   std::string status;   ///< solver status
   std::string message;  ///< solver message and, on failure, the worst constraint
   TpFormulation formulation = TpFormulation::kFull;
-  double duration_s = 0;        ///< T
-  double objective = 0;         ///< the chosen objective's value
-  double energy = 0;            ///< ∫|tau|^2 dt, (N·m)^2 s
-  double cruise_speed_mm_s = 0; ///< arc speed on the constant-speed phases (0 if none)
+  double duration_s = 0;         ///< T
+  double objective = 0;          ///< the chosen objective's value
+  double energy = 0;             ///< ∫|tau|^2 dt, (N·m)^2 s
+  double cruise_speed_mm_s = 0;  ///< arc speed on the constant-speed phases (0 if none)
   int phases = 0;
   int ramp_phases_start = 0, ramp_phases_end = 0;
   int variables = 0, constraints = 0;
   int iterations = 0;
-  double solve_time_s = 0;   ///< NLP solve
-  double eval_time_s = 0;    ///< of which in function and derivative evaluation
-  double total_time_s = 0;   ///< including set-up and the guess
+  double solve_time_s = 0;  ///< NLP solve
+  double eval_time_s = 0;   ///< of which in function and derivative evaluation
+  double total_time_s = 0;  ///< including set-up and the guess
   double max_violation = 0;
   std::string max_violation_label;
-  double derivative_error = 0;  ///< max relative error of the check (check_derivatives)
-  std::vector<double> key_times;  ///< time at each key node, s
-  std::vector<double> key_speeds; ///< arc speed at each key node, mm/s
-  double warm_start_time_s = 0;   ///< full formulation: the reduced pre-solve (in total_time_s)
+  double derivative_error = 0;     ///< max relative error of the check (check_derivatives)
+  std::vector<double> key_times;   ///< time at each key node, s
+  std::vector<double> key_speeds;  ///< arc speed at each key node, mm/s
+  double warm_start_time_s = 0;    ///< full formulation: the reduced pre-solve (in total_time_s)
   /// The limit check: NLP solves made (1 + re-solves; iterations and times above are summed
   /// over them), its sample step, the largest ratio to a limit on the final plan and where.
   int solves = 1;
   double check_period_s = 0;
   double max_limit_ratio = 0;
-  std::string max_limit_label;  ///< e.g. "qdd3 in phase 0"
-  double limit_scale_min = 1;   ///< smallest factor a bound was tightened to (1: none)
-  PlannedTrajectory trajectory;   ///< samples every sample_period_s (see the options)
+  std::string max_limit_label;   ///< e.g. "qdd3 in phase 0"
+  double limit_scale_min = 1;    ///< smallest factor a bound was tightened to (1: none)
+  PlannedTrajectory trajectory;  ///< samples every sample_period_s (see the options)
 };
 
 /// Plans the time law along the PP result. @throws sotp::InputError for invalid options or

@@ -44,8 +44,8 @@ inline bool ReadBool(const YAML::Node& n, const std::string& key) {
 
 inline std::vector<double> ReadList(const YAML::Node& n, const std::string& key, size_t size) {
   if (!n.IsSequence() || n.size() != size)
-    throw InputError(key + " = " + YAML::Dump(n) + ": expected a list of " +
-                     std::to_string(size) + " numbers");
+    throw InputError(key + " = " + YAML::Dump(n) + ": expected a list of " + std::to_string(size) +
+                     " numbers");
   std::vector<double> out;
   for (size_t i = 0; i < size; ++i)
     out.push_back(ReadDouble(n[i], key + "[" + std::to_string(i) + "]"));
@@ -59,7 +59,7 @@ inline Eigen::Vector3d ReadVec3(const YAML::Node& n, const std::string& key) {
 
 /// Every key of `node` must be in `allowed`.
 inline void CheckKeys(const YAML::Node& node, const std::set<std::string>& allowed,
-               const std::string& prefix, const std::string& context) {
+                      const std::string& prefix, const std::string& context) {
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     if (!allowed.count(key)) {

@@ -45,8 +45,8 @@ bool ParseSolveStatus(const std::string& name, SolveStatus* status);
 /// Options common to all backends. Each backend documents how it maps them.
 struct SolverOptions {
   /// Iteration limit (count, default 3000). Ipopt: `max_iter`. NLopt backends: the limit on
-  /// objective evaluations (`maxeval`), which is a few times the number of SQP iterations. Lower values
-  /// bound the run time; too low stops before convergence with kMaxIterations.
+  /// objective evaluations (`maxeval`), which is a few times the number of SQP iterations. Lower
+  /// values bound the run time; too low stops before convergence with kMaxIterations.
   int max_iterations = 3000;
 
   /// Optimality tolerance (dimensionless, default 1e-8, > 0). Ipopt: `tol` (scaled KKT error).
@@ -57,10 +57,11 @@ struct SolverOptions {
 
   /// Absolute constraint-violation tolerance (units of the constraints, default 1e-8, > 0).
   /// Ipopt: `constr_viol_tol` (Ipopt also relaxes inequality bounds by its bound_relax_factor,
-  /// 1e-8 relative, so an active inequality can end violated by about 1e-8 x |bound|). SLSQP: a "converged" point must be within 10x this to be reported
-  /// as solved, and NLopt's own per-row feasibility tolerance is 1/100 of it (tighter, because
-  /// NLopt returns the best objective among points it deems feasible, which otherwise favours
-  /// slightly infeasible iterates). Tighter costs iterations; looser accepts larger defects.
+  /// 1e-8 relative, so an active inequality can end violated by about 1e-8 x |bound|). SLSQP: a
+  /// "converged" point must be within 10x this to be reported as solved, and NLopt's own per-row
+  /// feasibility tolerance is 1/100 of it (tighter, because NLopt returns the best objective among
+  /// points it deems feasible, which otherwise favours slightly infeasible iterates). Tighter costs
+  /// iterations; looser accepts larger defects.
   double constraint_tolerance = 1e-8;
 
   /// Printing to stdout (default 0): 0 silent, 1 one summary line per iteration (SLSQP: per
@@ -120,16 +121,17 @@ struct SolveResult {
   /// sotp/transcription/error_estimate.h); NaN when the NLP is not a transcription, set by
   /// SolveOcp.
   double estimated_error = std::numeric_limits<double>::quiet_NaN();
-  Eigen::VectorXd x;        ///< final point, size num_variables (empty if the run never started)
-  Eigen::VectorXd lambda;   ///< constraint multipliers, size num_constraints (empty if none)
-  Eigen::VectorXd z_lower;  ///< lower-bound multipliers, >= 0, size num_variables (or empty)
-  Eigen::VectorXd z_upper;  ///< upper-bound multipliers, >= 0, size num_variables (or empty)
-  int iterations = 0;       ///< backend iterations (SLSQP: objective evaluations, see message)
+  Eigen::VectorXd x;           ///< final point, size num_variables (empty if the run never started)
+  Eigen::VectorXd lambda;      ///< constraint multipliers, size num_constraints (empty if none)
+  Eigen::VectorXd z_lower;     ///< lower-bound multipliers, >= 0, size num_variables (or empty)
+  Eigen::VectorXd z_upper;     ///< upper-bound multipliers, >= 0, size num_variables (or empty)
+  int iterations = 0;          ///< backend iterations (SLSQP: objective evaluations, see message)
   double wall_time_s = 0.0;    ///< wall-clock time of the whole solve, seconds
   double cpu_time_s = 0.0;     ///< process CPU time of the whole solve, seconds
   double eval_time_s = 0.0;    ///< wall time inside the Nlp's Eval* callbacks, seconds
   double solver_time_s = 0.0;  ///< wall_time_s - eval_time_s: the backend's own work, seconds
-  double max_violation = 0.0;  ///< largest bound violation at x (Nlp::MaxViolation), constraint units
+  double max_violation =
+      0.0;  ///< largest bound violation at x (Nlp::MaxViolation), constraint units
   std::string max_violation_label;  ///< label of the row or variable with that violation
 
   /// True for kSolved and kAcceptable.

@@ -12,9 +12,9 @@
 ///    resolved by too few intervals).
 ///  - objective: per interval, the difference between the Lagrange integral of the interpolated
 ///    trajectory and the method's quadrature of it, relative to |J| (or to the integral of |L|
-///    where that is larger, so a J that nearly cancels does not make every error huge). It sees what the dynamics
-///    residual cannot: with dynamics that the interpolant satisfies exactly (x' = u under
-///    Hermite–Simpson), J still carries the quadrature and control discretization error.
+///    where that is larger, so a J that nearly cancels does not make every error huge). It sees
+///    what the dynamics residual cannot: with dynamics that the interpolant satisfies exactly (x' =
+///    u under Hermite–Simpson), J still carries the quadrature and control discretization error.
 ///
 /// estimate = max(max_k eps_k, sum_k objective_k). Refinement accepts a mesh when the estimate is
 /// under the tolerance and splits the intervals whose larger of eps_k and objective_k · D / h_k
@@ -35,9 +35,9 @@ struct DiscretizationError {
   std::vector<std::vector<double>> intervals;
   /// Per phase per interval, the relative dynamics residual eps_k.
   std::vector<std::vector<double>> dynamics_intervals;
-  double dynamics = 0.0;   ///< max over intervals of eps_k
-  double objective = 0.0;  ///< relative quadrature error of J, summed over intervals
-  double estimate = 0.0;   ///< max(dynamics, objective): the solve's estimated_error
+  double dynamics = 0.0;         ///< max over intervals of eps_k
+  double objective = 0.0;        ///< relative quadrature error of J, summed over intervals
+  double estimate = 0.0;         ///< max(dynamics, objective): the solve's estimated_error
   double objective_scale = 1.0;  ///< max(|J|, ∫|L| dt): what "relative" means for J
 };
 

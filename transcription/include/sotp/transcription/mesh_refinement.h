@@ -17,8 +17,8 @@
 #include <Eigen/Core>
 
 #include <functional>
-#include <limits>
 #include <iosfwd>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,9 +42,9 @@ using IntervalErrorFn =
     std::function<std::vector<std::vector<double>>(const CollocationProblem&, const Solution&)>;
 
 struct MeshRefinementOptions {
-  double tolerance = 1e-6;         ///< accept when every interval's error <= tolerance
-  int max_iterations = 10;         ///< solves at most (the first solve counts as iteration 1)
-  int max_intervals = 5000;        ///< per phase; refinement stops (not converged) above this
+  double tolerance = 1e-6;               ///< accept when every interval's error <= tolerance
+  int max_iterations = 10;               ///< solves at most (the first solve counts as iteration 1)
+  int max_intervals = 5000;              ///< per phase; refinement stops (not converged) above this
   int max_new_points_per_interval = 10;  ///< cap on I_k per iteration
   /// With the default error estimate: once every interval is under the tolerance, solve once
   /// more on the mesh with every interval halved and accept only if J changed by at most the
@@ -72,14 +72,14 @@ struct MeshIteration {
 };
 
 struct MeshRefinementResult {
-  bool converged = false;   ///< every interval under tolerance
-  bool solved = false;      ///< last NLP solve succeeded
+  bool converged = false;  ///< every interval under tolerance
+  bool solved = false;     ///< last NLP solve succeeded
   std::string message;
   std::vector<MeshIteration> iterations;
   std::unique_ptr<CollocationProblem> problem;  ///< the last NLP (its mesh is the final mesh)
   Eigen::VectorXd x;                            ///< the last NLP solution
   Solution solution;
-  double estimated_error = 0.0;                 ///< of the last solution (MeshIteration's)
+  double estimated_error = 0.0;  ///< of the last solution (MeshIteration's)
 };
 
 /// New number of pieces for every interval by eq. 27 (1 = keep), with the convergence rate

@@ -35,11 +35,11 @@ struct PhaseSolution {
   TranscriptionKind kind = TranscriptionKind::kHermiteSimpson;
   Mesh mesh;
   double t0 = 0.0, tf = 1.0;
-  Eigen::VectorXd p;   ///< static parameters (np)
-  Eigen::VectorXd t;   ///< node times (N+1)
-  Eigen::MatrixXd x;   ///< states at nodes, nx x (N+1)
-  Eigen::MatrixXd u;   ///< controls at nodes, nu x (N+1)
-  Eigen::MatrixXd f;   ///< dynamics dx/dt at nodes, nx x (N+1)
+  Eigen::VectorXd p;           ///< static parameters (np)
+  Eigen::VectorXd t;           ///< node times (N+1)
+  Eigen::MatrixXd x;           ///< states at nodes, nx x (N+1)
+  Eigen::MatrixXd u;           ///< controls at nodes, nu x (N+1)
+  Eigen::MatrixXd f;           ///< dynamics dx/dt at nodes, nx x (N+1)
   Eigen::MatrixXd xm, um, fm;  ///< Hermite–Simpson midpoints, nx|nu x N (empty otherwise)
   /// Radau: the K - 1 collocation points of each interval after its first node, at normalized
   /// offsets `interior` in (0, 1); column k (K - 1) + j is point j of interval k (empty

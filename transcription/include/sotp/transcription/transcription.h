@@ -81,10 +81,10 @@ class CollocationProblem {
  private:
   friend class Transcription;
   struct PhaseLayout {
-    int t0 = 0;                    // t0, tf, p follow
-    std::vector<int> point_start;    // per collocation point: x (-1 if none)
-    std::vector<int> control_start;  // per collocation point: u
-    std::vector<double> sigma;     // normalized time per point
+    int t0 = 0;                               // t0, tf, p follow
+    std::vector<int> point_start;             // per collocation point: x (-1 if none)
+    std::vector<int> control_start;           // per collocation point: u
+    std::vector<double> sigma;                // normalized time per point
     std::vector<std::vector<int>> path_rows;  // per point, per path constraint: first row or -1
   };
   CollocationProblem() = default;
@@ -119,16 +119,14 @@ class Transcription {
   /// `warm_start` (interpolated with its own interpolants) if given and shaped like the
   /// problem, else from each phase's guess.
   /// @throws sotp::InputError for an invalid problem or mesh.
-  std::unique_ptr<CollocationProblem> Build(const Problem& problem,
-                                            const std::vector<Mesh>& meshes,
+  std::unique_ptr<CollocationProblem> Build(const Problem& problem, const std::vector<Mesh>& meshes,
                                             const Solution* warm_start = nullptr) const;
 
   /// Called after the collocation problem is assembled and before its NLP is finalized, so a
   /// caller can add functions and rows of its own on the NLP variables (e.g. constraints at
   /// points between the collocation points); CollocationProblem's index accessors locate them.
   using Extension = std::function<void(CollocationProblem& problem, Nlp& nlp)>;
-  std::unique_ptr<CollocationProblem> Build(const Problem& problem,
-                                            const std::vector<Mesh>& meshes,
+  std::unique_ptr<CollocationProblem> Build(const Problem& problem, const std::vector<Mesh>& meshes,
                                             const Solution* warm_start,
                                             const Extension& extend) const;
 

@@ -50,12 +50,12 @@ struct DerivativeCheckOptions {
 
 /// One compared entry. For a pattern error, value is 0 and outside_pattern is true.
 struct DerivativeEntry {
-  int row = 0;                 ///< constraint row (Jacobian) or variable (Hessian)
-  int col = 0;                 ///< variable
+  int row = 0;  ///< constraint row (Jacobian) or variable (Hessian)
+  int col = 0;  ///< variable
   std::string row_label, col_label;
-  double value = 0.0;          ///< from the checked derivative
-  double reference = 0.0;      ///< central finite difference
-  double rel_error = 0.0;      ///< |value - reference| / max(1, |reference|)
+  double value = 0.0;      ///< from the checked derivative
+  double reference = 0.0;  ///< central finite difference
+  double rel_error = 0.0;  ///< |value - reference| / max(1, |reference|)
   bool outside_pattern = false;
 };
 
@@ -64,7 +64,7 @@ struct DerivativeCheckReport {
   double max_rel_error_jacobian = 0;
   double max_rel_error_hessian = 0;
   bool hessian_checked = false;
-  int num_jacobian_entries = 0;    ///< compared pattern entries
+  int num_jacobian_entries = 0;  ///< compared pattern entries
   int num_hessian_entries = 0;
   int num_pattern_errors_jacobian = 0;
   int num_pattern_errors_hessian = 0;

@@ -40,12 +40,12 @@ struct ProjectionOptions {
 
 /// Result of ProjectOntoEqualities.
 struct ProjectionResult {
-  Eigen::VectorXd x;               ///< projected point (inside the variable bounds)
-  int iterations = 0;              ///< Gauss-Newton steps taken
-  double initial_violation = 0;    ///< max |c| at the given x0
-  double final_violation = 0;      ///< max |c| at x
-  bool converged = false;          ///< final_violation <= tolerance
-  std::string message;             ///< why it stopped
+  Eigen::VectorXd x;             ///< projected point (inside the variable bounds)
+  int iterations = 0;            ///< Gauss-Newton steps taken
+  double initial_violation = 0;  ///< max |c| at the given x0
+  double final_violation = 0;    ///< max |c| at x
+  bool converged = false;        ///< final_violation <= tolerance
+  std::string message;           ///< why it stopped
 };
 
 /// Projects x0 (size num_variables) onto the equality constraints of nlp, within the variable

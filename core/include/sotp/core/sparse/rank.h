@@ -23,9 +23,9 @@ namespace sotp::sparse {
 
 /// Result of DiagnoseEqualityRank.
 struct RankReport {
-  int num_equalities = 0;   ///< rows with lower == upper
-  int rank = 0;             ///< numerical rank of J_eq (rows scaled to unit norm)
-  double tolerance = 0.0;   ///< SPQR's column-norm tolerance actually used
+  int num_equalities = 0;  ///< rows with lower == upper
+  int rank = 0;            ///< numerical rank of J_eq (rows scaled to unit norm)
+  double tolerance = 0.0;  ///< SPQR's column-norm tolerance actually used
   /// Equality rows found dependent on the others (Nlp row indices) and their labels.
   std::vector<int> dependent_rows;
   std::vector<std::string> dependent_labels;
