@@ -49,7 +49,8 @@ format: dev-deps
 format-check: dev-deps
 	@$(CLANG_FORMAT) --dry-run --Werror $(SOURCES) && echo "format-check: $(words $(SOURCES)) files formatted"
 
-lint: dev-deps build
+# make lint needs only a configured build (compile_commands.json), no compiled objects.
+lint: dev-deps $(BUILD_DIR)/CMakeCache.txt
 	@./.ci/lint.sh $(BUILD_DIR) $(LINT_JOBS)
 
 # The whole tree and its tests with AddressSanitizer + UndefinedBehaviorSanitizer (any report
