@@ -42,19 +42,19 @@ class Hardening : public sotp::testing::CliTest {
     }
     if (command == "plan") a.push_back("--no-plots");
     a.insert(a.end(), extra.begin(), extra.end());
-    const RunResult r = RunSotp(a);
+    RunResult r = RunSotp(a);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in:\n"
                                                         << r.output;
     EXPECT_FALSE(fs::exists(Out())) << "bad input must not write anything";
     return r;
   }
-  RunResult PlanBad(const std::string& needle, std::vector<std::string> sets) {
+  RunResult PlanBad(const std::string& needle, const std::vector<std::string>& sets) {
     std::vector<std::string> extra;
     for (const auto& s : sets) extra.insert(extra.end(), {"--set", s});
     return ExpectBadInput("plan", WriteConfig(kCircle), needle, extra);
   }
-  RunResult SolveBad(const std::string& needle, std::vector<std::string> sets) {
+  RunResult SolveBad(const std::string& needle, const std::vector<std::string>& sets) {
     std::vector<std::string> extra;
     for (const auto& s : sets) extra.insert(extra.end(), {"--set", s});
     return ExpectBadInput("solve", WriteConfig(kBlockMove), needle, extra);
@@ -66,7 +66,7 @@ class Hardening : public sotp::testing::CliTest {
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_TRUE(fs::exists(dir_ / "out" / "summary.json")) << r.output;
     if (!fs::exists(dir_ / "out" / "summary.json")) return {};
-    const nlohmann::json j = Summary();
+    nlohmann::json j = Summary();
     EXPECT_EQ(j["status"], status) << j.dump(2);
     EXPECT_NE(j["message"].get<std::string>().find(needle), std::string::npos)
         << "expected '" << needle << "' in " << j["message"];
