@@ -228,28 +228,17 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
           std::vector<double>* key_times, std::vector<double>* key_speeds, double* cruise_speed) {
         std::vector<double> t, s;
         std::vector<Eigen::VectorXd> qs, qds, taus;
-        *cruise_speed = 0.0;
-        key_times->clear();
-        key_speeds->clear();
-        for (int j = 0; j < phases; ++j) {
-          const PhaseSolution& ps = sol.phases[j];
-          key_times->push_back(ps.t0);
-          key_speeds->push_back(ps.x(lay.sd, 0));
-          if (c.constant_speed && !c.ramps.IsRamp(j, phases) && *cruise_speed == 0.0) {
-            *cruise_speed = ps.x(lay.sd, 0);
-          }
-          for (double tt : PhaseSampleTimes(ps, period, j == 0)) {
-            const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
-            t.push_back(tt);
-            s.push_back(x[lay.s]);
-            qs.push_back(x.head(n));
-            qds.push_back(x.segment(n, n));
-            taus.push_back(u.head(n));
-          }
-        }
-        const PhaseSolution& last = sol.phases.back();
-        key_times->push_back(last.tf);
-        key_speeds->push_back(last.x(lay.sd, last.intervals()));
+        WalkPhaseSamples(
+            c, sol, period, lay.sd,
+            [&](int, const PhaseSolution& ps, double tt) {
+              const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
+              t.push_back(tt);
+              s.push_back(x[lay.s]);
+              qs.push_back(x.head(n));
+              qds.push_back(x.segment(n, n));
+              taus.push_back(u.head(n));
+            },
+            key_times, key_speeds, cruise_speed);
         FillTrajectory(t, s, qs, qds, taus, traj);
       },
       extend);

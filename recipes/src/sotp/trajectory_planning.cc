@@ -172,6 +172,28 @@ std::vector<double> PhaseSampleTimes(const PhaseSolution& ps, double period, boo
   return GridSampleTimes(ps.t0, ps.tf, period, first);
 }
 
+void WalkPhaseSamples(const TpContext& c, const Solution& sol, double period, int speed_state,
+                      const std::function<void(int, const PhaseSolution&, double)>& sample,
+                      std::vector<double>* key_times, std::vector<double>* key_speeds,
+                      double* cruise_speed) {
+  const int phases = static_cast<int>(sol.phases.size());
+  *cruise_speed = 0.0;
+  key_times->clear();
+  key_speeds->clear();
+  for (int j = 0; j < phases; ++j) {
+    const PhaseSolution& ps = sol.phases[j];
+    key_times->push_back(ps.t0);
+    key_speeds->push_back(ps.x(speed_state, 0));
+    if (c.constant_speed && !c.ramps.IsRamp(j, phases) && *cruise_speed == 0.0) {
+      *cruise_speed = ps.x(speed_state, 0);
+    }
+    for (double t : PhaseSampleTimes(ps, period, j == 0)) sample(j, ps, t);
+  }
+  const PhaseSolution& last = sol.phases.back();
+  key_times->push_back(last.tf);
+  key_speeds->push_back(last.x(speed_state, last.intervals()));
+}
+
 std::vector<double> GridSampleTimes(double t0, double tf, double period, bool first) {
   // On the global grid k * period (so a controller sampling at that period from t = 0 meets
   // the plan's own samples), plus the span's ends.

@@ -125,29 +125,19 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
           std::vector<double>* key_times, std::vector<double>* key_speeds, double* cruise_speed) {
         std::vector<double> t, s;
         std::vector<Eigen::VectorXd> qs, qds, taus;
-        *cruise_speed = 0.0;
-        key_times->clear();
-        key_speeds->clear();
-        for (int j = 0; j < phases; ++j) {
-          const PhaseSolution& ps = sol.phases[j];
-          key_times->push_back(ps.t0);
-          key_speeds->push_back(ps.x(1, 0));
-          if (c.constant_speed && !c.ramps.IsRamp(j, phases) && *cruise_speed == 0.0) {
-            *cruise_speed = ps.x(1, 0);
-          }
-          for (double tt : PhaseSampleTimes(ps, period, j == 0)) {
-            const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
-            Eigen::VectorXd qv, qdv, qddv;
-            JointMotion(c.cubics[j], x[0], x[1], u[0], &qv, &qdv, &qddv);
-            t.push_back(tt);
-            s.push_back(x[0]);
-            qs.push_back(qv);
-            qds.push_back(qdv);
-            taus.push_back(models::inverse_dynamics<double>(*c.model, qv, qdv, qddv));
-          }
-        }
-        key_times->push_back(sol.phases.back().tf);
-        key_speeds->push_back(sol.phases.back().x(1, sol.phases.back().intervals()));
+        WalkPhaseSamples(
+            c, sol, period, 1,
+            [&](int j, const PhaseSolution& ps, double tt) {
+              const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
+              Eigen::VectorXd qv, qdv, qddv;
+              JointMotion(c.cubics[j], x[0], x[1], u[0], &qv, &qdv, &qddv);
+              t.push_back(tt);
+              s.push_back(x[0]);
+              qs.push_back(qv);
+              qds.push_back(qdv);
+              taus.push_back(models::inverse_dynamics<double>(*c.model, qv, qdv, qddv));
+            },
+            key_times, key_speeds, cruise_speed);
         FillTrajectory(t, s, qs, qds, taus, traj);
       },
       extend);
