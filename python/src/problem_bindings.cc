@@ -114,7 +114,14 @@ class PyFunction final : public NlpFunction {
 
   // Copies `size` values of `r` (any shape) to `out`; false if one is not finite.
   bool Copy(const py::object& r, int size, const char* what, double* out) const {
-    const Array a = Array::ensure(r);
+    // Array::ensure would clear the error of a failed conversion, and with it a Ctrl-C that
+    // landed inside numpy: that one is the user's interrupt, not a wrong result.
+    Array a;
+    try {
+      a = Array(r);
+    } catch (py::error_already_set& e) {
+      if (e.matches(PyExc_KeyboardInterrupt)) throw;
+    }
     if (!a || a.size() != size) {
       PyErr_Clear();
       throw InputError(label_ + what + ": expected " +
