@@ -1,7 +1,8 @@
 // The whole `sotp plan` pipeline (PP with refinement, TP, execution check; no plots, no files)
 // on every example config, on the circle with each process limit of issue 13, on the ROCR6 circle with forced key-node counts, and with the full
 // TP formulation on the circle, in one process, as the tool runs them (the same config loader).
-// Prints one table and the fitted growth exponent of the TP time in the number of key nodes.
+// Prints one table (with the structural Jacobian and Hessian nonzeros of the last TP NLP) and the
+// fitted growth exponent of the TP time in the number of key nodes.
 //
 //   sotp_plan_bench [--reps R] [--no-full] [--nodes 20,40,80,160,320] [--set key=value ...]
 //
@@ -42,6 +43,7 @@ struct Row {
   bool ok = false;
   std::string error;
   int key_nodes = 0, variables = 0, constraints = 0, solves = 0, iterations = 0;
+  int jacobian_nnz = 0, hessian_nnz = 0;
   double pp_s = 0, tp_s = 0, exec_s = 0, total_s = 0;
   double duration_s = 0, max_ratio = 0, deviation_mm = 0;
   double jerk = 0, tool_speed = 0, tool_acceleration = 0;  // servo-rate measures (issue 13)
@@ -68,6 +70,8 @@ Row RunOnce(const Case& c) {
   r.tp_s = Since(t_tp);
   r.variables = tp.variables;
   r.constraints = tp.constraints;
+  r.jacobian_nnz = tp.jacobian_nonzeros;
+  r.hessian_nnz = tp.hessian_nonzeros;
   r.solves = tp.solves;
   r.iterations = tp.iterations;
   r.duration_s = tp.duration_s;
@@ -167,25 +171,25 @@ int main(int argc, char** argv) {
 
   std::printf("# sotp_plan_bench: whole plan (PP + TP + execution check), min of %d run(s)\n\n",
               reps);
-  std::printf("| case | TP form | key nodes | TP NLP vars / rows | PP s | TP s | total s | TP "
-              "solves / iterations | duration s | max limit ratio (1 ms) | servo dev. mm | servo "
-              "jerk rad/s^3 | tool speed mm/s | tool acc. mm/s^2 |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| case | TP form | key nodes | TP NLP vars / rows | TP Jacobian / Hessian nnz | PP s "
+              "| TP s | total s | TP solves / iterations | duration s | max limit ratio (1 ms) | "
+              "servo dev. mm | servo jerk rad/s^3 | tool speed mm/s | tool acc. mm/s^2 |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> lx, ly;
   bool all_ok = true;
   for (const Case& c : cases) {
     const Row r = Run(c);
     if (!r.ok) {
       all_ok = false;
-      std::printf("| %s | %s | %d | | %.3f | %.3f | | | | | FAILED: %s |\n", r.name.c_str(),
+      std::printf("| %s | %s | %d | | | %.3f | %.3f | | | | | FAILED: %s |\n", r.name.c_str(),
                   r.formulation.c_str(), r.key_nodes, r.pp_s, r.tp_s, r.error.c_str());
       std::fflush(stdout);
       continue;
     }
-    std::printf("| %s | %s | %d | %d / %d | %.3f | %.3f | %.3f | %d / %d | %.6f | %.7f | %.4f | "
-                "%.0f | %.2f | %.0f |\n",
+    std::printf("| %s | %s | %d | %d / %d | %d / %d | %.3f | %.3f | %.3f | %d / %d | %.6f | %.7f | "
+                "%.4f | %.0f | %.2f | %.0f |\n",
                 r.name.c_str(), r.formulation.c_str(), r.key_nodes, r.variables, r.constraints,
-                r.pp_s, r.tp_s, r.total_s, r.solves, r.iterations, r.duration_s, r.max_ratio,
+                r.jacobian_nnz, r.hessian_nnz, r.pp_s, r.tp_s, r.total_s, r.solves, r.iterations, r.duration_s, r.max_ratio,
                 r.deviation_mm, r.jerk, r.tool_speed, r.tool_acceleration);
     std::fflush(stdout);
     if (c.scaling && r.tp_s > 0) {

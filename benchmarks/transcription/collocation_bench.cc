@@ -3,7 +3,10 @@
 // limit, larger sizes skipped once one times out). Prints a markdown table: NLP size, setup
 // (transcription + Finalize) time, objective, iterations, wall time, and the share of the wall
 // time spent in function and derivative evaluation (SolveResult::eval_time_s / wall_time_s),
-// followed by the fitted growth exponent of Ipopt's solve time in the number of intervals.
+// followed by the fitted growth exponent of Ipopt's solve time in the number of intervals, and
+// a table of the NLP's structural Jacobian and Hessian nonzeros (what Ipopt is handed) with the
+// time of one Hessian evaluation (Nlp::EvalHessian at the initial point, random multipliers,
+// median of 51 calls).
 //
 //   sotp_collocation_bench [--repeats R] [--max-intervals N] [--slsqp-limit SECONDS] [--no-slsqp]
 //
@@ -15,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -73,6 +77,33 @@ Row RunOnce(const sotp::Problem& problem, sotp::TranscriptionKind kind, int inte
   row.iterations = r.iterations;
   row.wall_s = r.wall_time_s;
   row.eval_share = r.wall_time_s > 0 ? r.eval_time_s / r.wall_time_s : 0.0;
+  return row;
+}
+
+struct SizeRow {
+  int intervals = 0, jacobian_nnz = 0, hessian_nnz = 0;
+  double hessian_ms = 0;
+};
+
+// Pattern sizes and the median time of one EvalHessian on a fresh NLP.
+SizeRow MeasureSize(const sotp::Problem& problem, sotp::TranscriptionKind kind, int intervals) {
+  auto cp = sotp::MakeTranscription(kind)->Build(problem, {sotp::Mesh::Uniform(intervals)});
+  sotp::Nlp& nlp = cp->nlp();
+  SizeRow row;
+  row.intervals = intervals;
+  row.jacobian_nnz = nlp.jacobian_pattern().nnz();
+  row.hessian_nnz = nlp.hessian_pattern().nnz();
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<double> lambda(nlp.num_constraints()), values(row.hessian_nnz);
+  for (double& l : lambda) l = uniform(rng);
+  std::vector<double> times;
+  for (int r = 0; r < 51; ++r) {
+    const auto t0 = Clock::now();
+    nlp.EvalHessian(nlp.initial_point().data(), 1.0, lambda.data(), values.data());
+    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  row.hessian_ms = Median(times);
   return row;
 }
 
@@ -196,6 +227,20 @@ int main(int argc, char** argv) {
               "above; 1 = linear):\n\n");
   for (const auto& [label, rows] : ipopt_series) {
     std::printf("- %s: %.2f\n", label.c_str(), GrowthExponent(rows));
+  }
+
+  std::printf("\nStructural nonzeros handed to Ipopt (Jacobian; lower triangle of the Hessian of "
+              "the Lagrangian) and the time of one Hessian evaluation (median of 51):\n\n");
+  std::printf("| transcription | N | Jacobian nnz | Hessian nnz | Hessian eval (ms) |\n");
+  std::printf("|---|---:|---:|---:|---:|\n");
+  for (sotp::TranscriptionKind kind :
+       {sotp::TranscriptionKind::kHermiteSimpson, sotp::TranscriptionKind::kTrapezoidal}) {
+    for (int n : sizes) {
+      if (n > config.max_intervals) continue;
+      const SizeRow r = MeasureSize(cart_pole.problem, kind, n);
+      std::printf("| %s | %d | %d | %d | %.3f |\n", sotp::ToString(kind).c_str(), n,
+                  r.jacobian_nnz, r.hessian_nnz, r.hessian_ms);
+    }
   }
   return 0;
 }

@@ -116,6 +116,12 @@ void Nlp::SetConstraintBounds(int row, double lower, double upper) {
 void Nlp::SetVariableBounds(int index, double lower, double upper) {
   CheckIndex("Nlp::SetVariableBounds", index, num_variables());
   CheckBounds("variable", x_labels_[index], lower, upper);
+  if (finalized_ && fixed_[index] && lower != upper) {
+    throw InputError("Nlp::SetVariableBounds: variable " + x_labels_[index] + " was fixed at " +
+                     MessageNumber(x_lower_[index]) +
+                     " when the NLP was finalized (its column is not in the Jacobian); it cannot "
+                     "be freed to [" + MessageNumber(lower) + ", " + MessageNumber(upper) + "]");
+  }
   x_lower_[index] = lower;
   x_upper_[index] = upper;
 }
@@ -204,6 +210,8 @@ void Nlp::Finalize() {
   for (int r = 0; r < num_constraints(); ++r) {
     CheckBounds("constraint", g_labels_[r], g_lower_[r], g_upper_[r]);
   }
+  fixed_.assign(n, 0);
+  for (int j = 0; j < n; ++j) fixed_[j] = x_lower_[j] == x_upper_[j];
 
   // Buffers per function.
   int out_size = 0, jac_size = 0, hess_size = 0, max_in = 0;
@@ -229,8 +237,13 @@ void Nlp::Finalize() {
   z_.assign(max_in, 0.0);
   local_hess_.assign(static_cast<size_t>(max_in) * max_in, 0.0);
 
-  // Jacobian pattern: one entry per (constraint term, structurally nonzero local input) and per
-  // linear constraint term.
+  // Jacobian pattern: one entry per (constraint term, structurally nonzero local input of a free
+  // variable) and per linear constraint term on a free variable.
+  auto jac_entry = [&](const Term& t, int l) {
+    const FunctionEntry& f = functions_[t.function];
+    return structures_[t.function][t.output * f.function->num_inputs() + l] &&
+           !fixed_[f.inputs[l]];
+  };
   std::vector<int> rows, cols;
   term_jac_slot_begin_.clear();
   for (const Term& t : terms_) {
@@ -239,14 +252,14 @@ void Nlp::Finalize() {
     const FunctionEntry& f = functions_[t.function];
     const int ni = f.function->num_inputs();
     for (int l = 0; l < ni; ++l) {
-      if (!structures_[t.function][t.output * ni + l]) continue;
+      if (!jac_entry(t, l)) continue;
       rows.push_back(t.row);
       cols.push_back(f.inputs[l]);
     }
   }
   const int num_term_entries = static_cast<int>(rows.size());
   for (const LinearTerm& t : linear_terms_) {
-    if (t.row < 0) continue;
+    if (t.row < 0 || fixed_[t.variable]) continue;
     rows.push_back(t.row);
     cols.push_back(t.variable);
   }
@@ -262,33 +275,39 @@ void Nlp::Finalize() {
     const FunctionEntry& f = functions_[t.function];
     const int ni = f.function->num_inputs();
     for (int l = 0; l < ni; ++l) {
-      term_jac_slots_.push_back(structures_[t.function][t.output * ni + l] ? slots[e++] : -1);
+      term_jac_slots_.push_back(jac_entry(t, l) ? slots[e++] : -1);
     }
   }
   linear_jac_slot_.clear();
   int e = num_term_entries;
-  for (const LinearTerm& t : linear_terms_) linear_jac_slot_.push_back(t.row < 0 ? -1 : slots[e++]);
+  for (const LinearTerm& t : linear_terms_) {
+    linear_jac_slot_.push_back(t.row < 0 || fixed_[t.variable] ? -1 : slots[e++]);
+  }
 
-  // Hessian pattern: lower triangle of every function's inputs x inputs.
+  // Hessian pattern: lower triangle of every function's structural input pairs (a >= b, one
+  // slot per unordered pair so the scatter adds each value once) between free variables.
   rows.clear();
   cols.clear();
+  std::vector<int> local;  // per entry: index into hess_slots_
   for (const auto& f : functions_) {
     const int ni = f.function->num_inputs();
+    const std::vector<bool> hs = f.function->HessianStructure();
+    if (static_cast<int>(hs.size()) != ni * ni) {
+      throw InputError("function " + f.label + ": HessianStructure() has wrong size");
+    }
     for (int a = 0; a < ni; ++a) {
-      for (int b = 0; b < ni; ++b) {
+      if (fixed_[f.inputs[a]]) continue;
+      for (int b = 0; b <= a; ++b) {
+        if (!(hs[a * ni + b] || hs[b * ni + a]) || fixed_[f.inputs[b]]) continue;
         rows.push_back(f.inputs[a]);
         cols.push_back(f.inputs[b]);
+        local.push_back(f.hess_slot_offset + a * ni + b);
       }
     }
   }
-  hess_pattern_ = sparse::SparsityPattern::Build(n, n, rows, cols, &hess_slots_, true);
-  // Keep only one slot per unordered local pair (a >= b) so the scatter adds each value once.
-  for (const auto& f : functions_) {
-    const int ni = f.function->num_inputs();
-    for (int a = 0; a < ni; ++a) {
-      for (int b = a + 1; b < ni; ++b) hess_slots_[f.hess_slot_offset + a * ni + b] = -1;
-    }
-  }
+  hess_pattern_ = sparse::SparsityPattern::Build(n, n, rows, cols, &slots, true);
+  hess_slots_.assign(hess_size, -1);
+  for (size_t k = 0; k < local.size(); ++k) hess_slots_[local[k]] = slots[k];
   finalized_ = true;
   value_valid_ = jac_valid_ = false;
 }

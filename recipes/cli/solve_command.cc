@@ -227,6 +227,11 @@ int Run() {
   j["variables"] = rep.problem->nlp().num_variables();
   j["constraints"] = rep.problem->nlp().num_constraints();
   j["jacobian_nonzeros"] = rep.problem->nlp().jacobian_pattern().nnz();
+  // The lower triangle handed to the solver; 0 when no exact Hessian is used (L-BFGS).
+  const bool exact_hessian = rep.problem->nlp().has_hessian() &&
+                             s.options.derivatives != DerivativeMode::kFdColored &&
+                             s.options.solver_options.hessian == SolverOptions::Hessian::kExact;
+  j["hessian_nonzeros"] = exact_hessian ? rep.problem->nlp().hessian_pattern().nnz() : 0;
   if (s.options.warm_start == WarmStartMode::kProject) {
     j["warm_start"] = {{"mode", "project"},
                        {"initial_violation", Number(rep.projection_initial_violation)},

@@ -1,6 +1,7 @@
 # Tests of transcription/: meshes and eq. 27, interpolants and the residual estimate, mesh
 # refinement, multiphase assembly, derivatives of the time scaling, and measured convergence
-# orders. The solving tests use the Ipopt backend.
+# orders, and that the NLP's patterns hold exactly the structural nonzeros. The solving tests use
+# the Ipopt backend.
 if(SOTP_WITH_IPOPT AND TARGET sotp::examples)
   add_executable(sotp_transcription_tests
     accuracy_test.cc
@@ -9,7 +10,8 @@ if(SOTP_WITH_IPOPT AND TARGET sotp::examples)
     interpolation_test.cc
     mesh_test.cc
     multiphase_test.cc
-    refinement_test.cc)
+    refinement_test.cc
+    sparsity_test.cc)
   target_link_libraries(sotp_transcription_tests PRIVATE
     sotp::transcription sotp::solvers sotp::examples sotp::core GTest::gtest_main)
   sotp_target_defaults(sotp_transcription_tests)

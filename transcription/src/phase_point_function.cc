@@ -91,11 +91,36 @@ std::vector<bool> PhasePointFunction::JacobianStructure() const {
   std::vector<bool> s(static_cast<size_t>(m_) * n, true);
   for (int i = 0; i < m_; ++i) {
     for (int j = 0; j < ny_; ++j) s[i * n + j] = fs[i * nf + j];
-    // t0 and tf enter through t, and through D when scaled.
-    const bool dep_t = fs[i * nf + ny_] || scale_;
-    s[i * n + ny_] = dep_t;
-    s[i * n + ny_ + 1] = dep_t;
+    // t0 and tf enter through t = t0 + sigma D (weights 1 - sigma, sigma), and through D when
+    // scaled.
+    const bool dep_t = fs[i * nf + ny_];
+    s[i * n + ny_] = (dep_t && sigma_ != 1.0) || scale_;
+    s[i * n + ny_ + 1] = (dep_t && sigma_ != 0.0) || scale_;
   }
+  return s;
+}
+
+std::vector<bool> PhasePointFunction::HessianStructure() const {
+  // The nonzero terms of EvaluateHessian's chain rule.
+  const std::vector<bool> fs = f_->JacobianStructure(), fh = f_->HessianStructure();
+  const int nf = ny_ + 1, n = ny_ + 2, t0 = ny_, tf = ny_ + 1;
+  const double a0 = 1.0 - sigma_, af = sigma_;
+  std::vector<bool> s(static_cast<size_t>(n) * n, false);
+  auto set = [&](int a, int b, bool v) { s[a * n + b] = s[b * n + a] = v; };
+  bool dep_t = false;  // some output depends on t
+  for (int i = 0; i < m_; ++i) dep_t = dep_t || fs[i * nf + ny_];
+  for (int a = 0; a < ny_; ++a) {
+    for (int b = 0; b < ny_; ++b) s[a * n + b] = fh[a * nf + b];
+    bool dep_y = false;  // some output depends on y_a
+    for (int i = 0; i < m_; ++i) dep_y = dep_y || fs[i * nf + a];
+    const bool hyt = fh[a * nf + ny_];
+    set(a, t0, (hyt && a0 != 0.0) || (scale_ && dep_y));
+    set(a, tf, (hyt && af != 0.0) || (scale_ && dep_y));
+  }
+  const bool htt = fh[ny_ * nf + ny_];
+  set(t0, t0, (htt && a0 != 0.0) || (scale_ && dep_t && a0 != 0.0));
+  set(tf, tf, (htt && af != 0.0) || (scale_ && dep_t && af != 0.0));
+  set(t0, tf, (htt && a0 * af != 0.0) || (scale_ && dep_t && a0 != af));
   return s;
 }
 

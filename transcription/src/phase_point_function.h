@@ -24,6 +24,7 @@ class PhasePointFunction final : public NlpFunction {
   bool EvaluateJacobian(const double* z, double* out, double* jac) const override;
   bool EvaluateHessian(const double* z, const double* w, double* hess) const override;
   std::vector<bool> JacobianStructure() const override;
+  std::vector<bool> HessianStructure() const override;
 
  private:
   void Pack(const double* z) const;  // fills zf_ = [y, t]

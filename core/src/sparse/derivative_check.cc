@@ -44,7 +44,9 @@ class WorstEntries {
 /// Central-difference driver over the columns of `pattern`: for every column j it calls
 /// eval(point, out) at the two stencil points, forms the quotient d (size pattern.num_rows())
 /// and compares d against values in the column's slots (restricted to rows >= j when
-/// lower_only) and against zero elsewhere. Returns false if an evaluation fails.
+/// lower_only) and against zero elsewhere. Columns of variables fixed at Finalize are not in the
+/// patterns and are skipped, and so are their rows when lower_only (the rows of a Hessian are
+/// variables too). Returns false if an evaluation fails.
 template <typename Eval, typename RowLabel>
 bool CompareColumns(Nlp& nlp, const Eigen::VectorXd& x, const SparsityPattern& pattern,
                     const std::vector<double>& values, bool lower_only,
@@ -62,6 +64,7 @@ bool CompareColumns(Nlp& nlp, const Eigen::VectorXd& x, const SparsityPattern& p
     worst.Add({r, j, row_label(r), nlp.variable_label(j), value, reference, err, outside});
   };
   for (int j = 0; j < n; ++j) {
+    if (nlp.variable_fixed(j)) continue;
     const double h = internal::FdStep(x[j], opt.step);
     const internal::FdStencil st = internal::CentralStencil(
         x[j], h, nlp.variable_lower()[j], nlp.variable_upper()[j], opt.respect_bounds);
@@ -80,6 +83,7 @@ bool CompareColumns(Nlp& nlp, const Eigen::VectorXd& x, const SparsityPattern& p
     }
     for (int r = lower_only ? j : 0; r < m; ++r) {
       if (mark[r] == j || std::abs(d[r]) <= opt.pattern_zero_tolerance) continue;
+      if (lower_only && nlp.variable_fixed(r)) continue;
       ++*num_pattern_errors;
       consider(r, j, 0.0, d[r], true);
     }

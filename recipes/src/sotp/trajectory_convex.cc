@@ -725,6 +725,8 @@ TrajectoryPlanningResult PlanConvex(const TpContext& c) {
     BuildNlp(cs, pts, sel, x, &nlp);
     r.variables = nlp.num_variables();
     r.constraints = nlp.num_constraints();
+    r.jacobian_nonzeros = nlp.jacobian_pattern().nnz();
+    r.hessian_nonzeros = nlp.hessian_pattern().nnz();
     if (c.progress && round == 0) {
       *c.progress << "TP (convex): " << phases << " phases, " << M << " grid segments, "
                   << r.variables << " variables, " << r.constraints << " constraints ("

@@ -272,6 +272,8 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   r.ramp_phases_end = c.constant_speed ? c.ramps.end : 0;
   r.variables = nlp.num_variables();
   r.constraints = nlp.num_constraints();
+  r.jacobian_nonzeros = nlp.jacobian_pattern().nnz();
+  r.hessian_nonzeros = nlp.hessian_pattern().nnz();
   if (c.progress) {
     *c.progress << "TP (" << ToString(c.options.formulation) << "): " << r.phases << " phases, "
                 << r.variables << " variables, " << r.constraints << " constraints, solver "

@@ -79,11 +79,16 @@ class Nlp {
   bool maximization() const { return maximization_; }
 
   /// Replaces the bounds of constraint `row` / variable `index` (before or after Finalize: bounds
-  /// do not change the patterns). @throws sotp::InputError for a bad index, NaN or lower > upper.
+  /// do not change the patterns). A variable fixed (lower == upper) at Finalize has no column in
+  /// the patterns, so after Finalize it may be fixed at another value but not freed.
+  /// @throws sotp::InputError for a bad index, NaN, lower > upper, or freeing a variable that
+  /// was fixed at Finalize.
   void SetConstraintBounds(int row, double lower, double upper);
   void SetVariableBounds(int index, double lower, double upper);
 
-  /// Fixes the sparsity patterns and scatter maps. No building afterwards.
+  /// Fixes the sparsity patterns and scatter maps. No building afterwards. The patterns hold
+  /// only structural nonzeros: each function's JacobianStructure() and HessianStructure(), and
+  /// no entries in the columns (and Hessian rows) of variables fixed here (lower == upper).
   /// @throws sotp::InputError on inconsistent input (bad indices, NaN bounds, lower > upper).
   void Finalize();
   bool finalized() const { return finalized_; }
@@ -120,6 +125,9 @@ class Nlp {
   const sparse::SparsityPattern& jacobian_pattern() const { return jac_pattern_; }
   /// Lower triangle of the Hessian of the Lagrangian (num_variables square, CSC).
   const sparse::SparsityPattern& hessian_pattern() const { return hess_pattern_; }
+  /// Whether variable j was fixed (lower == upper) at Finalize: it has no Jacobian column and no
+  /// Hessian row or column (the derivatives with respect to it are not computed).
+  bool variable_fixed(int j) const { return fixed_[j] != 0; }
   /// True when every function provides second derivatives.
   bool has_hessian() const { return has_hessian_; }
 
@@ -195,6 +203,7 @@ class Nlp {
   std::vector<int> linear_jac_slot_;      // per linear term (constraint rows only)
   std::vector<int> hess_slots_;           // per function: n*n local -> slot (lower triangle)
   std::vector<std::vector<bool>> structures_;
+  std::vector<char> fixed_;               // per variable: fixed at Finalize
   std::vector<double> out_, jac_, z_, local_hess_, weights_;
   std::vector<double> value_x_, jac_x_;
   bool value_valid_ = false, jac_valid_ = false;

@@ -3,8 +3,9 @@
 /// The unit of evaluation and differentiation in sotp: a small dense vector function
 /// g: R^n -> R^m of a few NLP variables (one collocation point, one boundary event, ...).
 /// The NLP is assembled from such functions and linear maps over their outputs (see nlp.h), so
-/// each function is evaluated once per point and its derivatives are dense local blocks that the
-/// NLP scatters into the global sparse Jacobian and Hessian.
+/// each function is evaluated once per point and its derivatives are small local blocks whose
+/// structural nonzeros (JacobianStructure, HessianStructure) the NLP scatters into the global
+/// sparse Jacobian and Hessian.
 
 #include <vector>
 
@@ -44,6 +45,25 @@ class NlpFunction {
   /// exactly zero at every point.
   virtual std::vector<bool> JacobianStructure() const {
     return std::vector<bool>(static_cast<size_t>(num_inputs()) * num_outputs(), true);
+  }
+
+  /// Structural nonzeros of the Hessian of sum_i w[i] g_i for any weights (the union of the
+  /// outputs' Hessian patterns), symmetric n x n row-major. The default pairs every two inputs
+  /// one output depends on (per JacobianStructure()); declaring more zeros shrinks the NLP's
+  /// Hessian pattern. Entries declared zero must be exactly zero at every point.
+  virtual std::vector<bool> HessianStructure() const {
+    const int n = num_inputs(), m = num_outputs();
+    const std::vector<bool> jac = JacobianStructure();
+    std::vector<bool> hess(static_cast<size_t>(n) * n, false);
+    for (int i = 0; i < m; ++i) {
+      for (int a = 0; a < n; ++a) {
+        if (!jac[i * n + a]) continue;
+        for (int b = 0; b < n; ++b) {
+          if (jac[i * n + b]) hess[a * n + b] = true;
+        }
+      }
+    }
+    return hess;
   }
 };
 

@@ -128,6 +128,8 @@ struct TrajectoryPlanningResult {
   int phases = 0;
   int ramp_phases_start = 0, ramp_phases_end = 0;
   int variables = 0, constraints = 0;
+  /// Structural nonzeros of the last NLP's Jacobian and Hessian (lower triangle) patterns.
+  int jacobian_nonzeros = 0, hessian_nonzeros = 0;
   int iterations = 0;
   double solve_time_s = 0;   ///< NLP solve
   double eval_time_s = 0;    ///< of which in function and derivative evaluation

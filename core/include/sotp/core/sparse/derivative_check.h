@@ -14,7 +14,8 @@
 ///   rel_error = |a - b| / max(1, |b|),
 /// i.e. absolute for entries of magnitude below one and relative above. An entry the pattern
 /// declares structurally zero but whose reference has |b| > pattern_zero_tolerance is a
-/// *pattern error*: it is reported with value 0 and counts like any other entry.
+/// *pattern error*: it is reported with value 0 and counts like any other entry. Variables
+/// fixed at Finalize (Nlp::variable_fixed) have no columns and are not checked.
 
 #include <Eigen/Core>
 
