@@ -437,6 +437,24 @@ bool Nlp::EvalJacobianExact(const double* x, double* values) {
   return true;
 }
 
+bool Nlp::EvalJacobianTransposeProduct(const double* x, const double* lambda, double* out) {
+  ScopedTimer timer(&stats_.seconds);
+  if (!UpdateJacobians(x)) return false;
+  std::fill(out, out + num_variables(), 0.0);
+  for (const Term& t : terms_) {
+    if (t.row < 0) continue;
+    const FunctionEntry& f = functions_[t.function];
+    const int ni = f.function->num_inputs();
+    const double* row = jac_.data() + f.jac_offset + t.output * ni;
+    const double c = t.coeff * lambda[t.row];
+    for (int l = 0; l < ni; ++l) out[f.inputs[l]] += c * row[l];
+  }
+  for (const LinearTerm& t : linear_terms_) {
+    if (t.row >= 0) out[t.variable] += t.coeff * lambda[t.row];
+  }
+  return true;
+}
+
 bool Nlp::EvalHessian(const double* x, double obj_factor, const double* lambda, double* values) {
   ScopedTimer timer(&stats_.seconds);
   ++stats_.hessian_evals;

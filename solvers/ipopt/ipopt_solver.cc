@@ -81,16 +81,13 @@ void FixedVariableMultipliers(Nlp& nlp, SolveResult* r) {
     }
   }
   if (fixed.empty() || r->lambda.size() != nlp.num_constraints()) return;
-  Eigen::VectorXd residual(n);
-  std::vector<double> jac(nlp.jacobian_pattern().nnz());
+  // J^T lambda from the functions: the fixed columns are not in jacobian_pattern().
+  Eigen::VectorXd residual(n), jtl(n);
   if (!nlp.EvalGradient(r->x.data(), residual.data()) ||
-      !nlp.EvalJacobian(r->x.data(), jac.data())) {
+      !nlp.EvalJacobianTransposeProduct(r->x.data(), r->lambda.data(), jtl.data())) {
     return;
   }
-  const sparse::SparsityPattern& p = nlp.jacobian_pattern();
-  for (int k = 0; k < p.nnz(); ++k) {
-    residual[p.col_index()[k]] += jac[k] * r->lambda[p.row_index()[k]];
-  }
+  residual += jtl;
   for (int j : fixed) {
     if (residual[j] > 0.0) {
       r->z_lower[j] = residual[j];

@@ -77,7 +77,9 @@ void ExpectPasses(Nlp& nlp, const Eigen::VectorXd& x, const std::string& where) 
   EXPECT_TRUE(report.passed(1e-6));
   EXPECT_TRUE(report.hessian_checked);
   EXPECT_GT(report.num_jacobian_entries, 0);
-  EXPECT_GT(report.num_hessian_entries, 0);
+  // Every structural entry is checked; the double integrator with a fixed time is a linear
+  // program, whose Hessian has none (the pattern-error count below shows it is zero).
+  EXPECT_EQ(report.num_hessian_entries, nlp.hessian_pattern().nnz());
   EXPECT_EQ(report.num_pattern_errors_jacobian, 0);
   EXPECT_EQ(report.num_pattern_errors_hessian, 0);
 }

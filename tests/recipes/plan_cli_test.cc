@@ -222,12 +222,14 @@ compare_formulations: on
 // here comes from a velocity limit (a state: its bounds are scaled) set low enough to bind; the
 // re-solves start at mu = 1e-6 without their multipliers (warm_start_init_point no overrides
 // the limit check's primal-dual warm start), which fails within 150 iterations on the second.
+// (The limit is 0.38 rad/s: at 0.4 the re-solve converges in 21 iterations since the NLP holds
+// only structural nonzeros, issue 15.)
 TEST_F(PlanCli, FailedLimitCheckResolveKeepsThePreviousPlan) {
   const std::string line = R"(model: rocr6
 path: {type: line, start: [350, 350, 300], end: [325, 362, 300]}
 q0: [-2.61, 0.47, 0.96, 0.14, -1.57, -2.61]
 pp: {intervals: 4}
-tp: {formulation: full, limits: {velocity: [0.4, 0.4, 0.4, 0.4, 0.4, 0.4]}}
+tp: {formulation: full, limits: {velocity: [0.38, 0.38, 0.38, 0.38, 0.38, 0.38]}}
 execution: {simulate: false}
 solver: {name: ipopt, options: {max_iterations: 150, mu_init: 1.0e-6, bound_push: 1.0e-6,
                                 bound_frac: 1.0e-6, warm_start_init_point: "no"}}

@@ -26,16 +26,22 @@ TEST(ColoredFiniteDifference, ColorCountIndependentOfIntervals) {
   auto large = MakeCartPoleNlp(400);
   ColoredFiniteDifference fd_small(*small), fd_large(*large);
   EXPECT_EQ(fd_small.num_colors(), fd_large.num_colors());
-  // A defect row touches 11 variables, so 11 colours is optimal; the greedy colouring finds it
-  // for every ordering, at any number of intervals, deterministically.
-  EXPECT_EQ(fd_small.num_colors(), 11);
+  // The widest row (a defect, of its structural nonzeros: 10 of the 11 inputs of its function)
+  // bounds the colour count from below; the greedy colouring reaches it for every ordering, at
+  // any number of intervals, deterministically.
+  const sparse::SparsityPattern& p = small->jacobian_pattern();
+  std::vector<int> row_count(p.num_rows(), 0);
+  for (int s = 0; s < p.nnz(); ++s) ++row_count[p.row_index()[s]];
+  const int widest = *std::max_element(row_count.begin(), row_count.end());
+  EXPECT_EQ(widest, 10);
+  EXPECT_EQ(fd_small.num_colors(), widest);
   for (ColoringOrdering o : {ColoringOrdering::kNatural, ColoringOrdering::kLargestFirst,
                              ColoringOrdering::kSmallestLast, ColoringOrdering::kIncidenceDegree}) {
     ColoredFdOptions options;
     options.ordering = o;
     for (int repeat = 0; repeat < 3; ++repeat) {
-      EXPECT_EQ(ColoredFiniteDifference(*small, options).num_colors(), 11) << ToString(o);
-      EXPECT_EQ(ColoredFiniteDifference(*large, options).num_colors(), 11) << ToString(o);
+      EXPECT_EQ(ColoredFiniteDifference(*small, options).num_colors(), widest) << ToString(o);
+      EXPECT_EQ(ColoredFiniteDifference(*large, options).num_colors(), widest) << ToString(o);
     }
   }
 }

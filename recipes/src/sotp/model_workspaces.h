@@ -62,6 +62,7 @@ class ModelWorkspaces {
 /// derivatives (rnea_hessian.h), and the nested-Jet reference they are tested and timed against.
 template <int kChunk>
 struct RneaFunctor {
+  static constexpr bool kFixedJetWidth = true;  // workspaces for the kChunk-wide Jets only
   std::shared_ptr<const models::RobotModel> model;
   std::shared_ptr<ModelWorkspaces<kChunk>> ws;
   template <typename T>

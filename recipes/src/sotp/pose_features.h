@@ -16,6 +16,7 @@ using PoseJet1 = ad::Jet1<kPoseChunk>;
 using PoseJet2 = ad::Jet2<kPoseChunk>;
 
 struct PoseFeatures {
+  static constexpr bool kFixedJetWidth = true;  // workspaces for the kPoseChunk-wide Jets only
   struct Workspaces {
     explicit Workspaces(const models::RobotModel& m) : d0(m), d1(m), d2(m), q0(m.dof()), q1(m.dof()), q2(m.dof()) {}
     models::RobotData<double> d0;

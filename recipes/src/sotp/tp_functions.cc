@@ -47,6 +47,9 @@ class StateRate final : public NlpFunction {
     for (size_t i = 0; i < src_.size(); ++i) st[i * ni + src_[i]] = true;
     return st;
   }
+  std::vector<bool> HessianStructure() const override {
+    return std::vector<bool>(static_cast<size_t>(num_inputs()) * num_inputs(), false);
+  }
 
  private:
   FullPointLayout l_;
@@ -116,12 +119,24 @@ class DynamicsResidual final : public NlpFunction {
     }
     return true;
   }
+  // The patterns are those rnea_ detected on [q, qd, a] (sotp/core/autodiff.h; both derivative
+  // paths compute the same exact derivatives).
   std::vector<bool> JacobianStructure() const override {
-    const int ni = num_inputs();
+    const int ni = num_inputs(), ny = 3 * n_;
+    const std::vector<bool> r = rnea_.JacobianStructure();
     std::vector<bool> s(static_cast<size_t>(n_) * ni, false);
     for (int i = 0; i < n_; ++i) {
-      for (int j = 0; j < 3 * n_; ++j) s[i * ni + Map(j)] = true;
+      for (int j = 0; j < ny; ++j) s[i * ni + Map(j)] = r[i * ny + j];
       s[i * ni + l_.tau + i] = true;
+    }
+    return s;
+  }
+  std::vector<bool> HessianStructure() const override {
+    const int ni = num_inputs(), ny = 3 * n_;
+    const std::vector<bool> r = rnea_.HessianStructure();
+    std::vector<bool> s(static_cast<size_t>(ni) * ni, false);
+    for (int a = 0; a < ny; ++a) {
+      for (int b = 0; b < ny; ++b) s[Map(a) * ni + Map(b)] = r[a * ny + b];
     }
     return s;
   }
@@ -170,6 +185,11 @@ class ControlEnergy final : public NlpFunction {
   std::vector<bool> JacobianStructure() const override {
     std::vector<bool> st(ni_, false);
     for (int i = 0; i < count_; ++i) st[nx_ + i] = true;
+    return st;
+  }
+  std::vector<bool> HessianStructure() const override {
+    std::vector<bool> st(static_cast<size_t>(ni_) * ni_, false);
+    for (int i = 0; i < count_; ++i) st[(nx_ + i) * ni_ + nx_ + i] = true;
     return st;
   }
 

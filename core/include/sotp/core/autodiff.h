@@ -17,8 +17,11 @@
 ///
 /// **Sparsity.** At construction the adapter finds the structural pattern of its Jacobian
 /// (output x input) and of each output's Hessian (input x input) by evaluating first and second
-/// derivatives at kStructureSamples points drawn from a fixed-seed generator (every coordinate
-/// of magnitude in [0.2, 1.2], signs random except at the first point, which is all positive).
+/// derivatives at kStructureSamples = 4 points drawn from a fixed-seed generator: every
+/// coordinate of magnitude in [0.2, 1.2] times a scale of 1, 0.01, 0.1 and 1 at the four points
+/// (the small scales keep saturating terms such as a Coulomb friction tanh(qd / 0.01), whose
+/// derivatives round to exactly zero at |qd| ~ 1, in range), signs random except at the first
+/// point, which is all positive.
 /// An entry is structural when it is nonzero at one of them. This is probabilistic: an entry
 /// that is zero at every sample but not identically zero (a `max`/`min`/branch whose other
 /// branch was never taken, a factor that vanishes exactly at the samples) is missed. Points
@@ -32,7 +35,9 @@
 /// Hessian passes seed only the inputs whose Hessian row is structurally nonzero (those the
 /// function depends on nonlinearly), with Jets as narrow as that set allows (2, 4 or C
 /// directions), and skip the pairs of chunks with no structural entry: a function linear in most
-/// of its inputs costs little.
+/// of its inputs costs little. A functor that can only be instantiated with the scalars of its
+/// own chunk width (double, `ad::Jet1<C>`, `ad::Jet2<C>`; e.g. one keeping a workspace per scalar
+/// type) declares `static constexpr bool kFixedJetWidth = true;` and gets C-wide Hessian Jets.
 
 #include "sotp/core/scalar.h"
 
@@ -42,6 +47,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -60,8 +66,15 @@ namespace sotp {
 
 /// Points at which AutoDiffFunction evaluates derivatives to find its pattern, and how many must
 /// succeed for the pattern to be used (otherwise it is dense).
-inline constexpr int kStructureSamples = 3;
+inline constexpr int kStructureSamples = 4;
 inline constexpr int kMinStructureSamples = 2;
+
+/// Whether Functor may be instantiated with Jets narrower than its chunk (see the file comment).
+template <typename F, typename = void>
+struct AllowsNarrowJets : std::true_type {};
+template <typename F>
+struct AllowsNarrowJets<F, std::void_t<decltype(F::kFixedJetWidth)>>
+    : std::bool_constant<!F::kFixedJetWidth> {};
 
 /// NlpFunction adapter that differentiates `Functor` with Jets of `kChunk` directions.
 template <typename Functor, int kChunk>
@@ -130,21 +143,7 @@ class AutoDiffFunction final : public NlpFunction {
   bool Evaluate(const double* z, double* out) const override { return functor_(z, out); }
 
   bool EvaluateJacobian(const double* z, double* out, double* jac) const override {
-    if (n_ == 0) return functor_(z, out);
-    const int chunks = (n_ + kChunk - 1) / kChunk;
-    for (int c = 0; c < chunks; ++c) {
-      const int begin = c * kChunk;
-      for (int j = 0; j < n_; ++j) {
-        z1_[j] = Jet1(z[j]);
-        if (j >= begin && j < begin + kChunk) z1_[j].v[j - begin] = 1.0;
-      }
-      if (!functor_(z1_.data(), out1_.data())) return false;
-      const int width = std::min(kChunk, n_ - begin);
-      for (int i = 0; i < m_; ++i) {
-        if (c == 0) out[i] = out1_[i].a;
-        for (int k = 0; k < width; ++k) jac[i * n_ + begin + k] = out1_[i].v[k];
-      }
-    }
+    if (!JacobianPasses(z, out, jac)) return false;
 #if SOTP_CHECK_STRUCTURE
     for (int k = 0; k < m_ * n_; ++k) {
       if (!jac_structure_[k] && jac[k] != 0.0) {
@@ -169,10 +168,11 @@ class AutoDiffFunction final : public NlpFunction {
 #else
     const int k = static_cast<int>(seeds_.size());
     if (k == 0) return true;
-    if constexpr (kChunk > 2) {
+    constexpr bool kNarrow = AllowsNarrowJets<Functor>::value;
+    if constexpr (kNarrow && kChunk > 2) {
       if (k <= 2) return HessianPasses<2>(z, w, seeds_, true, hess);
     }
-    if constexpr (kChunk > 4) {
+    if constexpr (kNarrow && kChunk > 4) {
       if (k <= 4) return HessianPasses<4>(z, w, seeds_, true, hess);
     }
     return HessianPasses<kChunk>(z, w, seeds_, true, hess);
@@ -180,6 +180,26 @@ class AutoDiffFunction final : public NlpFunction {
   }
 
  private:
+  // Values and the dense Jacobian in ceil(n / kChunk) first-order passes.
+  bool JacobianPasses(const double* z, double* out, double* jac) const {
+    if (n_ == 0) return functor_(z, out);
+    const int chunks = (n_ + kChunk - 1) / kChunk;
+    for (int c = 0; c < chunks; ++c) {
+      const int begin = c * kChunk;
+      for (int j = 0; j < n_; ++j) {
+        z1_[j] = Jet1(z[j]);
+        if (j >= begin && j < begin + kChunk) z1_[j].v[j - begin] = 1.0;
+      }
+      if (!functor_(z1_.data(), out1_.data())) return false;
+      const int width = std::min(kChunk, n_ - begin);
+      for (int i = 0; i < m_; ++i) {
+        if (c == 0) out[i] = out1_[i].a;
+        for (int k = 0; k < width; ++k) jac[i * n_ + begin + k] = out1_[i].v[k];
+      }
+    }
+    return true;
+  }
+
   // One forward-over-forward pass: outer directions on inputs a[0..wa), inner on b[0..wb).
   // out[i].v[p].v[q] = d2 out_i / dz_{a[p]} dz_{b[q]}.
   template <int W>
@@ -245,22 +265,7 @@ class AutoDiffFunction final : public NlpFunction {
     jac->assign(static_cast<size_t>(m_) * n_, 0.0);
     hess->assign(static_cast<size_t>(m_) * n_ * n_, 0.0);
     if (n_ == 0) return true;
-    {
-      const int chunks = (n_ + kChunk - 1) / kChunk;
-      for (int c = 0; c < chunks; ++c) {
-        const int begin = c * kChunk;
-        for (int j = 0; j < n_; ++j) {
-          z1_[j] = Jet1(z[j]);
-          if (j >= begin && j < begin + kChunk) z1_[j].v[j - begin] = 1.0;
-        }
-        if (!functor_(z1_.data(), out1_.data())) return false;
-        for (int i = 0; i < m_; ++i) {
-          for (int q = 0; q < std::min(kChunk, n_ - begin); ++q) {
-            (*jac)[i * n_ + begin + q] = out1_[i].v[q];
-          }
-        }
-      }
-    }
+    if (!JacobianPasses(z, out.data(), jac->data())) return false;
     std::vector<int> all(n_);
     for (int j = 0; j < n_; ++j) all[j] = j;
     const int chunks = (n_ + kChunk - 1) / kChunk;
@@ -301,8 +306,10 @@ class AutoDiffFunction final : public NlpFunction {
     structure_samples_ = 0;
     for (int attempt = 0; attempt < 4 * kStructureSamples && structure_samples_ < kStructureSamples;
          ++attempt) {
+      constexpr double kScales[] = {1.0, 0.01, 0.1, 1.0};
+      const double scale = kScales[attempt % 4];
       for (int j = 0; j < n_; ++j) {
-        z[j] = magnitude(rng);
+        z[j] = scale * magnitude(rng);
         if (attempt > 0 && negative(rng)) z[j] = -z[j];
       }
       bool ok = false;

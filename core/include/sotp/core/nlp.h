@@ -141,6 +141,10 @@ class Nlp {
   bool EvalJacobian(const double* x, double* values);
   /// Jacobian from the functions' own derivatives, ignoring any override.
   bool EvalJacobianExact(const double* x, double* values);
+  /// J^T lambda (size num_variables) from the functions' own derivatives, including the
+  /// components of variables fixed at Finalize, which have no column in jacobian_pattern()
+  /// (e.g. for their bound multipliers from stationarity).
+  bool EvalJacobianTransposeProduct(const double* x, const double* lambda, double* out);
   /// Hessian of obj_factor * f + lambda^T g, lower triangle in hessian_pattern() slot order.
   bool EvalHessian(const double* x, double obj_factor, const double* lambda, double* values);
 
