@@ -6,9 +6,11 @@
 // followed by the fitted growth exponent of Ipopt's solve time in the number of intervals, and
 // a table of the NLP's structural Jacobian and Hessian nonzeros (what Ipopt is handed) with the
 // time of one Hessian evaluation (Nlp::EvalHessian at the initial point, random multipliers,
-// median of 51 calls).
+// median of 51 calls). Each Ipopt row and each size is run with the block and the exact
+// sparsity patterns (Nlp::SetSparsity; --sparsity block|exact keeps one).
 //
 //   sotp_collocation_bench [--repeats R] [--max-intervals N] [--slsqp-limit SECONDS] [--no-slsqp]
+//                          [--sparsity block|exact|both]
 //
 // Ipopt rows are the median of R runs (default 3) on fresh NLPs; SLSQP rows are one run.
 #include <algorithm>
@@ -35,16 +37,19 @@ struct Config {
   int max_intervals = 400;
   double slsqp_limit_s = 60.0;
   bool slsqp = true;
+  std::vector<sotp::SparsityMode> sparsity = {sotp::SparsityMode::kBlock,
+                                              sotp::SparsityMode::kExact};
 };
 
 struct Variant {
   std::string label;   // as printed
   std::string solver;  // registry name
   sotp::SolverOptions::Hessian hessian;
+  sotp::SparsityMode sparsity;
 };
 
 struct Row {
-  std::string transcription, solver;
+  std::string transcription, solver, sparsity;
   int intervals = 0, variables = 0, constraints = 0;
   double setup_ms = 0, objective = 0, wall_s = 0, eval_share = 0;
   int iterations = 0;
@@ -62,9 +67,11 @@ Row RunOnce(const sotp::Problem& problem, sotp::TranscriptionKind kind, int inte
   Row row;
   row.transcription = sotp::ToString(kind);
   row.solver = variant.label;
+  row.sparsity = sotp::ToString(variant.sparsity);
   row.intervals = intervals;
   const auto t0 = Clock::now();
   auto cp = sotp::MakeTranscription(kind)->Build(problem, {sotp::Mesh::Uniform(intervals)});
+  cp->nlp().SetSparsity(variant.sparsity, variant.sparsity);
   row.setup_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   row.variables = cp->nlp().num_variables();
   row.constraints = cp->nlp().num_constraints();
@@ -86,9 +93,11 @@ struct SizeRow {
 };
 
 // Pattern sizes and the median time of one EvalHessian on a fresh NLP.
-SizeRow MeasureSize(const sotp::Problem& problem, sotp::TranscriptionKind kind, int intervals) {
+SizeRow MeasureSize(const sotp::Problem& problem, sotp::TranscriptionKind kind, int intervals,
+                    sotp::SparsityMode sparsity) {
   auto cp = sotp::MakeTranscription(kind)->Build(problem, {sotp::Mesh::Uniform(intervals)});
   sotp::Nlp& nlp = cp->nlp();
+  nlp.SetSparsity(sparsity, sparsity);
   SizeRow row;
   row.intervals = intervals;
   row.jacobian_nnz = nlp.jacobian_pattern().nnz();
@@ -133,10 +142,20 @@ bool ParseArgs(int argc, char** argv, Config* c) {
       c->slsqp_limit_s = std::atof(argv[++i]);
     } else if (a == "--no-slsqp") {
       c->slsqp = false;
+    } else if (a == "--sparsity" && has_value) {
+      const std::string v = argv[++i];
+      if (v == "both") {
+        c->sparsity = {sotp::SparsityMode::kBlock, sotp::SparsityMode::kExact};
+      } else if (v == "block" || v == "exact") {
+        c->sparsity = {sotp::ParseSparsityMode(v)};
+      } else {
+        std::fprintf(stderr, "--sparsity: expected block, exact or both, got '%s'\n", v.c_str());
+        return false;
+      }
     } else {
       std::fprintf(stderr,
                    "usage: %s [--repeats R] [--max-intervals N] [--slsqp-limit SECONDS] "
-                   "[--no-slsqp]\n",
+                   "[--no-slsqp] [--sparsity block|exact|both]\n",
                    argv[0]);
       return false;
     }
@@ -151,12 +170,16 @@ int main(int argc, char** argv) {
   if (!ParseArgs(argc, argv, &config)) return 2;
   const sotp::examples::BuiltinProblem cart_pole = sotp::examples::MakeCartPole();
   const std::vector<int> sizes = {25, 50, 100, 200, 400};
-  std::vector<Variant> variants = {
-      {"ipopt (exact Hessian)", "ipopt", sotp::SolverOptions::Hessian::kExact},
-      {"ipopt (L-BFGS)", "ipopt", sotp::SolverOptions::Hessian::kLimitedMemory},
-  };
-  if (config.slsqp) {
-    variants.push_back({"nlopt-slsqp", "nlopt-slsqp", sotp::SolverOptions::Hessian::kExact});
+  std::vector<Variant> variants;
+  for (sotp::SparsityMode mode : config.sparsity) {
+    variants.push_back(
+        {"ipopt (exact Hessian)", "ipopt", sotp::SolverOptions::Hessian::kExact, mode});
+    variants.push_back(
+        {"ipopt (L-BFGS)", "ipopt", sotp::SolverOptions::Hessian::kLimitedMemory, mode});
+  }
+  if (config.slsqp) {  // dense internally: the pattern does not matter
+    variants.push_back({"nlopt-slsqp", "nlopt-slsqp", sotp::SolverOptions::Hessian::kExact,
+                        config.sparsity.front()});
   }
   for (const Variant& v : variants) {
     if (!sotp::MakeSolver(v.solver)->available()) {
@@ -175,9 +198,9 @@ int main(int argc, char** argv) {
               "transcription and NLP finalize. Eval share = time in function and derivative "
               "evaluation / solve wall time.\n\n",
               config.repeats, config.slsqp_limit_s);
-  std::printf("| transcription | N | variables | constraints | solver | setup (ms) | objective "
-              "| iterations | solve wall (s) | eval share | status |\n");
-  std::printf("|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---|\n");
+  std::printf("| transcription | N | variables | constraints | solver | sparsity | setup (ms) "
+              "| objective | iterations | solve wall (s) | eval share | status |\n");
+  std::printf("|---|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---|\n");
   std::fflush(stdout);
 
   std::vector<std::pair<std::string, std::vector<Row>>> ipopt_series;
@@ -190,8 +213,9 @@ int main(int argc, char** argv) {
       for (int n : sizes) {
         if (n > config.max_intervals) continue;
         if (timed_out) {
-          std::printf("| %s | %d | | | %s | | | | | | skipped (a smaller size timed out) |\n",
-                      sotp::ToString(kind).c_str(), n, v.label.c_str());
+          std::printf("| %s | %d | | | %s | %s | | | | | | skipped (a smaller size timed out) |\n",
+                      sotp::ToString(kind).c_str(), n, v.label.c_str(),
+                      sotp::ToString(v.sparsity).c_str());
           continue;
         }
         const int runs = is_slsqp ? 1 : config.repeats;
@@ -211,15 +235,18 @@ int main(int argc, char** argv) {
         row.wall_s = Median(walls);
         row.setup_ms = Median(setups);
         row.eval_share = Median(shares);
-        std::printf("| %s | %d | %d | %d | %s | %.2f | %.8g | %d | %.4f | %.0f%% | %s |\n",
+        std::printf("| %s | %d | %d | %d | %s | %s | %.2f | %.8g | %d | %.4f | %.0f%% | %s |\n",
                     row.transcription.c_str(), n, row.variables, row.constraints,
-                    row.solver.c_str(), row.setup_ms, row.objective, row.iterations, row.wall_s,
-                    100.0 * row.eval_share, row.status.c_str());
+                    row.solver.c_str(), row.sparsity.c_str(), row.setup_ms, row.objective,
+                    row.iterations, row.wall_s, 100.0 * row.eval_share, row.status.c_str());
         std::fflush(stdout);
         series.push_back(row);
         if (row.status == "max-time") timed_out = true;
       }
-      if (!is_slsqp) ipopt_series.emplace_back(sotp::ToString(kind) + ", " + v.label, series);
+      if (!is_slsqp) {
+        ipopt_series.emplace_back(
+            sotp::ToString(kind) + ", " + v.label + ", " + sotp::ToString(v.sparsity), series);
+      }
     }
   }
 
@@ -229,17 +256,20 @@ int main(int argc, char** argv) {
     std::printf("- %s: %.2f\n", label.c_str(), GrowthExponent(rows));
   }
 
-  std::printf("\nStructural nonzeros handed to Ipopt (Jacobian; lower triangle of the Hessian of "
-              "the Lagrangian) and the time of one Hessian evaluation (median of 51):\n\n");
-  std::printf("| transcription | N | Jacobian nnz | Hessian nnz | Hessian eval (ms) |\n");
-  std::printf("|---|---:|---:|---:|---:|\n");
+  std::printf("\nNonzeros handed to Ipopt (Jacobian; lower triangle of the Hessian of the "
+              "Lagrangian) and the time of one Hessian evaluation (median of 51):\n\n");
+  std::printf(
+      "| transcription | N | sparsity | Jacobian nnz | Hessian nnz | Hessian eval (ms) |\n");
+  std::printf("|---|---:|---|---:|---:|---:|\n");
   for (sotp::TranscriptionKind kind :
        {sotp::TranscriptionKind::kHermiteSimpson, sotp::TranscriptionKind::kTrapezoidal}) {
     for (int n : sizes) {
       if (n > config.max_intervals) continue;
-      const SizeRow r = MeasureSize(cart_pole.problem, kind, n);
-      std::printf("| %s | %d | %d | %d | %.3f |\n", sotp::ToString(kind).c_str(), n, r.jacobian_nnz,
-                  r.hessian_nnz, r.hessian_ms);
+      for (sotp::SparsityMode mode : config.sparsity) {
+        const SizeRow r = MeasureSize(cart_pole.problem, kind, n, mode);
+        std::printf("| %s | %d | %s | %d | %d | %.3f |\n", sotp::ToString(kind).c_str(), n,
+                    sotp::ToString(mode).c_str(), r.jacobian_nnz, r.hessian_nnz, r.hessian_ms);
+      }
     }
   }
   return 0;

@@ -204,6 +204,26 @@ void Nlp::set_initial_multipliers(const NlpMultipliers& m) {
   initial_multipliers_ = {m.lambda, m.z_lower.cwiseMax(0.0), m.z_upper.cwiseMax(0.0)};
 }
 
+std::string ToString(SparsityMode mode) { return mode == SparsityMode::kExact ? "exact" : "block"; }
+
+SparsityMode ParseSparsityMode(const std::string& name) {
+  if (name == "block") return SparsityMode::kBlock;
+  if (name == "exact") return SparsityMode::kExact;
+  throw InputError("sparsity: unknown value '" + name + "' (expected 'block' or 'exact')");
+}
+
+void Nlp::SetSparsity(SparsityMode jacobian, SparsityMode hessian) {
+  if (jacobian == jac_mode_ && hessian == hess_mode_) return;
+  if (finalized_ && jacobian_override_) {
+    throw InputError(
+        "Nlp::SetSparsity: a Jacobian override (e.g. colored finite differences) is built on the "
+        "current pattern; choose the sparsity before installing it");
+  }
+  jac_mode_ = jacobian;
+  hess_mode_ = hessian;
+  if (finalized_) BuildPatterns();
+}
+
 void Nlp::Finalize() {
   CheckBuilding("Finalize");
   const int n = num_variables();
@@ -242,12 +262,21 @@ void Nlp::Finalize() {
   weights_.assign(out_size, 0.0);
   z_.assign(max_in, 0.0);
   local_hess_.assign(static_cast<size_t>(max_in) * max_in, 0.0);
+  hess_size_ = hess_size;
+  BuildPatterns();
+  finalized_ = true;
+  value_valid_ = jac_valid_ = false;
+}
 
+void Nlp::BuildPatterns() {
+  const int n = num_variables();
   // Jacobian pattern: one entry per (constraint term, structurally nonzero local input of a free
   // variable) and per linear constraint term on a free variable.
   auto jac_entry = [&](const Term& t, int l) {
     const FunctionEntry& f = functions_[t.function];
-    return structures_[t.function][t.output * f.function->num_inputs() + l] && !fixed_[f.inputs[l]];
+    const bool structural = jac_mode_ == SparsityMode::kBlock ||
+                            structures_[t.function][t.output * f.function->num_inputs() + l];
+    return structural && !fixed_[f.inputs[l]];
   };
   std::vector<int> rows, cols;
   term_jac_slot_begin_.clear();
@@ -296,10 +325,11 @@ void Nlp::Finalize() {
   std::vector<int> local;  // per entry: index into hess_slots_
   for (const auto& f : functions_) {
     const int ni = f.function->num_inputs();
-    const std::vector<bool> hs = f.function->HessianStructure();
+    std::vector<bool> hs = f.function->HessianStructure();
     if (static_cast<int>(hs.size()) != ni * ni) {
       throw InputError("function " + f.label + ": HessianStructure() has wrong size");
     }
+    if (hess_mode_ == SparsityMode::kBlock) hs.assign(hs.size(), true);
     for (int a = 0; a < ni; ++a) {
       if (fixed_[f.inputs[a]]) continue;
       for (int b = 0; b <= a; ++b) {
@@ -311,10 +341,8 @@ void Nlp::Finalize() {
     }
   }
   hess_pattern_ = sparse::SparsityPattern::Build(n, n, rows, cols, &slots, true);
-  hess_slots_.assign(hess_size, -1);
+  hess_slots_.assign(hess_size_, -1);
   for (size_t k = 0; k < local.size(); ++k) hess_slots_[local[k]] = slots[k];
-  finalized_ = true;
-  value_valid_ = jac_valid_ = false;
 }
 
 void Nlp::Gather(int fi, const double* x) {
@@ -508,6 +536,10 @@ bool Nlp::EvalHessian(const double* x, double obj_factor, const double* lambda, 
     for (int i = 0; i < m; ++i) any = any || w[i] != 0.0;
     if (!any || ni == 0) continue;
     Gather(fi, x);
+    // A block pattern reads entries a function need not write (its structural zeros).
+    if (hess_mode_ == SparsityMode::kBlock) {
+      std::fill(local_hess_.begin(), local_hess_.begin() + static_cast<size_t>(ni) * ni, 0.0);
+    }
     if (!f.function->EvaluateHessian(z_.data(), w, local_hess_.data())) {
       return NoteFailure(fi, nullptr, -1, "Hessian pass");
     }

@@ -26,6 +26,7 @@ const std::vector<std::string> kKnownKeys = {"problem",
                                              "intervals",
                                              "derivatives",
                                              "warm_start",
+                                             "sparsity",
                                              "solver",
                                              "solver.name",
                                              "solver.options.*",
@@ -119,6 +120,7 @@ SolveSetup LoadSolveSetup(const Config& cfg, const std::filesystem::path& base_d
   }
   o.derivatives = ParseDerivativeMode(cfg.GetString("derivatives", "ad"));
   o.warm_start = ParseWarmStartMode(cfg.GetString("warm_start", "none"));
+  o.sparsity = ParseSparsityMode(cfg.GetString("sparsity", "block"));
   if (cfg.Has("mesh_refinement") && !cfg.IsNone("mesh_refinement")) {
     o.refine = true;
     o.refinement.tolerance = cfg.GetDouble("mesh_refinement.tolerance", 1e-6);
@@ -196,6 +198,7 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
   j["estimated_error"] = Number(rep.estimated_error);
   j["variables"] = rep.problem->nlp().num_variables();
   j["constraints"] = rep.problem->nlp().num_constraints();
+  j["sparsity"] = ToString(s.options.sparsity);
   j["jacobian_nonzeros"] = rep.problem->nlp().jacobian_pattern().nnz();
   // The lower triangle handed to the solver; 0 when no exact Hessian is used (L-BFGS).
   const bool exact_hessian = rep.problem->nlp().has_hessian() &&

@@ -70,6 +70,7 @@ OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) 
 
   NlpSolveFn solve = [&](CollocationProblem& cp) {
     Nlp& nlp = cp.nlp();
+    nlp.SetSparsity(options.sparsity, options.sparsity);  // before the coloring reads the pattern
     if (options.derivatives == DerivativeMode::kFdColored) {
       report.colors = sparse::EnableColoredFiniteDifferences(nlp);
     }

@@ -204,6 +204,23 @@ TEST_F(SolveCli, ListOfOneKindHasOneLinePerMethod) {
   }
 }
 
+// sparsity: exact hands Ipopt only the structural nonzeros; the solve is the same.
+TEST_F(SolveCli, ExactSparsityHandsFewerNonzerosAndSolvesTheSame) {
+  ASSERT_EQ(RunSotp({"solve", WriteConfig(kBlockMove), "--out", Out()}).exit_code, 0);
+  const nlohmann::json block = Summary();
+  const RunResult r = RunSotp(
+      {"solve", WriteConfig(std::string(kBlockMove) + "sparsity: exact\n"), "--out", Out()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json exact = Summary();
+  EXPECT_EQ(block["sparsity"], "block");
+  EXPECT_EQ(exact["sparsity"], "exact");
+  EXPECT_LT(exact["jacobian_nonzeros"].get<int>(), block["jacobian_nonzeros"].get<int>());
+  EXPECT_LT(exact["hessian_nonzeros"].get<int>(), block["hessian_nonzeros"].get<int>());
+  EXPECT_GT(exact["hessian_nonzeros"].get<int>(), 0);
+  EXPECT_EQ(exact["iterations"], block["iterations"]);
+  EXPECT_NEAR(exact["objective"].get<double>(), block["objective"].get<double>(), 1e-9);
+}
+
 TEST_F(SolveCli, ACheckToleranceThatIsNotPositiveIsRefusedBeforeSolving) {
   const RunResult r = RunSotp({"solve", WriteConfig("problem: block-move\nintervals: 10\n"),
                                "--check-derivatives", "--check-tolerance", "-1", "--out", Out()});
@@ -260,6 +277,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{
             "UnknownProblem", "problem: no-such-problem\n", {}, {"problem", "no-such-problem"}},
         BadInput{"UnknownSolver", kBase + "solver: {name: cplex}\n", {}, {"solver.name", "cplex"}},
+        BadInput{"UnknownSparsity", kBase + "sparsity: dense\n", {}, {"sparsity", "dense"}},
         BadInput{"UnknownTranscription",
                  kBase + "transcription: euler\n",
                  {},

@@ -129,7 +129,9 @@ void CheckHessian(int n) {
   const std::vector<bool> hs = f.HessianStructure();
   for (int a = 0; a < n; ++a) {
     for (int b = 0; b < n; ++b) {
-      if (a >= K || b >= K) EXPECT_FALSE(hs[a * n + b]) << a << ", " << b;
+      if (a >= K || b >= K) {
+        EXPECT_FALSE(hs[a * n + b]) << a << ", " << b;
+      }
     }
   }
   std::vector<double> z(n), w = {0.7, -1.3}, hess(n * n), out(2), jp(2 * n), jm(2 * n);

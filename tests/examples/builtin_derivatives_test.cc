@@ -94,6 +94,9 @@ TEST_P(BuiltinDerivatives, AtTheInitialGuess) {
 TEST_P(BuiltinDerivatives, AtAScrambledPoint) {
   auto cp = Build(GetParam());
   ExpectPasses(cp->nlp(), Scrambled(cp->nlp()), "scrambled point");
+  // The exact patterns (structural nonzeros only) hold the same derivatives.
+  cp->nlp().SetSparsity(SparsityMode::kExact, SparsityMode::kExact);
+  ExpectPasses(cp->nlp(), Scrambled(cp->nlp()), "scrambled point, exact sparsity");
 }
 
 // The built-ins with a free final time, where D = tf - t0 scales the dynamics.

@@ -22,26 +22,34 @@ double MaxRelativeDifference(const std::vector<double>& a, const std::vector<dou
 }
 
 TEST(ColoredFiniteDifference, ColorCountIndependentOfIntervals) {
-  auto small = MakeCartPoleNlp(50);
-  auto large = MakeCartPoleNlp(400);
-  ColoredFiniteDifference fd_small(*small), fd_large(*large);
-  EXPECT_EQ(fd_small.num_colors(), fd_large.num_colors());
-  // The widest row (a defect, of its structural nonzeros: 10 of the 11 inputs of its function)
-  // bounds the colour count from below; the greedy colouring reaches it for every ordering, at
-  // any number of intervals, deterministically.
-  const sparse::SparsityPattern& p = small->jacobian_pattern();
-  std::vector<int> row_count(p.num_rows(), 0);
-  for (int s = 0; s < p.nnz(); ++s) ++row_count[p.row_index()[s]];
-  const int widest = *std::max_element(row_count.begin(), row_count.end());
-  EXPECT_EQ(widest, 10);
-  EXPECT_EQ(fd_small.num_colors(), widest);
-  for (ColoringOrdering o : {ColoringOrdering::kNatural, ColoringOrdering::kLargestFirst,
-                             ColoringOrdering::kSmallestLast, ColoringOrdering::kIncidenceDegree}) {
-    ColoredFdOptions options;
-    options.ordering = o;
-    for (int repeat = 0; repeat < 3; ++repeat) {
-      EXPECT_EQ(ColoredFiniteDifference(*small, options).num_colors(), widest) << ToString(o);
-      EXPECT_EQ(ColoredFiniteDifference(*large, options).num_colors(), widest) << ToString(o);
+  // The widest row (a defect) bounds the colour count from below: 11 entries in the block
+  // pattern (the 11 inputs of its function), 10 in the exact one (its structural nonzeros). The
+  // greedy colouring reaches it for every ordering, at any number of intervals,
+  // deterministically.
+  for (const auto& [mode, expected_widest] :
+       {std::pair{SparsityMode::kBlock, 11}, std::pair{SparsityMode::kExact, 10}}) {
+    SCOPED_TRACE(ToString(mode));
+    auto small = MakeCartPoleNlp(50);
+    auto large = MakeCartPoleNlp(400);
+    small->SetSparsity(mode, mode);
+    large->SetSparsity(mode, mode);
+    ColoredFiniteDifference fd_small(*small), fd_large(*large);
+    EXPECT_EQ(fd_small.num_colors(), fd_large.num_colors());
+    const sparse::SparsityPattern& p = small->jacobian_pattern();
+    std::vector<int> row_count(p.num_rows(), 0);
+    for (int s = 0; s < p.nnz(); ++s) ++row_count[p.row_index()[s]];
+    const int widest = *std::max_element(row_count.begin(), row_count.end());
+    EXPECT_EQ(widest, expected_widest);
+    EXPECT_EQ(fd_small.num_colors(), widest);
+    for (ColoringOrdering o :
+         {ColoringOrdering::kNatural, ColoringOrdering::kLargestFirst,
+          ColoringOrdering::kSmallestLast, ColoringOrdering::kIncidenceDegree}) {
+      ColoredFdOptions options;
+      options.ordering = o;
+      for (int repeat = 0; repeat < 3; ++repeat) {
+        EXPECT_EQ(ColoredFiniteDifference(*small, options).num_colors(), widest) << ToString(o);
+        EXPECT_EQ(ColoredFiniteDifference(*large, options).num_colors(), widest) << ToString(o);
+      }
     }
   }
 }

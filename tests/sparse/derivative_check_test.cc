@@ -73,6 +73,8 @@ TEST(CheckDerivatives, PlantedWrongHessianEntryIsCaughtAndLocated) {
 
 TEST(CheckDerivatives, NonzeroOutsidePatternIsReportedAsPatternError) {
   auto nlp = MakePlantedNlp({false, false, /*structure=*/true});
+  // The wrong declaration shows in the exact pattern (the block one holds the whole block).
+  nlp->SetSparsity(SparsityMode::kExact, SparsityMode::kExact);
   const DerivativeCheckReport report = CheckDerivatives(*nlp, nlp->initial_point());
   EXPECT_FALSE(report.passed(1e-6));
   EXPECT_EQ(report.num_pattern_errors_jacobian, 1);

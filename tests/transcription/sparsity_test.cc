@@ -6,12 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "sotp/core/errors.h"
+#include "sotp/core/sparse/colored_fd.h"
 #include "sotp/examples/problems.h"
 #include "sotp/transcription/transcription.h"
 
@@ -80,6 +83,7 @@ TEST(Sparsity, EveryBuiltinProblemHandsOnlyStructuralNonzeros) {
       std::vector<Mesh> meshes(b.problem.phases.size(), Mesh::Uniform(5));
       auto cp = MakeTranscription(kind)->Build(b.problem, meshes);
       Nlp& nlp = cp->nlp();
+      nlp.SetSparsity(SparsityMode::kExact, SparsityMode::kExact);
       std::mt19937 rng(7);
       std::vector<Eigen::VectorXd> xs;
       for (int k = 0; k < 3; ++k) xs.push_back(RandomPoint(nlp, rng));
@@ -129,6 +133,87 @@ TEST(Sparsity, VariablesFixedAtFinalizeHaveNoColumn) {
   const double x[3] = {1.0, 3.0, 1.0};
   ASSERT_TRUE(nlp.EvalConstraints(x, &g));
   EXPECT_DOUBLE_EQ(g, 10.0);
+}
+
+// The cart-pole's counts (Hermite–Simpson, N = 400) in both modes: the exact ones are the
+// issue's true structural counts, the block ones what every function's full local block gives.
+// The exact pattern is a subset of the block one, and both carry the same derivatives (the
+// block's extra entries are zero).
+TEST(Sparsity, BlockAndExactPatternsCarryTheSameDerivatives) {
+  const examples::BuiltinProblem b = examples::MakeCartPole();
+  auto cp =
+      MakeTranscription(TranscriptionKind::kHermiteSimpson)->Build(b.problem, {Mesh::Uniform(400)});
+  Nlp& nlp = cp->nlp();
+  EXPECT_EQ(nlp.jacobian_sparsity(), SparsityMode::kBlock);  // the default
+  std::mt19937 rng(3);
+  const Eigen::VectorXd x = RandomPoint(nlp, rng);
+  std::vector<double> lambda(nlp.num_constraints());
+  for (int r = 0; r < nlp.num_constraints(); ++r) lambda[r] = std::sin(1.0 + r);
+  auto dense = [&](bool hessian) {
+    const sparse::SparsityPattern& p = hessian ? nlp.hessian_pattern() : nlp.jacobian_pattern();
+    std::vector<double> v(p.nnz());
+    EXPECT_TRUE(hessian ? nlp.EvalHessian(x.data(), 0.7, lambda.data(), v.data())
+                        : nlp.EvalJacobian(x.data(), v.data()));
+    std::map<std::pair<int, int>, double> m;
+    for (int j = 0; j < p.num_cols(); ++j) {
+      for (int s = p.col_ptr()[j]; s < p.col_ptr()[j + 1]; ++s) m[{p.row_index()[s], j}] = v[s];
+    }
+    return m;
+  };
+  const int block_jac = nlp.jacobian_pattern().nnz(), block_hess = nlp.hessian_pattern().nnz();
+  const auto jac_block = dense(false), hess_block = dense(true);
+  nlp.SetSparsity(SparsityMode::kExact, SparsityMode::kExact);
+  EXPECT_EQ(nlp.jacobian_pattern().nnz(), 22364);
+  EXPECT_EQ(nlp.hessian_pattern().nnz(), 3997);
+  EXPECT_EQ(block_jac, 41536);
+  EXPECT_EQ(block_hess, 11987);
+  const auto jac_exact = dense(false), hess_exact = dense(true);
+  for (const auto* pair : {&jac_block, &hess_block}) {
+    const auto& block = *pair;
+    const auto& exact = pair == &jac_block ? jac_exact : hess_exact;
+    for (const auto& [entry, value] : block) {
+      const auto it = exact.find(entry);
+      if (it == exact.end()) {
+        EXPECT_EQ(value, 0.0) << entry.first << "," << entry.second;
+      } else {
+        EXPECT_NEAR(value, it->second, 1e-12 * std::max(1.0, std::abs(value)));
+      }
+    }
+    for (const auto& kv : exact) EXPECT_EQ(block.count(kv.first), 1u);
+  }
+  // Back to block: the same pattern as at Finalize.
+  nlp.SetSparsity(SparsityMode::kBlock, SparsityMode::kBlock);
+  EXPECT_EQ(nlp.jacobian_pattern().nnz(), block_jac);
+  EXPECT_EQ(nlp.hessian_pattern().nnz(), block_hess);
+  // The colouring is built on the pattern: changing it afterwards is refused.
+  sparse::EnableColoredFiniteDifferences(nlp);
+  EXPECT_THROW(nlp.SetSparsity(SparsityMode::kExact, SparsityMode::kExact), InputError);
+}
+
+// Chosen before Finalize or after it, the same patterns.
+TEST(Sparsity, SparsityBeforeAndAfterFinalizeAgree) {
+  const examples::BuiltinProblem b = examples::MakeProblem("brachistochrone");
+  for (SparsityMode mode : {SparsityMode::kBlock, SparsityMode::kExact}) {
+    SCOPED_TRACE(ToString(mode));
+    auto before = MakeTranscription(TranscriptionKind::kTrapezoidal)
+                      ->Build(b.problem, {Mesh::Uniform(6)}, nullptr,
+                              [&](CollocationProblem&, Nlp& nlp) { nlp.SetSparsity(mode, mode); });
+    auto after =
+        MakeTranscription(TranscriptionKind::kTrapezoidal)->Build(b.problem, {Mesh::Uniform(6)});
+    after->nlp().SetSparsity(mode, mode);
+    EXPECT_EQ(PatternEntries(before->nlp().jacobian_pattern()),
+              PatternEntries(after->nlp().jacobian_pattern()));
+    EXPECT_EQ(PatternEntries(before->nlp().hessian_pattern()),
+              PatternEntries(after->nlp().hessian_pattern()));
+  }
+  EXPECT_EQ(ParseSparsityMode("exact"), SparsityMode::kExact);
+  EXPECT_EQ(ParseSparsityMode("block"), SparsityMode::kBlock);
+  try {
+    ParseSparsityMode("dense");
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sparsity: unknown value 'dense'"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -43,6 +43,17 @@ struct NlpMultipliers {
   Eigen::VectorXd z_upper;  ///< upper-bound multipliers, size num_variables
 };
 
+/// Which entries a derivative pattern of the NLP holds (docs/framework.md "Sparsity").
+/// kBlock: every entry of each function's local block (all its outputs x inputs, all its input
+/// pairs), structural zeros included: the default, because Ipopt's MUMPS factors it faster (its
+/// per-point blocks amalgamate into few fronts; the exact pattern gives ~4x more, tiny fronts).
+/// kExact: only each function's structural nonzeros (JacobianStructure(), HessianStructure()).
+/// Variables fixed at Finalize have no columns in either.
+enum class SparsityMode { kBlock, kExact };
+/// "block" | "exact". Parse throws sotp::InputError naming the value.
+std::string ToString(SparsityMode mode);
+SparsityMode ParseSparsityMode(const std::string& name);
+
 class Nlp {
  public:
   Nlp() = default;
@@ -88,11 +99,17 @@ class Nlp {
   void SetVariableBounds(int index, double lower, double upper);
 
   /// Fixes the sparsity patterns and scatter maps. No building afterwards. The patterns hold
-  /// only structural nonzeros: each function's JacobianStructure() and HessianStructure(), and
-  /// no entries in the columns (and Hessian rows) of variables fixed here (lower == upper).
+  /// each function's local blocks or only its structural nonzeros (SetSparsity), and no entries
+  /// in the columns (and Hessian rows) of variables fixed here (lower == upper).
   /// @throws sotp::InputError on inconsistent input (bad indices, NaN bounds, lower > upper).
   void Finalize();
   bool finalized() const { return finalized_; }
+  /// The patterns of the Jacobian and of the Hessian (default kBlock for both). Before Finalize,
+  /// or after it (the patterns and scatter maps are rebuilt; patterns or values read before are
+  /// then stale). @throws sotp::InputError after Finalize when a Jacobian override is set.
+  void SetSparsity(SparsityMode jacobian, SparsityMode hessian);
+  SparsityMode jacobian_sparsity() const { return jac_mode_; }
+  SparsityMode hessian_sparsity() const { return hess_mode_; }
 
   // ----------------------------------------------------------------------------------------
   // Queries
@@ -198,12 +215,16 @@ class Nlp {
   bool UpdateValues(const double* x);
   bool UpdateJacobians(const double* x);
   void Gather(int f, const double* x);
+  // The Jacobian and Hessian patterns and scatter maps for the current modes (Finalize).
+  void BuildPatterns();
   /// Records the failure of function `f` (its outputs `out` with the bad one, or nullptr if it
   /// returned false) in `pass` unless one is recorded already; returns false.
   bool NoteFailure(int f, const double* out, int bad_output, const char* pass);
 
   bool finalized_ = false;
   bool has_hessian_ = true;
+  SparsityMode jac_mode_ = SparsityMode::kBlock, hess_mode_ = SparsityMode::kBlock;
+  int hess_size_ = 0;  // sum of the functions' n*n
   Eigen::VectorXd x_lower_, x_upper_, x_initial_;
   NlpMultipliers initial_multipliers_;
   Eigen::VectorXd g_lower_, g_upper_;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "sotp/core/nlp.h"
 #include "sotp/core/ocp.h"
 #include "sotp/solvers/solver.h"
 #include "sotp/transcription/mesh_refinement.h"
@@ -46,6 +47,9 @@ struct OcpSolveOptions {
   DerivativeMode derivatives = DerivativeMode::kAd;
   /// project: Gauss–Newton projection of the guess onto the equality constraints first.
   WarmStartMode warm_start = WarmStartMode::kNone;
+  /// Patterns of the Jacobian and Hessian handed to the solver (Nlp::SetSparsity): block (every
+  /// function's local block; fastest with Ipopt/MUMPS) or exact (structural nonzeros only).
+  SparsityMode sparsity = SparsityMode::kBlock;
   bool refine = false;
   MeshRefinementOptions refinement;
   /// Wall time of the whole SolveOcp call at most, s (> 0; +inf: none). Each NLP solve is
