@@ -1,6 +1,9 @@
 #include "cli/output.h"
 
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -76,5 +79,9 @@ void OutputDir::CheckWritable(const std::string& flag) const {
 }
 
 std::string FormatNumber(double v) { return MessageNumber(v, 12); }
+
+nlohmann::json JsonNumber(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(FormatNumber(v));
+}
 
 }  // namespace sotp::cli

@@ -4,6 +4,8 @@
 /// the target directory and renamed into place. The directory is created on the first write,
 /// so a run that fails validation leaves nothing behind.
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <string>
 
 namespace sotp::cli {
@@ -31,5 +33,9 @@ class OutputDir {
 
 /// Formats a double for CSV/JSON with full precision ("nan"/"inf" spelled out in CSV).
 std::string FormatNumber(double v);
+
+/// A double for JSON: the number itself when finite, else its FormatNumber spelling as a string
+/// ("inf", "-inf", "nan"), which JSON has no number for.
+nlohmann::json JsonNumber(double v);
 
 }  // namespace sotp::cli

@@ -15,8 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-json Number(double v) { return std::isfinite(v) ? json(v) : json(FormatNumber(v)); }
-
 // A limit vector: +inf (no limit) as null.
 json LimitList(const Eigen::VectorXd& v) {
   json a = json::array();
@@ -27,7 +25,7 @@ json LimitList(const Eigen::VectorXd& v) {
 
 json List(const Eigen::VectorXd& v) {
   json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(Number(v[i]));
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(JsonNumber(v[i]));
   return a;
 }
 
@@ -157,8 +155,8 @@ json PpJson(const PlanSetup& s, const recipes::PathPlanningResult& pp) {
   for (const auto& it : pp.iterations) {
     its.push_back({{"iteration", it.iteration},
                    {"nodes", it.nodes},
-                   {"max_joint_error_rad", Number(it.max_joint_error_rad)},
-                   {"max_cartesian_error_mm", Number(it.max_cartesian_error_mm)},
+                   {"max_joint_error_rad", JsonNumber(it.max_joint_error_rad)},
+                   {"max_cartesian_error_mm", JsonNumber(it.max_cartesian_error_mm)},
                    {"solver_status", it.solver_status},
                    {"solver_iterations", it.solver_iterations},
                    {"solve_time_s", it.solve_time_s}});
@@ -198,8 +196,8 @@ json TpJson(const PlanSetup& s, const std::optional<recipes::TrajectoryPlanningR
               {"velocity", LimitList(s.tp.limits.velocity)},
               {"acceleration", LimitList(s.tp.limits.acceleration)},
               {"jerk", LimitList(s.tp.limits.jerk)},
-              {"tool_speed_mm_s", Number(s.tp.limits.tool_speed_mm_s)},
-              {"tool_acceleration_mm_s2", Number(s.tp.limits.tool_acceleration_mm_s2)}}}};
+              {"tool_speed_mm_s", JsonNumber(s.tp.limits.tool_speed_mm_s)},
+              {"tool_acceleration_mm_s2", JsonNumber(s.tp.limits.tool_acceleration_mm_s2)}}}};
   if (s.paper_case) j["paper_duration_s"] = kPaperDurationS;
   if (!tp) {
     j["status"] = "not-run";
@@ -208,23 +206,23 @@ json TpJson(const PlanSetup& s, const std::optional<recipes::TrajectoryPlanningR
   j["status"] = tp->status;
   j["solved"] = tp->solved;
   j["message"] = tp->message;
-  j["duration_s"] = Number(tp->duration_s);
-  j["objective"] = Number(tp->objective);
-  j["energy"] = Number(tp->energy);
-  j["cruise_speed_mm_s"] = Number(tp->cruise_speed_mm_s);
+  j["duration_s"] = JsonNumber(tp->duration_s);
+  j["objective"] = JsonNumber(tp->objective);
+  j["energy"] = JsonNumber(tp->energy);
+  j["cruise_speed_mm_s"] = JsonNumber(tp->cruise_speed_mm_s);
   j["phases"] = tp->phases;
   j["ramp_phases"] = {tp->ramp_phases_start, tp->ramp_phases_end};
   j["variables"] = tp->variables;
   j["constraints"] = tp->constraints;
   j["iterations"] = tp->iterations;
-  j["max_violation"] = Number(tp->max_violation);
+  j["max_violation"] = JsonNumber(tp->max_violation);
   j["max_violation_label"] = tp->max_violation_label;
   j["limit_check"] = {{"solves", tp->solves},
                       {"check_period_s", tp->check_period_s},
-                      {"max_ratio", Number(tp->max_limit_ratio)},
+                      {"max_ratio", JsonNumber(tp->max_limit_ratio)},
                       {"where", tp->max_limit_label},
                       {"within_limits", tp->max_limit_ratio <= 1 + kRatioSlack},
-                      {"min_bound_factor", Number(tp->limit_scale_min)}};
+                      {"min_bound_factor", JsonNumber(tp->limit_scale_min)}};
   j["solve_time_s"] = tp->solve_time_s;
   j["eval_time_s"] = tp->eval_time_s;
   j["total_time_s"] = tp->total_time_s;
@@ -242,37 +240,37 @@ json ExecutionJson(const PlanRun& run) {
   const auto& r = *run.execution;
   j["ran"] = true;
   j["servo_samples"] = r.servo_samples;
-  j["max_cartesian_deviation_mm"] = Number(r.max_cartesian_deviation_mm);
-  j["rms_cartesian_deviation_mm"] = Number(r.rms_cartesian_deviation_mm);
-  j["s_at_max_deviation_mm"] = Number(r.s_at_max_deviation_mm);
-  j["t_at_max_deviation_s"] = Number(r.t_at_max_deviation_s);
+  j["max_cartesian_deviation_mm"] = JsonNumber(r.max_cartesian_deviation_mm);
+  j["rms_cartesian_deviation_mm"] = JsonNumber(r.rms_cartesian_deviation_mm);
+  j["s_at_max_deviation_mm"] = JsonNumber(r.s_at_max_deviation_mm);
+  j["t_at_max_deviation_s"] = JsonNumber(r.t_at_max_deviation_s);
   j["within_accuracy"] = r.within_accuracy;
-  j["max_torque_ratio"] = Number(r.max_torque_ratio);
+  j["max_torque_ratio"] = JsonNumber(r.max_torque_ratio);
   j["torque_ratio_joint"] = r.torque_ratio_joint + 1;
-  j["max_velocity_ratio"] = Number(r.max_velocity_ratio);
+  j["max_velocity_ratio"] = JsonNumber(r.max_velocity_ratio);
   j["velocity_ratio_joint"] = r.velocity_ratio_joint + 1;
-  j["max_acceleration_ratio"] = Number(r.max_acceleration_ratio);
+  j["max_acceleration_ratio"] = JsonNumber(r.max_acceleration_ratio);
   j["acceleration_ratio_joint"] = r.acceleration_ratio_joint + 1;
-  j["max_position_ratio"] = Number(r.max_position_ratio);
+  j["max_position_ratio"] = JsonNumber(r.max_position_ratio);
   j["position_ratio_joint"] = r.position_ratio_joint + 1;
   j["limits_respected"] = r.within_limits;
-  j["max_mean_acceleration_ratio"] = Number(r.max_mean_acceleration_ratio);
+  j["max_mean_acceleration_ratio"] = JsonNumber(r.max_mean_acceleration_ratio);
   j["mean_acceleration_ratio_joint"] = r.mean_acceleration_ratio_joint + 1;
   j["acceleration_within_limit"] = r.max_mean_acceleration_ratio <= 1 + kRatioSlack;
-  j["max_jerk_rad_s3"] = Number(r.max_jerk);
+  j["max_jerk_rad_s3"] = JsonNumber(r.max_jerk);
   j["jerk_joint"] = r.jerk_joint + 1;
-  j["jerk_time_s"] = Number(r.jerk_time_s);
-  j["max_jerk_ratio"] = Number(r.max_jerk_ratio);
+  j["jerk_time_s"] = JsonNumber(r.jerk_time_s);
+  j["max_jerk_ratio"] = JsonNumber(r.max_jerk_ratio);
   j["jerk_ratio_joint"] = r.jerk_ratio_joint + 1;
-  j["max_acceleration_step_rad_s2"] = Number(r.max_acceleration_step);
+  j["max_acceleration_step_rad_s2"] = JsonNumber(r.max_acceleration_step);
   j["acceleration_step_joint"] = r.acceleration_step_joint + 1;
-  j["acceleration_step_time_s"] = Number(r.acceleration_step_time_s);
-  j["max_tool_speed_mm_s"] = Number(r.max_tool_speed_mm_s);
-  j["tool_speed_time_s"] = Number(r.tool_speed_time_s);
-  j["max_tool_speed_ratio"] = Number(r.max_tool_speed_ratio);
-  j["max_tool_acceleration_mm_s2"] = Number(r.max_tool_acceleration_mm_s2);
-  j["tool_acceleration_time_s"] = Number(r.tool_acceleration_time_s);
-  j["max_tool_acceleration_ratio"] = Number(r.max_tool_acceleration_ratio);
+  j["acceleration_step_time_s"] = JsonNumber(r.acceleration_step_time_s);
+  j["max_tool_speed_mm_s"] = JsonNumber(r.max_tool_speed_mm_s);
+  j["tool_speed_time_s"] = JsonNumber(r.tool_speed_time_s);
+  j["max_tool_speed_ratio"] = JsonNumber(r.max_tool_speed_ratio);
+  j["max_tool_acceleration_mm_s2"] = JsonNumber(r.max_tool_acceleration_mm_s2);
+  j["tool_acceleration_time_s"] = JsonNumber(r.tool_acceleration_time_s);
+  j["max_tool_acceleration_ratio"] = JsonNumber(r.max_tool_acceleration_ratio);
   j["simulated"] = r.simulated;
   if (r.simulated) {
     j["simulation"] = {{"ok", r.simulation_ok},
@@ -281,10 +279,10 @@ json ExecutionJson(const PlanRun& run) {
                        {"controller", recipes::ToString(o.controller)},
                        {"natural_frequency_rad_s", o.natural_frequency_rad_s},
                        {"mass_scale", o.mass_scale},
-                       {"max_cartesian_deviation_mm", Number(r.sim_max_cartesian_deviation_mm)},
-                       {"max_tracking_error_mm", Number(r.sim_max_tracking_error_mm)},
-                       {"max_joint_error_rad", Number(r.sim_max_joint_error_rad)},
-                       {"max_torque_ratio", Number(r.sim_max_torque_ratio)},
+                       {"max_cartesian_deviation_mm", JsonNumber(r.sim_max_cartesian_deviation_mm)},
+                       {"max_tracking_error_mm", JsonNumber(r.sim_max_tracking_error_mm)},
+                       {"max_joint_error_rad", JsonNumber(r.sim_max_joint_error_rad)},
+                       {"max_torque_ratio", JsonNumber(r.sim_max_torque_ratio)},
                        {"torque_ratio_joint", r.sim_torque_ratio_joint + 1}};
   }
   j["time_s"] = run.execution_time_s;
@@ -323,11 +321,11 @@ std::string SummaryJson(const PlanRun& run) {
     auto brief = [](const recipes::TrajectoryPlanningResult& r) {
       return nlohmann::json{{"formulation", recipes::ToString(r.formulation)},
                             {"status", r.status},
-                            {"duration_s", Number(r.duration_s)},
-                            {"objective", Number(r.objective)},
+                            {"duration_s", JsonNumber(r.duration_s)},
+                            {"objective", JsonNumber(r.objective)},
                             {"iterations", r.iterations},
                             {"solves", r.solves},
-                            {"max_limit_ratio", Number(r.max_limit_ratio)},
+                            {"max_limit_ratio", JsonNumber(r.max_limit_ratio)},
                             {"solve_time_s", r.solve_time_s},
                             {"total_time_s", r.total_time_s}};
     };
@@ -338,11 +336,11 @@ std::string SummaryJson(const PlanRun& run) {
         {"plan", brief(a)},
         {"other", brief(b)},
         {"duration_rel_difference",
-         Number(reduced.duration_s > 0
-                    ? std::abs(full.duration_s - reduced.duration_s) / reduced.duration_s
-                    : 0.0)},
+         JsonNumber(reduced.duration_s > 0
+                        ? std::abs(full.duration_s - reduced.duration_s) / reduced.duration_s
+                        : 0.0)},
         {"reduced_speedup",
-         Number(reduced.total_time_s > 0 ? full.total_time_s / reduced.total_time_s : 0.0)}};
+         JsonNumber(reduced.total_time_s > 0 ? full.total_time_s / reduced.total_time_s : 0.0)}};
   }
   if (run.baseline) {
     const recipes::BaselineResult& b = *run.baseline;

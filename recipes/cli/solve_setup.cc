@@ -64,10 +64,6 @@ void CheckSolveBudget(const SolveSetup& s) {
                  variables, "the NLP of " + s.builtin.name);
 }
 
-nlohmann::json Number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(FormatNumber(v));
-}
-
 }  // namespace
 
 const std::vector<std::string>& SolveKnownKeys() { return kKnownKeys; }
@@ -171,14 +167,14 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
   j["status"] = ToString(r.status);
   j["success"] = r.success();
   j["message"] = r.message;
-  j["objective"] = Number(rep.objective);
+  j["objective"] = JsonNumber(rep.objective);
   if (s.builtin.reference) {
     j["reference_objective"] = *s.builtin.reference;
-    j["relative_error"] = Number(std::abs(rep.objective - *s.builtin.reference) /
-                                 std::max(1e-300, std::abs(*s.builtin.reference)));
+    j["relative_error"] = JsonNumber(std::abs(rep.objective - *s.builtin.reference) /
+                                     std::max(1e-300, std::abs(*s.builtin.reference)));
     j["reference_source"] = s.builtin.reference_source;
   }
-  j["final_time"] = Number(final_time);
+  j["final_time"] = JsonNumber(final_time);
   j["intervals"] = rep.problem->total_intervals();
   j["transcription"] = ToString(s.options.transcription);
   if (s.options.transcription == TranscriptionKind::kRadau) {
@@ -190,17 +186,17 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
   j["iterations"] = rep.total_iterations;
   j["solve_time_s"] = rep.total_solve_time_s;
   j["eval_time_s"] = rep.total_eval_time_s;
-  j["max_constraint_violation"] = Number(r.max_violation);
+  j["max_constraint_violation"] = JsonNumber(r.max_violation);
   j["max_violation_label"] = r.max_violation_label;
-  j["max_defect"] = Number(rep.max_defect);
-  j["estimated_error"] = Number(rep.estimated_error);
+  j["max_defect"] = JsonNumber(rep.max_defect);
+  j["estimated_error"] = JsonNumber(rep.estimated_error);
   j["variables"] = rep.problem->nlp().num_variables();
   j["constraints"] = rep.problem->nlp().num_constraints();
   j["jacobian_nonzeros"] = rep.problem->nlp().jacobian_pattern().nnz();
   if (s.options.warm_start == WarmStartMode::kProject) {
     j["warm_start"] = {{"mode", "project"},
-                       {"initial_violation", Number(rep.projection_initial_violation)},
-                       {"final_violation", Number(rep.projection_final_violation)},
+                       {"initial_violation", JsonNumber(rep.projection_initial_violation)},
+                       {"final_violation", JsonNumber(rep.projection_final_violation)},
                        {"iterations", rep.projection_iterations}};
   }
   if (rep.refined) {
@@ -208,8 +204,8 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
     for (const auto& it : rep.refinement) {
       its.push_back({{"iteration", it.iteration},
                      {"intervals", it.intervals},
-                     {"max_error", Number(it.max_error)},
-                     {"estimated_error", Number(it.estimated_error)},
+                     {"max_error", JsonNumber(it.max_error)},
+                     {"estimated_error", JsonNumber(it.estimated_error)},
                      {"solver_status", it.solver_status},
                      {"solver_iterations", it.solver_iterations}});
     }
