@@ -50,6 +50,22 @@ std::string Show(const YAML::Node& n) {
   return e.c_str();
 }
 
+}  // namespace
+
+std::optional<double> ParseWholeNumber(const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used == 0 || text.find_first_not_of(" \t", used) != std::string::npos) return std::nullopt;
+  return v;
+}
+
+namespace {
+
 double ParseNumber(const std::string& key, const YAML::Node& n) {
   if (!n.IsScalar()) throw InputError(key + ": expected a number, got " + Show(n));
   const std::string& s = n.Scalar();
@@ -57,14 +73,9 @@ double ParseNumber(const std::string& key, const YAML::Node& n) {
     return std::numeric_limits<double>::infinity();
   }
   if (s == "-inf" || s == "-.inf") return -std::numeric_limits<double>::infinity();
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size() || std::isnan(v)) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
-    throw InputError(key + ": expected a number, got '" + s + "'");
-  }
+  const std::optional<double> v = ParseWholeNumber(s);
+  if (!v || std::isnan(*v)) throw InputError(key + ": expected a number, got '" + s + "'");
+  return *v;
 }
 
 // More keys than any config of docs/plan.md or docs/framework.md has by far: a bound on YAML

@@ -5,11 +5,17 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace sotp::cli {
+
+/// `text` as a number when all of it is one (std::stod's syntax; trailing blanks allowed), else
+/// nullopt. The one number syntax of config values and of command-line lists; callers decide
+/// what else they accept (the words inf / none) and whether inf and nan are allowed.
+std::optional<double> ParseWholeNumber(const std::string& text);
 
 class Config {
  public:

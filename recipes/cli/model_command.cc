@@ -9,12 +9,14 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "cli/config.h"
 #include "sotp/core/errors.h"
 #include "sotp/models/dynamics.h"
 #include "sotp/models/kinematics.h"
@@ -51,18 +53,10 @@ Eigen::VectorXd ToVector(const models::RobotModel& model, const std::string& tex
     if (item.find_first_not_of(" \t") == std::string::npos) {
       throw InputError(where + " is empty in '" + text + "' (a stray or trailing comma?)");
     }
-    size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos) {
-      throw InputError(where + ": expected a number, got '" + item + "'");
-    }
-    if (!std::isfinite(x)) throw InputError(where + " must be finite, got '" + item + "'");
-    v.push_back(x);
+    const std::optional<double> x = ParseWholeNumber(item);
+    if (!x) throw InputError(where + ": expected a number, got '" + item + "'");
+    if (!std::isfinite(*x)) throw InputError(where + " must be finite, got '" + item + "'");
+    v.push_back(*x);
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
