@@ -44,6 +44,7 @@ add_subdirectory(solvers)
 add_subdirectory(models)
 add_subdirectory(recipes)
 add_subdirectory(examples)
+add_subdirectory(apps)
 
 if(SOTP_BUILD_TESTS)
   enable_testing()

@@ -26,7 +26,7 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 run: build
-	$(BUILD_DIR)/recipes/sotp plan $(CONFIG) --out $(OUT)
+	$(BUILD_DIR)/bin/sotp plan $(CONFIG) --out $(OUT)
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -41,7 +41,7 @@ if [ -f "$extra_list" ]; then
   done < "$extra_list"
 fi
 
-sotp_exe="$build_dir/recipes/sotp"
+sotp_exe="$build_dir/bin/sotp"
 bench_config="$script_dir/../examples/bench_transcriptions.yaml"
 if [ ${#benchmarks[@]} -eq 0 ] && [ ! -x "$sotp_exe" ]; then
   echo "run_all.sh: no benchmark executables (*_bench) under $bench_dir" >&2

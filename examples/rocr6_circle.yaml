@@ -1,6 +1,6 @@
 # The paper's case (sotp-paper.md §4, ../shared/REFERENCES.md): the ROCR6 on the circle of eq. 65,
 # R(s) = (250 + 100 cos(s/100), 350 + 100 sin(s/100), 300) mm, s in [0, 200 pi], tool orientation
-# held at that of q0. Run: build/recipes/sotp plan examples/rocr6_circle.yaml --out out/rocr6_circle
+# held at that of q0. Run: build/bin/sotp plan examples/rocr6_circle.yaml --out out/rocr6_circle
 # Reference: Table 1 ends at 82 key nodes; t_opt = 5.494 s. Keys and defaults: docs/plan.md.
 model: rocr6
 path:

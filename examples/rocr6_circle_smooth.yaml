@@ -2,7 +2,7 @@
 # constant-speed phases, reached from rest and returned to rest along the path, a jerk limit
 # (the joint accelerations are continuous, 0 at rest), and Cartesian limits at the tool point.
 # The other joint limits are the ROCR6 defaults.
-# Run: build/recipes/sotp plan examples/rocr6_circle_smooth.yaml --out out/rocr6_circle_smooth
+# Run: build/bin/sotp plan examples/rocr6_circle_smooth.yaml --out out/rocr6_circle_smooth
 # Keys and defaults: docs/plan.md; the construction: docs/sotp.md, "Process limits".
 model: rocr6
 path:

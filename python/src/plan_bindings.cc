@@ -1,5 +1,5 @@
-// sotp.plan: the `sotp plan` pipeline (recipes/cli/plan_run.h) from Python, on the same validated
-// setup (recipes/cli/plan_config.h) and writing the same files (recipes/cli/plan_output.h).
+// sotp.plan: the `sotp plan` pipeline (apps/cli/plan_run.h) from Python, on the same validated
+// setup (apps/cli/plan_config.h) and writing the same files (apps/cli/plan_output.h).
 #include <pybind11/stl.h>
 
 #include <chrono>

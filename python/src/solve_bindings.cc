@@ -1,4 +1,4 @@
-// sotp.solve for problems named in a config (built-in or plugin): recipes/cli/solve_setup.h.
+// sotp.solve for problems named in a config (built-in or plugin): apps/cli/solve_setup.h.
 #include "solve_bindings.h"
 
 #include <pybind11/stl.h>

@@ -80,7 +80,7 @@ def test_arrays_match_the_files(cli_plan, py_plan):
     result, _ = py_plan
     n = result.model.dof
     _, key = read_csv(out / "key_nodes.csv")
-    # The CSV files hold 12 significant digits (recipes/cli/output.h).
+    # The CSV files hold 12 significant digits (apps/cli/output.h).
     close = dict(rtol=1e-11, atol=1e-12)
     np.testing.assert_allclose(result.key_s, key[:, 0], **close)
     np.testing.assert_allclose(result.key_q, key[:, 1:1 + n], **close)

@@ -18,11 +18,11 @@ find_package(sotp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
-set(cli ${SOTP_SOURCE_DIR}/recipes/cli)
+set(cli ${SOTP_SOURCE_DIR}/apps/cli)
 add_executable(sotp_config_fuzzer config_fuzzer.cc
   ${cli}/budget.cc ${cli}/config.cc ${cli}/output.cc ${cli}/plan_config.cc
   ${cli}/problem_source.cc ${cli}/solve_setup.cc ${cli}/transcription_choice.cc)
-target_include_directories(sotp_config_fuzzer PRIVATE ${SOTP_SOURCE_DIR}/recipes)
+target_include_directories(sotp_config_fuzzer PRIVATE ${SOTP_SOURCE_DIR}/apps)
 target_link_libraries(sotp_config_fuzzer PRIVATE sotp::recipes sotp::examples sotp::models
                       yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(sotp_config_fuzzer PRIVATE SOTP_SOURCE_DIR="${SOTP_SOURCE_DIR}")

@@ -16,7 +16,7 @@ add_dependencies(sotp_models_tests sotp_rocr6)
 sotp_target_defaults(sotp_models_tests)
 gtest_discover_tests(sotp_models_tests TEST_PREFIX "models." DISCOVERY_TIMEOUT 60)
 
-# `sotp model` (the CLI of recipes/cli) against the model library.
+# `sotp model` (the CLI of apps/cli) against the model library.
 add_test(NAME models.cli COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:sotp>
          -DPLUGIN=$<TARGET_FILE:sotp_rocr6> -DOUT=${CMAKE_CURRENT_BINARY_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
