@@ -23,6 +23,11 @@ set(SOTP_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undef
 if(SOTP_SANITIZE)
   add_compile_options(${SOTP_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
+  # An uninstrumented interpreter (/usr/bin/python3) can load the sanitized extension only with
+  # the ASan runtime preloaded; CPython's own allocations at exit are not leaks of ours.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE SOTP_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(SOTP_PYTHON_SANITIZE_ENV LD_PRELOAD=${SOTP_ASAN_RUNTIME} ASAN_OPTIONS=detect_leaks=0)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cli/budget.h"
 #include "cli/config.h"
 #include "cli/method_lists.h"
 #include "cli/output.h"
 #include "sotp/core/errors.h"
 #include "sotp/solvers/registry.h"
+#include "sotp/transcription/mesh_refinement.h"
 
 namespace sotp::cli {
 namespace {
@@ -175,7 +177,7 @@ int PositiveInt(const std::string& key, const YAML::Node& n) {
   char* end = nullptr;
   const long v = std::strtol(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0' || v < 1 || v > 1000000) {
-    throw InputError(key + ": expected a positive integer, got '" + text + "'");
+    throw InputError(key + ": expected an integer in [1, 1000000], got '" + text + "'");
   }
   return static_cast<int>(v);
 }
@@ -268,6 +270,23 @@ BenchConfig LoadBenchConfig(const Config& cfg, const std::filesystem::path& base
       CheckedSolverName("reference.solver", cfg.GetString("reference.solver", "ipopt"));
 
   b.problems = Problems(cfg, base_dir);  // last: loading plugins is the slowest check
+  // Every cell's NLP, and the reference's, must fit the memory budget (cli/budget.h).
+  const int refined_max = std::max(b.refinement_intervals, MeshRefinementOptions{}.max_intervals);
+  const int largest =
+      b.refinement_axis() ? refined_max : *std::max_element(b.intervals.begin(), b.intervals.end());
+  const std::string key = b.refinement_axis() ? "mesh_refinement (refined up to)" : "intervals";
+  for (const BenchProblem& p : b.problems) {
+    for (const TranscriptionChoice& t : b.transcriptions) {
+      CheckNlpBudget(key, largest, OcpVariables(p.problem.problem, t.kind, t.degree, largest),
+                     "the " + t.Label() + " NLP of " + p.spec.Label());
+    }
+    if (b.reference == "fine-mesh" || !p.problem.reference) {
+      CheckNlpBudget("reference.intervals", b.reference_intervals,
+                     OcpVariables(p.problem.problem, b.reference_transcription.kind,
+                                  b.reference_transcription.degree, b.reference_intervals),
+                     "the reference NLP of " + p.spec.Label());
+    }
+  }
   return b;
 }
 

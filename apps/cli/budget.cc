@@ -6,6 +6,30 @@
 #include "sotp/core/errors.h"
 
 namespace sotp::cli {
+namespace {
+
+// Points with their own x and u per mesh interval.
+double PointsPerInterval(TranscriptionKind kind, int degree) {
+  switch (kind) {
+    case TranscriptionKind::kTrapezoidal: return 1;
+    case TranscriptionKind::kHermiteSimpson:
+    case TranscriptionKind::kHermiteSimpsonCompressed: return 2;
+    case TranscriptionKind::kRadau: return degree > 0 ? degree : kDefaultRadauDegree;
+  }
+  return 2;
+}
+
+}  // namespace
+
+double OcpVariables(const Problem& problem, TranscriptionKind kind, int degree, int intervals) {
+  double variables = 0;
+  for (const Phase& ph : problem.phases) {
+    variables +=
+        (intervals + 1.0) * PointsPerInterval(kind, degree) * (static_cast<double>(ph.nx) + ph.nu) +
+        ph.np;
+  }
+  return variables;
+}
 
 void CheckNlpBudget(const std::string& key, double value, double variables,
                     const std::string& what) {
@@ -26,13 +50,13 @@ std::string SampleBudgetMessage(const std::string& key, double value, double dur
          MessageNumber(kMaxSamples, 3) + " (README.md, Resource budgets)";
 }
 
-double LoadTimeBudget(const Config& cfg, double flag) {
-  if (flag != 0) {
-    if (!(flag > 0) || std::isnan(flag)) {
+double LoadTimeBudget(const Config& cfg, std::optional<double> flag) {
+  if (flag) {
+    if (!(*flag > 0)) {
       throw InputError("--max-time: must be a positive number of seconds, got " +
-                       FormatNumber(flag));
+                       FormatNumber(*flag));
     }
-    return flag;
+    return *flag;
   }
   const double v = cfg.GetDouble("time_budget_s", kDefaultTimeBudgetS);
   if (!(v > 0)) {

@@ -5,9 +5,12 @@
 /// and refused naming the key, its value and the estimate; a run-wide wall-time budget stops
 /// solves and refinement loops cleanly.
 
+#include <optional>
 #include <string>
 
 #include "cli/config.h"
+#include "sotp/core/ocp.h"
+#include "sotp/transcription/solution.h"
 
 namespace sotp::cli {
 
@@ -30,14 +33,19 @@ constexpr double kDefaultTimeBudgetS = 3600;
 void CheckNlpBudget(const std::string& key, double value, double variables,
                     const std::string& what);
 
+/// Estimated NLP variables of `problem` transcribed by `kind` (`degree`: Radau's, <= 0 its
+/// default) on `intervals` mesh intervals per phase: every point with its own x and u (an upper
+/// bound for the compressed Hermite–Simpson form, whose midpoints have u only), plus parameters.
+double OcpVariables(const Problem& problem, TranscriptionKind kind, int degree, int intervals);
+
 /// "" when `samples` (duration_s x rate) is within kMaxSamples, otherwise a message naming the
 /// key, its value, the duration and the estimate.
 std::string SampleBudgetMessage(const std::string& key, double value, double duration_s,
                                 double samples);
 
-/// The run's wall-time budget, s: `flag` (--max-time) when > 0, else the config's
+/// The run's wall-time budget, s: `flag` (--max-time) when given, else the config's
 /// `time_budget_s`, else kDefaultTimeBudgetS. @throws sotp::InputError naming the flag or key
 /// for a value that is not a positive number (inf / none: no budget).
-double LoadTimeBudget(const Config& cfg, double flag);
+double LoadTimeBudget(const Config& cfg, std::optional<double> flag = std::nullopt);
 
 }  // namespace sotp::cli

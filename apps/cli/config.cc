@@ -104,6 +104,16 @@ void Walk(const YAML::Node& n, const std::string& prefix, std::vector<std::strin
     }
     const std::string name = kv.first.Scalar();
     const std::string k = prefix.empty() ? name : prefix + "." + name;
+    // Keys are looked up by their dotted path: a flat "solver.name" would pass the key check
+    // as solver.name and then be found by no getter (they split at the dots).
+    if (name.empty() || name.find('.') != std::string::npos) {
+      throw InputError("config: key '" + k + "' " +
+                       (name.empty()
+                            ? std::string("is empty")
+                            : "contains a '.'; write it nested (" + name.substr(0, name.find('.')) +
+                                  ": {" + name.substr(name.find('.') + 1) +
+                                  ": ...}) or pass it as an override (--set " + name + "=...)"));
+    }
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
       throw InputError("config: duplicate key '" + k + "' (each key may appear once)");
     }
@@ -132,7 +142,10 @@ void ApplySet(YAML::Node& root, const std::string& set) {
   } catch (const YAML::Exception& e) {
     throw InputError("--set " + key + ": cannot parse value '" + text + "': " + e.msg);
   }
-  if (!value.IsDefined() || value.IsNull()) value = YAML::Node(text);
+  // An empty value is the empty string; `null` and `~` are YAML's null (e.g. --set tp.limits=null
+  // drops the section, as `limits: null` in the file does).
+  const bool null_word = text == "null" || text == "~" || text == "Null" || text == "NULL";
+  if (!value.IsDefined() || (value.IsNull() && !null_word)) value = YAML::Node(text);
   const auto parts = SplitKey(key);
   std::vector<YAML::Node> chain{root};
   for (size_t i = 0; i + 1 < parts.size(); ++i) {

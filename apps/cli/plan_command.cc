@@ -36,7 +36,7 @@ struct PlanArgs {
   std::string out = "out/plan";
   std::vector<std::string> sets;
   bool no_plots = false;
-  double max_time = 0;  // --max-time, s; 0: time_budget_s or the default
+  std::optional<double> max_time;  // --max-time, s, when given
 } args;
 
 std::string HeaderLine(const PlanSetup& s) {
@@ -86,8 +86,9 @@ const CommandRegistrar kRegistrar(Command{
       sub.add_option("--set", args.sets, "override a config key: key.path=value")
           ->allow_extra_args(false);
       sub.add_flag("--no-plots", args.no_plots, "do not run the plotting script");
-      sub.add_option("--max-time", args.max_time,
-                     "wall-time budget of the run, s (default: time_budget_s, else 3600)");
+      sub.add_option_function<double>(
+          "--max-time", [](const double& v) { args.max_time = v; },
+          "wall-time budget of the run, s (default: time_budget_s, else 3600)");
     },
     Run});
 

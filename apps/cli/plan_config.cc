@@ -401,9 +401,14 @@ double PpVariables(int nodes, int dof) {
   return 4.0 * dof * std::max(nodes - 1, 1) + 2.0 * dof;
 }
 
-double TpVariables(const PlanSetup& s, int phases) {
+recipes::TpFormulation ComparisonFormulation(const PlanSetup& s) {
+  return s.tp.formulation != recipes::TpFormulation::kFull ? recipes::TpFormulation::kFull
+                                                           : recipes::TpFormulation::kConvex;
+}
+
+double TpVariables(const PlanSetup& s, recipes::TpFormulation formulation, int phases) {
   const int n = s.model->dof();
-  switch (s.tp.formulation) {
+  switch (formulation) {
     case recipes::TpFormulation::kConvex:
       // b and s'' per grid point (the jerk form doubles the grid).
       return 2.0 * phases * s.tp.grid_per_phase *
@@ -449,16 +454,7 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
   // The plan is sampled on the controller's grid, so the servo samples coincide with the
   // plan's own (and the limit check's 1 ms grid contains them when the period is a multiple).
   s.tp.sample_period_s = s.execution.servo_period_s;
-  // TP on the initial mesh must fit (a finer PP mesh is checked again before TP runs).
-  const int phases0 = s.pp.initial_intervals;
-  CheckNlpBudget(s.tp.formulation == recipes::TpFormulation::kConvex ? "tp.grid_per_phase"
-                                                                     : "tp.intervals_per_phase",
-                 s.tp.formulation == recipes::TpFormulation::kConvex ? s.tp.grid_per_phase
-                                                                     : s.tp.intervals_per_phase,
-                 TpVariables(s, phases0),
-                 "the trajectory-planning NLP on the " + std::to_string(phases0) +
-                     " phases of the initial PP mesh");
-
+  s.tp.max_samples = kMaxSamples;  // the library's guard, at the CLI's cap (cli/budget.h)
   s.baseline = cfg.GetBool("baseline", false);
   s.compare_formulations = cfg.GetBool("compare_formulations", false);
   if (s.compare_formulations &&
@@ -469,6 +465,19 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
         "compare_formulations: the other TP formulations do not support tp.cruise_speed_mm_s, "
         "tp.limits.jerk and the tool limits set here; turn one of them off");
   }
+  // TP on the initial mesh must fit, in the plan's formulation and in the one the comparison
+  // solves (a finer PP mesh is checked again before each TP runs).
+  const int phases0 = s.pp.initial_intervals;
+  auto check_tp = [&](recipes::TpFormulation f, const std::string& why) {
+    const bool convex = f == recipes::TpFormulation::kConvex;
+    CheckNlpBudget(convex ? "tp.grid_per_phase" : "tp.intervals_per_phase",
+                   convex ? s.tp.grid_per_phase : s.tp.intervals_per_phase,
+                   TpVariables(s, f, phases0),
+                   "the " + recipes::ToString(f) + " trajectory-planning NLP" + why + " on the " +
+                       std::to_string(phases0) + " phases of the initial PP mesh (pp.intervals)");
+  };
+  check_tp(s.tp.formulation, "");
+  if (s.compare_formulations) check_tp(ComparisonFormulation(s), " of compare_formulations");
   s.paper_case = rocr6 && IsPaperCircle(s);
   return s;
 }

@@ -59,17 +59,21 @@ struct PlanSetup {
   /// Limits of the execution check: position from the model and qmax, the rest as in `tp`.
   recipes::JointLimits execution_limits;
   bool baseline = false;
-  /// `compare_formulations: on`: after the plan, solve TP again with the other formulation
-  /// (full <-> reduced) and report both (not part of the plan's timing or outputs).
+  /// `compare_formulations: on`: after the plan, solve TP again with ComparisonFormulation and
+  /// report both (not part of the plan's timing or outputs).
   bool compare_formulations = false;
   /// The paper's case: the ROCR6 on the eq. 65 circle (Table 1 and t_opt are printed beside ours).
   bool paper_case = false;
 };
 
-/// Estimated NLP variables of PP on `nodes` key nodes, and of TP on `phases` phases, for the
-/// resource budget (cli/budget.h).
+/// The formulation `compare_formulations` solves beside the plan's: full for convex and reduced
+/// plans (the paper's form), convex for a full plan.
+recipes::TpFormulation ComparisonFormulation(const PlanSetup& setup);
+
+/// Estimated NLP variables of PP on `nodes` key nodes, and of TP in `formulation` on `phases`
+/// phases, for the resource budget (cli/budget.h).
 double PpVariables(int nodes, int dof);
-double TpVariables(const PlanSetup& setup, int phases);
+double TpVariables(const PlanSetup& setup, recipes::TpFormulation formulation, int phases);
 
 /// Every key `sotp plan` accepts (dotted; ".*" subtrees are checked by their own parsers).
 const std::vector<std::string>& PlanKnownKeys();

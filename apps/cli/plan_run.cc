@@ -72,11 +72,13 @@ void SetStatus(PlanRun* run) {
 // Why TP must not run on these key nodes (its NLP or its sampled trajectories above the
 // budgets of cli/budget.h), or "". The duration is bounded below by each key-node step of the
 // slowest joint at its velocity limit and by the path at the tool-speed limit.
-std::string TpBudgetMessage(const PlanSetup& s, const recipes::PathPlanningResult& pp) {
+std::string TpBudgetMessage(const PlanSetup& s, const recipes::PathPlanningResult& pp,
+                            recipes::TpFormulation formulation) {
   const int phases = static_cast<int>(pp.key_s.size()) - 1;
   try {
-    CheckNlpBudget("pp key nodes", phases + 1, TpVariables(s, phases),
-                   "the trajectory-planning NLP on the " + std::to_string(phases) + " PP phases");
+    CheckNlpBudget("pp key nodes", phases + 1, TpVariables(s, formulation, phases),
+                   "the " + recipes::ToString(formulation) + " trajectory-planning NLP on the " +
+                       std::to_string(phases) + " PP phases");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -143,7 +145,8 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
     run.tp_skipped =
         "path planning did not converge (" + run.pp.message + "); TP is not run on its key nodes";
     log << "TP skipped: " << run.tp_skipped << "\n";
-  } else if (run.tp_skipped = TpBudgetMessage(setup, run.pp); !run.tp_skipped.empty()) {
+  } else if (run.tp_skipped = TpBudgetMessage(setup, run.pp, setup.tp.formulation);
+             !run.tp_skipped.empty()) {
     log << "TP skipped: " << run.tp_skipped << "\n";
   } else {
     recipes::TrajectoryPlanningOptions tp_options = setup.tp;
@@ -185,14 +188,18 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
     other.time_budget_s = remaining();
     // The paper's full form against the plan's path-parameterized one, or the default
     // (convex) against a full plan.
-    other.formulation = setup.tp.formulation != recipes::TpFormulation::kFull
-                            ? recipes::TpFormulation::kFull
-                            : recipes::TpFormulation::kConvex;
-    log << "comparison: TP again with the " << recipes::ToString(other.formulation)
-        << " formulation\n";
-    run.tp_other =
-        recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp, other, &log);
-    for (const auto* r : {&*run.tp, &*run.tp_other}) {
+    other.formulation = ComparisonFormulation(setup);
+    if (const std::string why = TpBudgetMessage(setup, run.pp, other.formulation); !why.empty()) {
+      log << "comparison skipped: " << why << "\n";
+    } else {
+      log << "comparison: TP again with the " << recipes::ToString(other.formulation)
+          << " formulation\n";
+      run.tp_other =
+          recipes::PlanTrajectory(setup.model, setup.path, setup.orientation, run.pp, other, &log);
+    }
+    using Result = const recipes::TrajectoryPlanningResult*;
+    for (Result r : {Result(&*run.tp), run.tp_other ? Result(&*run.tp_other) : nullptr}) {
+      if (!r) continue;
       log << "comparison: " << recipes::ToString(r->formulation) << " " << r->status
           << ", duration " << FormatNumber(r->duration_s) << " s, objective "
           << FormatNumber(r->objective) << ", TP " << FormatNumber(r->total_time_s) << " s ("
@@ -206,7 +213,8 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
     bo.tol_cartesian_mm = setup.pp.tol_cartesian_mm;
     bo.error_samples = setup.pp.error_samples;  // the same error definition as PP
     bo.tp = setup.tp;
-    bo.tp.time_budget_s = remaining();
+    bo.tp.time_budget_s = remaining();  // for the whole baseline, both of its variants
+    bo.max_nodes = setup.pp.max_nodes;
     bo.qmax = setup.qmax;
     log << "baseline: time-domain mesh refinement, re-solving TP ("
         << recipes::ToString(setup.tp.formulation) << ") every iteration\n";

@@ -35,7 +35,7 @@ struct SolveArgs {
   bool check_derivatives = false;
   bool diagnose = false;
   double check_tolerance = 1e-6;
-  double max_time = 0;  // --max-time, s; 0: time_budget_s or the default
+  std::optional<double> max_time;  // --max-time, s, when given
 } args;
 
 int Run() {
@@ -123,9 +123,10 @@ const CommandRegistrar kRegistrar(Command{
                    "compare derivatives with central differences at the guess and the solution");
       sub.add_option("--check-tolerance", args.check_tolerance,
                      "relative tolerance of --check-derivatives (default 1e-6)");
-      sub.add_option("--max-time", args.max_time,
-                     "wall-time budget of the solve and its refinement, s (default: "
-                     "time_budget_s, else 3600)");
+      sub.add_option_function<double>(
+          "--max-time", [](const double& v) { args.max_time = v; },
+          "wall-time budget of the solve and its refinement, s (default: "
+          "time_budget_s, else 3600)");
       sub.add_flag("--diagnose", args.diagnose,
                    "rank of the equality Jacobian and the most violated constraints");
     },

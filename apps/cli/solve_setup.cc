@@ -36,30 +36,14 @@ const std::vector<std::string> kKnownKeys = {"problem",
                                              "mesh_refinement.max_new_points_per_interval",
                                              "time_budget_s"};
 
-// Points with their own x and u per mesh interval (an upper bound for the compressed form,
-// whose midpoints have u only).
-double PointsPerInterval(TranscriptionKind kind, int degree) {
-  switch (kind) {
-    case TranscriptionKind::kTrapezoidal: return 1;
-    case TranscriptionKind::kHermiteSimpson:
-    case TranscriptionKind::kHermiteSimpsonCompressed: return 2;
-    case TranscriptionKind::kRadau: return degree > 0 ? degree : kDefaultRadauDegree;
-  }
-  return 2;
-}
-
 // The NLP of the largest mesh the run may build (refinement grows up to its max_intervals)
 // must fit the memory budget (cli/budget.h).
 void CheckSolveBudget(const SolveSetup& s) {
   const OcpSolveOptions& o = s.options;
   const bool refined_larger = o.refine && o.refinement.max_intervals > o.intervals;
   const int intervals = refined_larger ? o.refinement.max_intervals : o.intervals;
-  double variables = 0;
-  for (const Phase& ph : s.builtin.problem.phases) {
-    variables += (intervals + 1.0) * PointsPerInterval(o.transcription, o.transcription_degree) *
-                     (ph.nx + ph.nu) +
-                 ph.np;
-  }
+  const double variables =
+      OcpVariables(s.builtin.problem, o.transcription, o.transcription_degree, intervals);
   CheckNlpBudget(refined_larger ? "mesh_refinement.max_intervals" : "intervals", intervals,
                  variables, "the NLP of " + s.builtin.name);
 }
@@ -143,7 +127,7 @@ SolveSetup LoadSolveSetup(const Config& cfg, const std::filesystem::path& base_d
     if (msg.rfind("solver.", 0) == 0) throw;
     throw InputError("solver.options: " + msg);
   }
-  o.time_budget_s = LoadTimeBudget(cfg, 0);
+  o.time_budget_s = LoadTimeBudget(cfg);
   return s;
 }
 

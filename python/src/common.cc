@@ -79,9 +79,22 @@ py::array_t<double> ToNumpy(const Eigen::MatrixXd& m) {
   return a;
 }
 
-py::array_t<double> Stack(const std::vector<Eigen::MatrixXd>& ms, bool vectors) {
-  const Eigen::Index rows = ms.empty() ? 0 : ms.front().rows();
-  const Eigen::Index cols = ms.empty() ? 0 : ms.front().cols();
+namespace {
+PyObject* g_input_error = PyExc_ValueError;
+PyObject* g_numerical_error = PyExc_RuntimeError;
+}  // namespace
+
+PyObject* InputErrorType() { return g_input_error; }
+PyObject* NumericalErrorType() { return g_numerical_error; }
+void SetErrorTypes(PyObject* input_error, PyObject* numerical_error) {
+  g_input_error = input_error;
+  g_numerical_error = numerical_error;
+}
+
+py::array_t<double> Stack(const std::vector<Eigen::MatrixXd>& ms, bool vectors,
+                          Eigen::Index empty_rows, Eigen::Index empty_cols) {
+  const Eigen::Index rows = ms.empty() ? empty_rows : ms.front().rows();
+  const Eigen::Index cols = ms.empty() ? empty_cols : ms.front().cols();
   const auto count = static_cast<py::ssize_t>(ms.size());
   py::array_t<double> a = vectors ? py::array_t<double>({count, static_cast<py::ssize_t>(rows)})
                                   : py::array_t<double>({count, static_cast<py::ssize_t>(rows),

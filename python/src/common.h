@@ -44,8 +44,15 @@ std::vector<Eigen::VectorXd> ToRows(py::handle obj, const std::string& what, Eig
 py::array_t<double> ToNumpy(const Eigen::VectorXd& v);
 py::array_t<double> ToNumpy(const Eigen::MatrixXd& m);
 /// Stacks equally shaped matrices into a (N, rows, cols) array; `vectors`: column vectors into
-/// (N, rows).
-py::array_t<double> Stack(const std::vector<Eigen::MatrixXd>& ms, bool vectors);
+/// (N, rows). `rows`/`cols` give the shape when `ms` is empty (N = 0).
+py::array_t<double> Stack(const std::vector<Eigen::MatrixXd>& ms, bool vectors,
+                          Eigen::Index rows = 0, Eigen::Index cols = 0);
+
+/// The Python types of sotp.InputError and sotp.NumericalError (registered by the module), for
+/// errors raised by hand (PyErr_SetString) where pybind11 does not translate.
+PyObject* InputErrorType();
+PyObject* NumericalErrorType();
+void SetErrorTypes(PyObject* input_error, PyObject* numerical_error);
 
 /// Stops solves on Ctrl-C. While the GIL is released, Check() (called from the solvers'
 /// per-iteration hook and from the progress stream) takes the GIL and runs Python's signal
@@ -59,6 +66,9 @@ class Interrupt {
   void Record();
   bool pending() const { return pending_; }
   void RaiseIfPending();
+  Interrupt() = default;
+  Interrupt(const Interrupt&) = delete;  // owns references to the kept error
+  Interrupt& operator=(const Interrupt&) = delete;
   ~Interrupt();
 
  private:

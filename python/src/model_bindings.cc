@@ -50,6 +50,12 @@ py::object Map(const RobotModel& m, py::handle q,
     const Eigen::MatrixXd& r = out.front();
     return vectors ? py::object(ToNumpy(Eigen::VectorXd(r.col(0)))) : py::object(ToNumpy(r));
   }
+  if (out.empty()) {  // (0, ...): the shape of one result, from f at zeros
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.dof());
+    const std::vector<const Eigen::VectorXd*> a(args.size(), &zero);
+    const Eigen::MatrixXd shape = f(zero, a);
+    return Stack(out, vectors, shape.rows(), shape.cols());
+  }
   return Stack(out, vectors);
 }
 
@@ -128,7 +134,7 @@ or a batch (N, n); the result is then stacked along a first axis of length N.)")
               }
             }
             if (!batched) return py::make_tuple(ToNumpy(Eigen::VectorXd(p[0])), ToNumpy(r[0]));
-            return py::make_tuple(Stack(p, true), Stack(r, false));
+            return py::make_tuple(Stack(p, true, 3, 1), Stack(r, false, 3, 3));
           },
           py::arg("q"),
           "Tool pose: (position in mm (3,), rotation (3, 3)); batched (N, 3), (N, 3, 3).")

@@ -9,8 +9,12 @@ PYBIND11_MODULE(_sotp, m) {
   m.doc() = "Compiled core of the sotp package (use `import sotp`).";
   // Bad input (a key, a value, a shape) is a ValueError carrying the C++ message, which names the
   // offending key or argument; a numerical failure (e.g. a singular mass matrix) a RuntimeError.
-  py::register_exception<sotp::InputError>(m, "InputError", PyExc_ValueError);
-  py::register_exception<sotp::NumericalError>(m, "NumericalError", PyExc_RuntimeError);
+  // The module keeps both types alive for the interpreter's lifetime.
+  const auto& input_error =
+      py::register_exception<sotp::InputError>(m, "InputError", PyExc_ValueError);
+  const auto& numerical_error =
+      py::register_exception<sotp::NumericalError>(m, "NumericalError", PyExc_RuntimeError);
+  sotp::python::SetErrorTypes(input_error.ptr(), numerical_error.ptr());
   sotp::python::BindModels(m);
   sotp::python::BindPlan(m);
   sotp::python::BindSolve(m);

@@ -29,7 +29,7 @@ std::shared_ptr<PlanOutcome> Plan(const std::string& source, bool is_path,
       is_path ? cli::Config::Load(source, sets) : cli::Config::Parse(source, sets);
   auto out = std::make_shared<PlanOutcome>();
   out->setup = cli::LoadPlanSetup(cfg, is_path ? source : std::string("<dict>"));
-  const double budget = cli::LoadTimeBudget(cfg, 0);
+  const double budget = cli::LoadTimeBudget(cfg);
   Interrupt interrupt;
   const auto stop = [&interrupt] { return interrupt.Check(); };
   out->setup.pp.solver_options.stop_requested = stop;

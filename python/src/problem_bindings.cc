@@ -69,8 +69,14 @@ class PyFunction final : public NlpFunction {
     } catch (py::error_already_set& e) {
       e.restore();
       interrupt_->Record();
+    } catch (const InputError& e) {  // e.g. a wrong output size: as at the guess (CheckAt)
+      PyErr_SetString(InputErrorType(), e.what());
+      interrupt_->Record();
+    } catch (const NumericalError& e) {
+      PyErr_SetString(NumericalErrorType(), e.what());
+      interrupt_->Record();
     } catch (const std::exception& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(PyExc_RuntimeError, e.what());
       interrupt_->Record();
     }
     return false;
@@ -199,18 +205,36 @@ std::vector<std::string> Names(py::handle phase, const char* name) {
   return v.is_none() ? std::vector<std::string>{} : v.cast<std::vector<std::string>>();
 }
 
+// A Python int within [lowest, highest], else InputError naming `what`.
+int BoundedInt(py::handle v, const std::string& what, long long lowest, long long highest) {
+  if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v)) {
+    throw InputError(what + ": expected an integer, got " + py::repr(v).cast<std::string>());
+  }
+  long long n = 0;
+  try {
+    n = v.cast<long long>();
+  } catch (const py::cast_error&) {
+    n = highest + 1;  // beyond long long: certainly too large
+  }
+  if (n < lowest || n > highest) {
+    throw InputError(what + ": must be in [" + std::to_string(lowest) + ", " +
+                     std::to_string(highest) + "], got " + py::repr(v).cast<std::string>());
+  }
+  return static_cast<int>(n);
+}
+
+constexpr long long kMaxPhaseSize = 1000000;
+
 // Builds the C++ phase of a sotp.Phase, wrapping its callables; `checks` collects the functions
 // with the point they are first called at (the guess), so sizes are checked before solving.
 Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
                 std::vector<std::pair<std::shared_ptr<PyFunction>, std::vector<double>>>* checks) {
   const std::string name = p.attr("name").cast<std::string>();
-  const int nx = p.attr("nx").cast<int>(), nu = p.attr("nu").cast<int>(),
-            np = p.attr("np").cast<int>();
   const std::string where = "phase '" + name + "'";
-  if (nx < 1 || nu < 0 || np < 0) {
-    throw InputError(where + ": needs nx >= 1, nu >= 0, np >= 0 (got " + std::to_string(nx) + ", " +
-                     std::to_string(nu) + ", " + std::to_string(np) + ")");
-  }
+  // Sizes are bounded before anything is allocated (and so that nx + nu + np + 1 fits an int).
+  const int nx = BoundedInt(p.attr("nx"), where + ".nx", 1, kMaxPhaseSize),
+            nu = BoundedInt(p.attr("nu"), where + ".nu", 0, kMaxPhaseSize),
+            np = BoundedInt(p.attr("np"), where + ".np", 0, kMaxPhaseSize);
   Phase ph(name, nx, nu, np);
   ph.state_names = Names(p, "state_names");
   ph.control_names = Names(p, "control_names");
@@ -320,7 +344,8 @@ void BindProblems(py::module_& m) {
         if (b.problem.phases.empty()) throw InputError("problem '" + b.name + "': has no phase");
         if (b.problem.phases.size() > 1) b.problem.LinkConsecutivePhases();
         for (const auto& [fn, z] : checks) fn->CheckAt(z);
-        b.default_intervals = problem.attr("default_intervals").cast<int>();
+        b.default_intervals =
+            BoundedInt(problem.attr("default_intervals"), "problem.default_intervals", 1, 1000000);
         return Solve(source, is_path, sets, std::move(log), &b, interrupt.get());
       },
       py::arg("problem"), py::arg("source"), py::arg("is_path"), py::arg("sets"), py::arg("log"),

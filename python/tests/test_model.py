@@ -73,6 +73,13 @@ def test_batched_forms_equal_single(rocr6):
         np.testing.assert_array_equal(M[k], rocr6.mass_matrix(qs[k]))
         np.testing.assert_array_equal(tau[k], rocr6.inverse_dynamics(qs[k], qds[k], qdds[k]))
     np.testing.assert_allclose(qdd, qdds, rtol=1e-9, atol=1e-9)
+    # An empty batch keeps the shape of one result.
+    empty = np.zeros((0, 6))
+    p0, R0 = rocr6.fk(empty)
+    assert p0.shape == (0, 3) and R0.shape == (0, 3, 3)
+    assert rocr6.jacobian(empty).shape == (0, 6, 6)
+    assert rocr6.mass_matrix(empty).shape == (0, 6, 6)
+    assert rocr6.inverse_dynamics(empty, empty, empty).shape == (0, 6)
 
 
 def test_mass_matrix_and_bias_reproduce_inverse_dynamics(rocr6):

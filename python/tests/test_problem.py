@@ -48,13 +48,32 @@ def test_per_function_differences_and_overrides():
 
 def test_user_jacobians():
     # Analytic Jacobians (columns x, v, u, t) give the per-function derivatives ("ad").
+    def counted(prob):
+        ph = prob.phases[0]
+        f, calls = ph.dynamics, {"f": 0, "jac": 0}
+
+        def dynamics(x, u, p, t):
+            calls["f"] += 1
+            return f(x, u, p, t)
+        ph.dynamics = dynamics
+        return ph, calls
     prob = twins.block_move()
-    ph = prob.phases[0]
-    ph.dynamics_jacobian = lambda x, u, p, t: [[0, 1, 0, 0], [0, 0, 1, 0]]
+    ph, exact_calls = counted(prob)
+
+    def dynamics_jacobian(x, u, p, t):
+        exact_calls["jac"] += 1
+        return [[0, 1, 0, 0], [0, 0, 1, 0]]
+    ph.dynamics_jacobian = dynamics_jacobian
     ph.lagrange_jacobian = lambda x, u, p, t: [[0, 0, 2 * u[0], 0]]
     exact = prob.solve({"intervals": 10, "derivatives": "ad"})
-    fd = twins.block_move().solve({"intervals": 10, "derivatives": "ad"})
+    fd_prob = twins.block_move()
+    _, fd_calls = counted(fd_prob)
+    fd = fd_prob.solve({"intervals": 10, "derivatives": "ad"})
     assert exact.success and exact.objective == pytest.approx(fd.objective, rel=1e-9)
+    # The solve used the callables: one dynamics call per Jacobian instead of the 2 x 4 + 1 of
+    # central differences.
+    assert exact_calls["jac"] > 0
+    assert exact_calls["f"] < 0.5 * fd_calls["f"], (exact_calls, fd_calls)
     ph.dynamics_jacobian = lambda x, u, p, t: [[0, 1, 0], [0, 0, 1]]
     with pytest.raises(sotp.InputError, match="dynamics Jacobian: expected 2 x 4 = 8 value"):
         prob.solve({"derivatives": "ad"})
@@ -130,6 +149,26 @@ def test_wrong_output_size_names_the_function():
     prob.phases[0].dynamics = lambda x, u, p, t: [x[1]]
     with pytest.raises(sotp.InputError, match="phase 'block' dynamics: expected 2 value"):
         prob.solve()
+
+
+def test_wrong_output_size_during_the_solve_is_an_input_error():
+    prob = twins.block_move()
+    calls = []
+
+    def dynamics(x, u, p, t):  # right at the guess, wrong later
+        calls.append(1)
+        return [x[1], u[0]] if len(calls) < 50 else [x[1]]
+    prob.phases[0].dynamics = dynamics
+    with pytest.raises(sotp.InputError, match="phase 'block' dynamics: expected 2 value"):
+        prob.solve()
+
+
+def test_phase_sizes_are_bounded_before_allocation():
+    for field, value in [("nx", 10**9), ("nu", -1), ("np", 2**70), ("nx", 2.5), ("nx", True)]:
+        prob = twins.block_move()
+        setattr(prob.phases[0], field, value)
+        with pytest.raises(sotp.InputError, match=rf"phase 'block'\.{field}: "):
+            prob.solve()
 
 
 def test_bad_bounds_and_config_name_the_field():

@@ -60,6 +60,9 @@ def test_bad_input_names_the_key():
         sotp.solve({"problem": "no-such-problem"})
     with pytest.raises(sotp.InputError, match="solver.name"):
         sotp.solve(CONFIG, {"solver.name": "snopt"})
+    # A flat dotted key in a config dict would pass the key check and be read by nothing.
+    with pytest.raises(sotp.InputError, match=r"key 'solver.name' contains a '\.'"):
+        sotp.solve(dict(CONFIG, **{"solver.name": "nlopt-slsqp"}))
     assert "brachistochrone" in sotp.problems()
 
 

@@ -50,6 +50,13 @@ void ValidateOcpSolveOptions(const OcpSolveOptions& options) {
     throw InputError("time_budget_s: must be > 0 (or inf), got " +
                      std::to_string(options.time_budget_s));
   }
+  // Each interval is split into at most this many pieces per refinement iteration.
+  constexpr int kMaxNewPoints = 1000;
+  const int new_points = options.refinement.max_new_points_per_interval;
+  if (options.refine && (new_points < 1 || new_points > kMaxNewPoints)) {
+    throw InputError("mesh_refinement.max_new_points_per_interval: must be in [1, " +
+                     std::to_string(kMaxNewPoints) + "], got " + std::to_string(new_points));
+  }
 }
 
 OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) {

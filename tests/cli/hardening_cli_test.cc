@@ -37,16 +37,22 @@ class Hardening : public sotp::testing::CliTest {
   RunResult ExpectBadInput(const std::string& command, const std::string& config,
                            const std::string& needle, std::vector<std::string> extra = {}) {
     std::vector<std::string> a = {command, config};
-    if (std::find(extra.begin(), extra.end(), "--out") == extra.end()) {
-      a.insert(a.end(), {"--out", Out()});
-    }
+    const auto given = std::find(extra.begin(), extra.end(), "--out");
+    // The directory the run would write: the caller's --out, else the default.
+    const std::string out = given == extra.end() || given + 1 == extra.end() ? Out() : *(given + 1);
+    if (given == extra.end()) a.insert(a.end(), {"--out", Out()});
     if (command == "plan") a.push_back("--no-plots");
     a.insert(a.end(), extra.begin(), extra.end());
+    std::error_code ec;
+    const bool existed = out.empty() || fs::exists(out, ec);
     RunResult r = RunSotp(a);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in:\n"
                                                         << r.output;
-    EXPECT_FALSE(fs::exists(Out())) << "bad input must not write anything";
+    // Nothing is created (what existed before, a file given as --out or /proc, stays as it is).
+    if (!existed) {
+      EXPECT_FALSE(fs::exists(out, ec)) << out << ": bad input must not write anything";
+    }
     return r;
   }
   RunResult PlanBad(const std::string& needle, const std::vector<std::string>& sets) {
@@ -92,7 +98,8 @@ TEST_F(Hardening, PlanSizesAboveTheMemoryBudget) {
           {"pp.max_nodes=100000000"});
   PlanBad("pp.max_nodes = 10: must exceed the 20 initial nodes of pp.intervals = 19",
           {"pp.max_nodes=10"});
-  PlanBad("tp.grid_per_phase = 1e+08: the trajectory-planning NLP", {"tp.grid_per_phase=1e8"});
+  PlanBad("tp.grid_per_phase = 1e+08: the convex trajectory-planning NLP",
+          {"tp.grid_per_phase=1e8"});
   PlanBad("tp.intervals_per_phase = 1e+08", {"tp.formulation=full", "tp.intervals_per_phase=1e8"});
 }
 
@@ -265,6 +272,63 @@ TEST_F(Hardening, AliasExpansionIsBounded) {
             std::to_string(k - 1) + ", q: *a" + std::to_string(k - 1) + "}\n";
   }
   ExpectBadInput("solve", WriteConfig(yaml), "keys after alias expansion");
+}
+
+// A key written flat ("solver.name" at the top level) would pass the key check and then be read
+// by no getter (the run would silently use the default solver).
+TEST_F(Hardening, DottedKeyNamesAreRefused) {
+  ExpectBadInput("solve", WriteConfig("problem: block-move\n\"solver.name\": nlopt-slsqp\n"),
+                 "key 'solver.name' contains a '.'; write it nested (solver: {name: ...})");
+  ExpectBadInput("plan", WriteConfig(std::string(kCircle) + "tp: {\"limits.velocity\": 1}\n"),
+                 "key 'tp.limits.velocity' contains a '.'");
+}
+
+// --set key=null is YAML's null (as in a file), not the string "null".
+TEST_F(Hardening, NullOverrideIsNull) {
+  const RunResult r = RunSotp({"solve",
+                               WriteConfig("problem: block-move\nintervals: 10\n"
+                                           "mesh_refinement: {tolerance: 1e-3}\n"),
+                               "--out", Out(), "--set", "mesh_refinement=null"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("refinement"), std::string::npos) << r.output;
+}
+
+// The formulation compare_formulations solves is estimated too (the full form on a fine grid
+// would need 547 GB while the convex plan is small).
+TEST_F(Hardening, ComparisonFormulationIsBudgeted) {
+  PlanBad("tp.intervals_per_phase = 100000: the full trajectory-planning NLP of "
+          "compare_formulations",
+          {"tp.intervals_per_phase=100000", "compare_formulations=true"});
+}
+
+// Every bench cell and the reference mesh are estimated before any solve.
+TEST_F(Hardening, BenchCellsAreBudgeted) {
+  const std::string head =
+      "problems: [block-move]\ntranscriptions: [trapezoidal]\nsolvers: [ipopt]\n";
+  ExpectBadInput("bench", WriteConfig(head + "intervals: [10, 1000000]\n"),
+                 "intervals = 1e+06: the trapezoidal NLP of block-move would have about");
+  ExpectBadInput("bench",
+                 WriteConfig(head + "intervals: [10]\nreference: {source: fine-mesh, "
+                                    "intervals: 100000000}\n"),
+                 "reference.intervals = 1e+08: the reference NLP of block-move");
+  ExpectBadInput("bench", WriteConfig(head + "intervals: [100000000]\n"),
+                 "intervals[0]: expected an integer in [1, 1000000], got '100000000'");
+}
+
+// --max-time 0 is a value, not "no flag".
+TEST_F(Hardening, MaxTimeZeroIsRefused) {
+  ExpectBadInput("solve", WriteConfig(kBlockMove),
+                 "--max-time: must be a positive number of seconds, got 0", {"--max-time", "0"});
+  ExpectBadInput("plan", WriteConfig(kCircle),
+                 "--max-time: must be a positive number of seconds, got 0", {"--max-time", "0"});
+}
+
+TEST_F(Hardening, RefinementSplitCapIsChecked) {
+  for (const char* v : {"0", "-5", "1000001"}) {
+    SolveBad("mesh_refinement.max_new_points_per_interval: must be in [1, 1000]",
+             {"mesh_refinement.tolerance=1e-6",
+              std::string("mesh_refinement.max_new_points_per_interval=") + v});
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ if(SOTP_WITH_IPOPT)
       $<$<BOOL:${SOTP_BUILD_PYTHON}>:-DPYTHON=${Python3_EXECUTABLE}>
       $<$<BOOL:${SOTP_BUILD_PYTHON}>:-DPYTHON_INSTALL_DIR=${SOTP_PYTHON_INSTALL_DIR}>
       -DSANITIZE=${SOTP_SANITIZE}
+      "-DPYTHON_ENV=${SOTP_PYTHON_SANITIZE_ENV}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
   set_tests_properties(install_consumer PROPERTIES LABELS "install" TIMEOUT 180)
 endif()

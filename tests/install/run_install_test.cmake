@@ -91,7 +91,8 @@ r = sotp.solve({'problem': {'plugin': '${WORK_DIR}/plugin/libmyocp.so',
 assert r.status == 'solved' and abs(r.objective - 2) < 2e-4, r
 print('python package: OK,', sotp.__file__, r)
 ")
-  run("python package" ${CMAKE_COMMAND} -E env PYTHONPATH=${site} ${PYTHON}
+  # PYTHON_ENV: the ASan runtime preload under make sanitize (CMakeLists.txt), else empty.
+  run("python package" ${CMAKE_COMMAND} -E env PYTHONPATH=${site} ${PYTHON_ENV} ${PYTHON}
       ${WORK_DIR}/check_python.py)
   message(STATUS "${last_output}")
   if(NOT last_output MATCHES "python package: OK")

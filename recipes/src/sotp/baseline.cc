@@ -77,6 +77,10 @@ BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
                            const Eigen::VectorXd& q0, const BaselineOptions& options,
                            std::ostream* progress) {
   BaselineResult result;
+  // One deadline for both variants: the run's own (options.tp.time_budget_s, what the caller
+  // has left) counts from here; every TP solve gets what is left of it.
+  const auto run_start = Clock::now();
+  auto left = [&] { return options.tp.time_budget_s - Since(run_start); };
   const double L = path->length();
   const Eigen::Matrix3d R0 = models::tool_pose<double>(*model, q0).R;
   auto uniform = [&](int nodes) {
@@ -88,8 +92,10 @@ BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
                    internal::IntervalPathErrors* errors) {
     const auto t0 = Clock::now();
     const PathPlanningResult pp = IkNodes(*model, *path, orientation, q0, nodes, options.qmax);
+    TrajectoryPlanningOptions tp_options = options.tp;
+    tp_options.time_budget_s = std::max(1e-3, left());
     const TrajectoryPlanningResult tp =
-        PlanTrajectory(model, path, orientation, pp, options.tp, nullptr);
+        PlanTrajectory(model, path, orientation, pp, tp_options, nullptr);
     // The path error of the joint path the TP follows, by the PP's definition at the PP's points
     // (path_error.h): with the reduced TP that is the executed path itself.
     const internal::IntervalPathErrors e = internal::MeasurePathErrors(
@@ -136,8 +142,9 @@ BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
       result.message = "converged in " + std::to_string(it) + " TP solves";
       break;
     }
-    if (Since(start) > options.max_time_s) {
-      result.message = "stopped: time budget of " + std::to_string(options.max_time_s) +
+    if (Since(start) > options.max_time_s || left() <= 0) {
+      result.message = "stopped: time budget of " +
+                       std::to_string(std::min(options.max_time_s, options.tp.time_budget_s)) +
                        " s used after " + std::to_string(it) + " TP solves";
       break;
     }
@@ -155,6 +162,12 @@ BaselineResult RunBaseline(std::shared_ptr<const models::RobotModel> model,
       break;
     }
     const Mesh next = Mesh::FromPoints(nodes).Split(pieces);
+    if (static_cast<int>(next.tau.size()) > options.max_nodes) {
+      result.message = "stopped: refinement would need " + std::to_string(next.tau.size()) +
+                       " nodes, above max_nodes = " + std::to_string(options.max_nodes) +
+                       ", after " + std::to_string(it) + " TP solves";
+      break;
+    }
     nodes.resize(next.tau.size());
     for (size_t k = 0; k < nodes.size(); ++k) nodes[k] = next.tau[k] * L;
   }

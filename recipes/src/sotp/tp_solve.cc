@@ -99,21 +99,37 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   const Solution sol = cp->Reconstruct(x);
   r.objective = cp->Objective(x);
   const double duration = sol.phases.empty() ? 0.0 : sol.phases.back().tf - sol.phases[0].t0;
-  if (c.check_out) {
-    CheckSamples(c, duration, c.options.check_period_s, "tp.check_period_s");
-    PlannedTrajectory dense;
-    std::vector<double> kt, kv;
-    double cruise = 0.0;
-    extract(sol, c.options.check_period_s, &dense, &kt, &kv, &cruise);
-    *c.check_out = CheckLimitsDense(c, dense, kt);
-  }
+  // A failed solve's iterate may be arbitrarily slow: when sampling it would exceed the budget,
+  // the result keeps the solver's status and says so instead of becoming a sample-budget error.
+  auto sample = [&] {
+    if (c.check_out) {
+      CheckSamples(c, duration, c.options.check_period_s, "tp.check_period_s");
+      PlannedTrajectory dense;
+      std::vector<double> kt, kv;
+      double cruise = 0.0;
+      extract(sol, c.options.check_period_s, &dense, &kt, &kv, &cruise);
+      *c.check_out = CheckLimitsDense(c, dense, kt);
+    }
+    CheckSamples(c, duration, c.options.sample_period_s,
+                 "sample_period_s (sotp plan: execution.servo_period_s)");
+    extract(sol, c.options.sample_period_s, &r.trajectory, &r.key_times, &r.key_speeds,
+            &r.cruise_speed_mm_s);
+  };
   PlannedTrajectory tr;  // at the collocation points: node, midpoint, node, ...
   std::vector<double> key_times, key_speeds;
   extract(sol, 0.0, &tr, &key_times, &key_speeds, &r.cruise_speed_mm_s);
-  CheckSamples(c, duration, c.options.sample_period_s,
-               "sample_period_s (sotp plan: execution.servo_period_s)");
-  extract(sol, c.options.sample_period_s, &r.trajectory, &r.key_times, &r.key_speeds,
-          &r.cruise_speed_mm_s);
+  if (r.solved) {
+    sample();
+  } else {
+    try {
+      sample();
+    } catch (const SampleBudgetExceeded& e) {
+      r.message += "; its iterate was not sampled: " + std::string(e.what());
+      r.trajectory = tr;
+      r.key_times = key_times;
+      r.key_speeds = key_speeds;
+    }
+  }
   r.duration_s = r.trajectory.duration();
   // Energy by Simpson's rule over each interval's node, midpoint, node.
   for (int i = 0; i + 2 < tr.samples(); i += 2) {

@@ -24,10 +24,13 @@
 namespace sotp::recipes {
 
 struct BaselineOptions {
-  int initial_nodes = 20;          ///< uniform nodes of the first mesh (as PP)
-  int uniform_nodes = 19;          ///< nodes of the uniform variant (b), < 20
-  int max_iterations = 8;          ///< full TP solves in (a) at most
-  double max_time_s = 600;         ///< wall-time budget of (a); stops (unconverged) above it
+  int initial_nodes = 20;   ///< uniform nodes of the first mesh (as PP)
+  int uniform_nodes = 19;   ///< nodes of the uniform variant (b), < 20
+  int max_iterations = 8;   ///< full TP solves in (a) at most
+  double max_time_s = 600;  ///< wall-time budget of (a); stops (unconverged) above it
+  /// Nodes a refined mesh may have (as pp.max_nodes); a refinement that needs more stops
+  /// unconverged instead of building that TP.
+  int max_nodes = 2000;
   double tol_joint_rad = 1e-3;     ///< δ1, as PP
   double tol_cartesian_mm = 2e-3;  ///< δ2, as PP
   int error_samples = 16;          ///< uniform samples per interval of the Cartesian error, as PP
