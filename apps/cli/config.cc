@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sotp/core/errors.h"
+#include "sotp/core/files.h"
 
 namespace sotp::cli {
 
@@ -186,15 +187,8 @@ Config Config::Parse(const std::string& text, const std::vector<std::string>& se
 }
 
 Config Config::Load(const std::string& path, const std::vector<std::string>& sets) {
-  std::error_code ec;
-  const auto st = std::filesystem::status(path, ec);
-  if (std::filesystem::is_directory(st)) {
-    throw InputError("config: '" + path + "' is a directory, expected a YAML file");
-  }
-  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    throw InputError("config: '" + path +
-                     "' is not a regular file (a device, socket or pipe), "
-                     "expected a YAML file");
+  if (const std::string why = IrregularFileReason(path); !why.empty()) {
+    throw InputError("config: '" + path + "' " + why + ", expected a YAML file");
   }
   std::ifstream in(path);
   if (!in) throw InputError("config: cannot read '" + path + "'");

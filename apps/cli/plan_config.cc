@@ -214,7 +214,7 @@ void LoadPathPlanning(const Config& cfg, PlanSetup* s) {
   o.max_iterations = PositiveInt(cfg, "pp.max_iterations", o.max_iterations);
   o.max_nodes = PositiveInt(cfg, "pp.max_nodes", o.max_nodes);
   if (o.max_nodes < o.initial_intervals + 1) {
-    throw InputError("pp.max_nodes = " + std::to_string(o.max_nodes) + ": must exceed the " +
+    throw InputError("pp.max_nodes = " + std::to_string(o.max_nodes) + ": must be at least the " +
                      std::to_string(o.initial_intervals + 1) +
                      " initial nodes of pp.intervals = " + std::to_string(o.initial_intervals));
   }

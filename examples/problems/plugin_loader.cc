@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "sotp/core/errors.h"
+#include "sotp/core/files.h"
 #include "sotp/examples/problem_plugin.h"
 
 namespace sotp::examples {
@@ -22,6 +23,10 @@ std::vector<BuiltinProblem> LoadAll(const std::string& path) {
   void*& handle = handles[path];
   if (handle == nullptr) {
     std::error_code ec;
+    if (const std::string why = IrregularFileReason(path); !why.empty()) {
+      handles.erase(path);
+      throw InputError(where + why + ", expected a shared library");
+    }
     if (!std::filesystem::is_regular_file(path, ec)) {
       handles.erase(path);
       throw InputError(where + "no such file");

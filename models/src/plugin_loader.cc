@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "sotp/core/errors.h"
+#include "sotp/core/files.h"
 #include "sotp/models/plugin.h"
 #include "sotp/models/registry.h"
 
@@ -18,6 +19,10 @@ std::shared_ptr<const RobotModel> LoadModelPlugin(const std::string& path) {
   std::lock_guard<std::mutex> lock(mutex);
   void*& handle = handles[path];
   if (handle == nullptr) {
+    if (const std::string why = IrregularFileReason(path); !why.empty()) {
+      handles.erase(path);
+      throw InputError("model plugin '" + path + "': " + why + ", expected a shared library");
+    }
     // A bare file name would make dlopen search the library path; make it relative instead.
     const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
     handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);

@@ -157,7 +157,9 @@ def plan(config: ConfigLike, overrides: Optional[Mapping[str, Any]] = None, *,
         log: called with each progress line; default: the "sotp" logger at INFO.
 
     Raises:
-        sotp.InputError: a bad key or value (the message names it), before any work.
+        sotp.InputError: a bad key or value (the message names it), before any work; or, for
+            input only the plan itself can judge (e.g. a tp.cruise_speed_mm_s the limits do not
+            allow on the key nodes path planning found), after path planning.
         KeyboardInterrupt: Ctrl-C during the run (the solve stops at its next iteration).
     """
     source, is_path = _source(config)

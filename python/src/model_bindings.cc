@@ -2,6 +2,8 @@
 // dynamics on numpy arrays; every function also takes a batch of N configurations as (N, n).
 #include <pybind11/stl.h>
 
+#include <Eigen/LU>  // determinant
+
 #include <limits>
 #include <memory>
 
@@ -190,6 +192,16 @@ or a batch (N, n); the result is then stacked along a first axis of length N.)")
               }
               for (int i = 0; i < 3; ++i)
                 for (int k = 0; k < 3; ++k) target.R(i, k) = r.at(i, k);
+              // Bad input, not an IK miss: a rotation must be one.
+              if (!target.R.allFinite()) throw InputError("rotation: must be finite");
+              const double off = (target.R * target.R.transpose() - Eigen::Matrix3d::Identity())
+                                     .cwiseAbs()
+                                     .maxCoeff();
+              if (off > 1e-6 || target.R.determinant() < 0) {
+                throw InputError(
+                    "rotation: not a rotation matrix (|R R^T - I| = " + std::to_string(off) +
+                    ", det R = " + std::to_string(target.R.determinant()) + ")");
+              }
             }
             const Eigen::VectorXd seed = q_seed.is_none() ? Eigen::VectorXd::Zero(m.dof()).eval()
                                                           : ToVector(q_seed, "q_seed", m.dof());

@@ -191,8 +191,15 @@ TrajectoryGuess Guess(py::handle g, int nx, int nu, const std::string& what) {
                        std::to_string(n) + ")");
     }
     Eigen::MatrixXd m(n, k);
-    for (Eigen::Index j = 0; j < k; ++j)
-      for (int i = 0; i < n; ++i) m(i, j) = a.at(j, i);
+    for (Eigen::Index j = 0; j < k; ++j) {
+      for (int i = 0; i < n; ++i) {
+        m(i, j) = a.at(j, i);
+        if (!std::isfinite(m(i, j))) {
+          throw InputError(what + " " + name + "[" + std::to_string(j) + ", " + std::to_string(i) +
+                           "]: must be finite, got " + std::to_string(m(i, j)));
+        }
+      }
+    }
     return m;
   };
   guess.x = samples(parts[1], nx, "x");
@@ -255,8 +262,17 @@ Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
     if (std::isfinite(b.lower) && std::isfinite(b.upper)) return 0.5 * (b.lower + b.upper);
     return std::isfinite(b.lower) ? b.lower + 1.0 : std::isfinite(b.upper) ? b.upper - 1.0 : 0.0;
   };
-  ph.t0_guess = p.attr("t0_guess").is_none() ? middle(ph.t0) : p.attr("t0_guess").cast<double>();
-  ph.tf_guess = p.attr("tf_guess").is_none() ? middle(ph.tf) : p.attr("tf_guess").cast<double>();
+  auto time_guess = [&](const char* key, const EndpointBounds& b) {
+    const py::object v = p.attr(key);
+    if (v.is_none()) return middle(b);
+    const double t = v.cast<double>();
+    if (!std::isfinite(t)) {
+      throw InputError(where + "." + key + ": must be finite, got " + std::to_string(t));
+    }
+    return t;
+  };
+  ph.t0_guess = time_guess("t0_guess", ph.t0);
+  ph.tf_guess = time_guess("tf_guess", ph.tf);
   auto finite_or = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     Eigen::VectorXd v(a.size());
     for (Eigen::Index i = 0; i < a.size(); ++i) {

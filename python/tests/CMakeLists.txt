@@ -9,7 +9,7 @@ set(SOTP_PYTEST_ENV
     $<$<TARGET_EXISTS:sotp_rocr6>:SOTP_ROCR6_PLUGIN=$<TARGET_FILE:sotp_rocr6>>
     PYTHONDONTWRITEBYTECODE=1
     ${SOTP_PYTHON_SANITIZE_ENV})
-set(SOTP_PYTEST_MIN_TESTS 63)
+set(SOTP_PYTEST_MIN_TESTS 64)
 foreach(name model plan solve problem interrupt examples)
   add_test(NAME python.pytest.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider

@@ -100,6 +100,16 @@ def test_jacobian_linear_rows_are_fk_derivatives(rocr6):
         np.testing.assert_allclose(J[:3, i], dp_m, atol=1e-8)
 
 
+def test_ik_refuses_a_matrix_that_is_no_rotation(rocr6):
+    p, R = rocr6.fk(Q)
+    with pytest.raises(sotp.InputError, match="rotation: must be finite"):
+        rocr6.ik(p, np.full((3, 3), np.nan))
+    with pytest.raises(sotp.InputError, match="rotation: not a rotation matrix"):
+        rocr6.ik(p, 2 * R)
+    with pytest.raises(sotp.InputError, match="rotation: not a rotation matrix"):
+        rocr6.ik(p, -R)  # det -1: a reflection
+
+
 def test_ik_recovers_a_configuration(rocr6):
     p, R = rocr6.fk(Q)
     r = rocr6.ik(p, R, q_seed=np.asarray(Q) + 0.05)

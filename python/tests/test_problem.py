@@ -133,6 +133,16 @@ def test_trajectory_guess_at_the_optimum_needs_few_iterations():
     prob.phases[0].guess = (t, np.zeros((11, 3)), np.zeros((11, 1)))
     with pytest.raises(sotp.InputError, match=r"guess x: expected shape \(11, 2\)"):
         prob.solve()
+    x = np.zeros((11, 2))
+    x[3, 0] = np.nan
+    prob.phases[0].guess = (t, x, np.zeros((11, 1)))
+    with pytest.raises(sotp.InputError, match=r"guess x\[3, 0\]: must be finite"):
+        prob.solve()
+    free = twins.block_move()
+    free.phases[0].tf = (0.5, 2.0)
+    free.phases[0].tf_guess = np.nan
+    with pytest.raises(sotp.InputError, match=r"phase 'block'\.tf_guess: must be finite"):
+        free.solve()
 
 
 def test_maximize_reports_the_maximized_value():

@@ -87,13 +87,7 @@ OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) 
       report.projection_iterations += pr.iterations;
       nlp.set_initial_point(pr.x);
     }
-    // What is left of the budget, at least 1 ms: a spent budget still ends in a max-time result.
-    SolverOptions budgeted = so;
-    const double used =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    budgeted.max_wall_time_s =
-        std::min(so.max_wall_time_s, std::max(1e-3, options.time_budget_s - used));
-    report.result = solver->Solve(nlp, budgeted);
+    report.result = solver->Solve(nlp, WithDeadline(so, options.time_budget_s, start));
     report.total_iterations += report.result.iterations;
     report.total_solve_time_s += report.result.wall_time_s;
     report.total_eval_time_s += report.result.eval_time_s;

@@ -69,8 +69,13 @@ std::string Bounds(const Ipopt::RegisteredOption& option, bool integer) {
 void CheckOutputFile(const std::string& key, const std::string& file) {
   std::error_code ec;
   const bool existed = std::filesystem::exists(file, ec);
-  if (std::filesystem::is_directory(file, ec)) {
+  // A FIFO would block the probe (and Ipopt) until a reader appears (/dev/null is fine).
+  const auto type = std::filesystem::status(file, ec).type();
+  if (type == std::filesystem::file_type::directory) {
     throw InputError(Prefix(key, file) + "is a directory, expected a file name");
+  }
+  if (type == std::filesystem::file_type::fifo || type == std::filesystem::file_type::socket) {
+    throw InputError(Prefix(key, file) + "is a pipe or socket, expected a file name");
   }
   std::FILE* f = std::fopen(file.c_str(), "a");
   if (!f) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -127,6 +128,15 @@ bool ParseSolveStatus(const std::string& name, SolveStatus* status) {
     }
   }
   return false;
+}
+
+SolverOptions WithDeadline(const SolverOptions& options, double budget_s,
+                           std::chrono::steady_clock::time_point start) {
+  SolverOptions o = options;
+  const double used =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  o.max_wall_time_s = std::min(options.max_wall_time_s, std::max(1e-3, budget_s - used));
+  return o;
 }
 
 std::string ToString(SolverOptions::Hessian hessian) {

@@ -4,6 +4,7 @@
 // exit 1 promises and a message naming the key; resource budgets and the wall-time budget stop
 // runs that would grow without bound. Each case runs in well under a few seconds.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -96,7 +97,7 @@ TEST_F(Hardening, PlanSizesAboveTheMemoryBudget) {
   PlanBad("pp.intervals = 1e+07", {"pp.max_nodes=100000000", "pp.intervals=10000000"});
   PlanBad("pp.max_nodes = 1e+08: the path-planning NLP at pp.max_nodes nodes",
           {"pp.max_nodes=100000000"});
-  PlanBad("pp.max_nodes = 10: must exceed the 20 initial nodes of pp.intervals = 19",
+  PlanBad("pp.max_nodes = 10: must be at least the 20 initial nodes of pp.intervals = 19",
           {"pp.max_nodes=10"});
   PlanBad("tp.grid_per_phase = 1e+08: the convex trajectory-planning NLP",
           {"tp.grid_per_phase=1e8"});
@@ -207,6 +208,17 @@ TEST_F(Hardening, DirectoriesAndDevicesAsFiles) {
     EXPECT_NE(r.output.find(name + "': is a directory, expected a file"), std::string::npos)
         << r.output;
   }
+  // Plugins: a directory or a device is not handed to dlopen.
+  fs::create_directories(dir_ / "lib.so");
+  ExpectBadInput("solve", WriteConfig("problem: {plugin: lib.so}\n"),
+                 "lib.so': is a directory, expected a shared library");
+  ExpectBadInput("solve", WriteConfig("problem: {plugin: /dev/zero}\n"),
+                 "'/dev/zero': is not a regular file (a device, socket or pipe), expected a "
+                 "shared library");
+  const RunResult r = RunSotp({"model", (dir_ / "lib.so").string(), "--info"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("lib.so': is a directory, expected a shared library"), std::string::npos)
+      << r.output;
 }
 
 // A coordinate at 1e308 made an open path "closed" (differences overflow).
@@ -257,6 +269,11 @@ TEST_F(Hardening, IpoptOptionsNamedBeforeTheSolve) {
   PlanBad("Ipopt option 'output_file' = '/proc/x/y'", {"solver.options.output_file=/proc/x/y"});
   SolveBad("'output_file' = '" + dir_.string() + "': is a directory",
            {"solver.options.output_file=" + dir_.string()});
+  // A FIFO would block the probe until a reader appears.
+  const std::string fifo = (dir_ / "fifo").string();
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  SolveBad("'output_file' = '" + fifo + "': is a pipe or socket",
+           {"solver.options.output_file=" + fifo});
   // A writable output_file is accepted, and the probe leaves no file behind.
   const RunResult r = RunSotp({"solve", WriteConfig(kBlockMove), "--out", Out(), "--set",
                                "solver.options.output_file=" + (dir_ / "ipopt.out").string()});

@@ -13,6 +13,7 @@
 
 #include "internal/checks.h"
 #include "internal/yaml_util.h"
+#include "sotp/core/files.h"
 #include "sotp/recipes/path_config.h"
 
 namespace sotp::recipes {
@@ -105,14 +106,8 @@ std::unique_ptr<Path> MakePath(const PathConfig& config) {
 }
 
 std::vector<Eigen::Vector3d> ReadWaypointsCsv(const std::string& filename) {
-  std::error_code ec;
-  const auto st = std::filesystem::status(filename, ec);
-  if (std::filesystem::is_directory(st)) {
-    internal::Fail("path.file", "'" + filename + "'", "is a directory, expected a CSV file");
-  }
-  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    internal::Fail("path.file", "'" + filename + "'",
-                   "is not a regular file (a device, socket or pipe), expected a CSV file");
+  if (const std::string why = IrregularFileReason(filename); !why.empty()) {
+    internal::Fail("path.file", "'" + filename + "'", why + ", expected a CSV file");
   }
   std::ifstream in(filename);
   if (!in) internal::Fail("path.file", "'" + filename + "'", "cannot be opened");

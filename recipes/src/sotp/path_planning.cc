@@ -276,10 +276,8 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
                                    [&](CollocationProblem& c, Nlp& nlp) {
                                      AddPathRows(c, nlp, pose, pose_names, L, qf.has_value());
                                    });
-    SolverOptions budgeted = solver_options;  // at least 1 ms: a spent budget ends max-time
-    budgeted.max_wall_time_s = std::min(solver_options.max_wall_time_s,
-                                        std::max(1e-3, options.time_budget_s - Since(start)));
-    const SolveResult r = solver->Solve(cp->nlp(), budgeted);
+    const SolveResult r =
+        solver->Solve(cp->nlp(), WithDeadline(solver_options, options.time_budget_s, start));
     result.solve_time_s += r.wall_time_s;
     result.total_solver_iterations += r.iterations;
     result.solved = r.success();

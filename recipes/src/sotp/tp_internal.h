@@ -153,8 +153,6 @@ using TpExtractor = std::function<void(const Solution&, double period, PlannedTr
                                        std::vector<double>* key_times,
                                        std::vector<double>* key_speeds, double* cruise_speed)>;
 
-/// Sample times of one phase: its collocation points, or every `period` s; the phase start is
-/// skipped for all but the first phase (it equals the previous phase's end).
 /// A sampled trajectory would exceed options.max_samples (PlanTrajectory reports it as an
 /// unsolved TP with status sample-budget).
 struct SampleBudgetExceeded : std::runtime_error {
@@ -164,6 +162,8 @@ struct SampleBudgetExceeded : std::runtime_error {
 /// exceeds c.options.max_samples (period_s <= 0: the collocation points, never).
 void CheckSamples(const TpContext& c, double duration_s, double period_s, const char* key);
 
+/// Sample times of one phase: its collocation points, or every `period` s; the phase start is
+/// skipped for all but the first phase (it equals the previous phase's end).
 std::vector<double> PhaseSampleTimes(const PhaseSolution& ps, double period, bool first);
 /// The same for a time span [t0, tf] and period > 0: the global grid k * period inside it, then
 /// tf, and t0 first if `first`.

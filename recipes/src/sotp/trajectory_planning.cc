@@ -137,12 +137,7 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
 namespace internal {
 
 SolverOptions TpContext::Budgeted(const SolverOptions& o) const {
-  SolverOptions b = o;
-  const double used =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // At least a millisecond: a spent budget still ends in a (failed, max-time) solve result.
-  b.max_wall_time_s = std::min(o.max_wall_time_s, std::max(1e-3, options.time_budget_s - used));
-  return b;
+  return WithDeadline(o, options.time_budget_s, start);
 }
 
 void CheckSamples(const TpContext& c, double duration_s, double period_s, const char* key) {

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <string>
@@ -93,6 +94,11 @@ struct SolverOptions {
   /// Returns "" if the options are consistent, otherwise a message naming the field and value.
   std::string Validate() const;
 };
+
+/// `options` with max_wall_time_s cut to what is left of a run-wide budget of `budget_s` seconds
+/// counted from `start`, at least 1 ms (a spent budget still ends in a kMaxTime result).
+SolverOptions WithDeadline(const SolverOptions& options, double budget_s,
+                           std::chrono::steady_clock::time_point start);
 
 /// "exact" or "limited-memory".
 std::string ToString(SolverOptions::Hessian hessian);
