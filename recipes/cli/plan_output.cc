@@ -223,6 +223,18 @@ json TpJson(const PlanSetup& s, const std::optional<recipes::TrajectoryPlanningR
                       {"where", tp->max_limit_label},
                       {"within_limits", tp->max_limit_ratio <= 1 + kRatioSlack},
                       {"min_bound_factor", JsonNumber(tp->limit_scale_min)}};
+  if (tp->jerk_path.used) {
+    const recipes::JerkPathReport& jp = tp->jerk_path;
+    j["jerk_path"] = {{"pieces", jp.pieces},
+                      {"refinements", jp.refinements},
+                      {"cartesian_error_mm", JsonNumber(jp.cartesian_mm)},
+                      {"joint_error_rad", JsonNumber(jp.joint_rad)},
+                      {"first_error_ratio", JsonNumber(jp.first_ratio)},
+                      {"error_ratio", JsonNumber(jp.ratio)},
+                      {"tol_cartesian_mm", JsonNumber(jp.tol_cartesian_mm)},
+                      {"tol_joint_rad", JsonNumber(jp.tol_joint_rad)},
+                      {"time_s", jp.time_s}};
+  }
   j["solve_time_s"] = tp->solve_time_s;
   j["eval_time_s"] = tp->eval_time_s;
   j["total_time_s"] = tp->total_time_s;

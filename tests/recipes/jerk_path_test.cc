@@ -13,13 +13,12 @@
 namespace sotp::recipes::internal {
 namespace {
 
-// Cubic Hermite pieces of q(s) = sin(s / 10) (one joint) on [0, 40] mm, as the PP hands them
-// over: exact values and slopes at the nodes, C1 only.
-std::vector<PpCubic> HermiteOfSine(int pieces) {
+// Cubic Hermite pieces of q(s) (one joint) on [0, 40] mm, as the PP hands them over: exact
+// values and slopes at the nodes, C1 only.
+template <typename F, typename DF>
+std::vector<PpCubic> HermiteOf(F f, DF df, int pieces) {
   std::vector<PpCubic> out;
   const double L = 40.0, h = L / pieces;
-  auto f = [](double s) { return std::sin(s / 10); };
-  auto df = [](double s) { return std::cos(s / 10) / 10; };
   for (int k = 0; k < pieces; ++k) {
     const double a = k * h, b = a + h;
     PpCubic c;
@@ -34,6 +33,11 @@ std::vector<PpCubic> HermiteOfSine(int pieces) {
     out.push_back(c);
   }
   return out;
+}
+
+std::vector<PpCubic> HermiteOfSine(int pieces) {
+  return HermiteOf([](double s) { return std::sin(s / 10); },
+                   [](double s) { return std::cos(s / 10) / 10; }, pieces);
 }
 
 TEST(JerkPath, C2SplineInterpolatesTheNodesAndMidpointsAndIsC2) {
@@ -82,6 +86,62 @@ TEST(JerkPath, C2SplineInterpolatesTheNodesAndMidpointsAndIsC2) {
             << "\n";
   EXPECT_LT(to_f, bound);
   EXPECT_LT(to_pp, 0.2 * bound);
+}
+
+// FitC2JointPath on a path whose curvature jumps at s = 20 mm (q = (s - 20)^2 / 200 beyond it,
+// 0 before: C1, as a blend between a line and an arc): the spline through nodes and midpoints
+// cannot follow the jump and strays from the PP path next to it; the intervals above the
+// tolerance get more knots until none is, the others keep 2 pieces, and the spline stays C2.
+TEST(JerkPath, FitRefinesOnlyWhereTheSplineLeavesTheTolerance) {
+  const std::vector<PpCubic> pp =
+      HermiteOf([](double s) { return s > 20 ? (s - 20) * (s - 20) / 200 : 0.0; },
+                [](double s) { return s > 20 ? (s - 20) / 100 : 0.0; }, 8);
+  const double tol = 2e-4;  // rad
+  double q[1], dq[1], ddq[1], q2[1], dq2[1], ddq2[1];
+  int evaluations = 0;
+  // Per key-node interval: the largest distance between the spline and the PP cubic / tol.
+  auto ratio = [&](const C2PathFit& f) {
+    ++evaluations;
+    EXPECT_EQ(f.knots.size(), f.pieces.size() + 1);
+    std::vector<double> r(pp.size(), 0.0);
+    for (const PpCubic& piece : f.pieces) {
+      const size_t k = std::min<size_t>(static_cast<size_t>(piece.s0 / 5.0 + 1e-9), 7);
+      for (int m = 0; m <= 20; ++m) {
+        const double x = piece.s0 + (piece.s1 - piece.s0) * m / 20;
+        EvalCubic(piece, x, q, dq, ddq);
+        EvalCubic(pp[k], x, q2, dq2, ddq2);
+        r[k] = std::max(r[k], std::abs(q[0] - q2[0]) / tol);
+      }
+    }
+    return r;
+  };
+  const C2PathFit fit = FitC2JointPath(pp, ratio, 6);
+  std::cout << "first ratio " << fit.first_ratio << ", after " << fit.rounds << " refinements "
+            << fit.ratio << ", pieces " << fit.pieces.size() << "\n";
+  EXPECT_GT(fit.first_ratio, 1.0);  // the case needs the refinement
+  EXPECT_LE(fit.ratio, 1.0);
+  EXPECT_GE(fit.rounds, 1);
+  EXPECT_EQ(evaluations, fit.rounds + 1);
+  // Only the intervals next to the jump were refined.
+  for (size_t k = 0; k < pp.size(); ++k) {
+    if (k == 3 || k == 4) {
+      EXPECT_GT(fit.per_interval[k], 2) << k;
+    } else {
+      EXPECT_EQ(fit.per_interval[k], 2) << k;
+    }
+  }
+  for (size_t k = 0; k + 1 < fit.pieces.size(); ++k) {
+    EvalCubic(fit.pieces[k], fit.pieces[k].s1, q, dq, ddq);
+    EvalCubic(fit.pieces[k + 1], fit.pieces[k + 1].s0, q2, dq2, ddq2);
+    EXPECT_NEAR(q[0], q2[0], 1e-12);
+    EXPECT_NEAR(dq[0], dq2[0], 1e-12);
+    EXPECT_NEAR(ddq[0], ddq2[0], 1e-9);
+  }
+  // Without refinements the caller gets the first spline and its ratio above 1.
+  const C2PathFit none = FitC2JointPath(pp, ratio, 0);
+  EXPECT_EQ(none.rounds, 0);
+  EXPECT_EQ(none.pieces.size(), 16u);
+  EXPECT_DOUBLE_EQ(none.ratio, fit.first_ratio);
 }
 
 // The start shape b = b_r theta^(4/3), a = (2/3) b_r theta^(1/3) / ds: b' = 2a (b'' in s is

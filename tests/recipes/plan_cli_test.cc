@@ -357,6 +357,39 @@ TEST_F(PlanCli, JerkLimitedCircle) {
   EXPECT_EQ(j["status"], "ok");
 }
 
+// The C2 joint path a jerk limit plans along keeps the PP's path-error guarantee. On the 98 mm
+// line with an orientation whose pitch kinks at s = 50 mm the PP's joint error is 7.11e-4 rad
+// on its worst interval; with pp.tol_joint_rad = 7.25e-4 the PP meets it, the spline through its
+// key nodes and midpoints does not (7.37e-4 rad, ratio 1.017), and TP adds knots there until
+// the spline's own errors (the PP's definitions) are within both tolerances.
+TEST_F(PlanCli, JerkLimitedPathKeepsThePathTolerances) {
+  const std::string config = R"(model: rocr6
+path: {type: line, start: [350, 350, 300], end: [260, 390, 300]}
+orientation:
+  type: slerp
+  keyframes: [{s: 0, rpy: [3.14131, -0.00109, 1.5708]}, {s: 50, rpy: [3.14131, 0.2, 1.5708]},
+              {s: 98.4, rpy: [3.14131, 0.2, 1.5708]}]
+pp: {intervals: 10, tol_joint_rad: 7.25e-4, tol_cartesian_mm: 2.0e-3}
+)";
+  const RunResult r = RunSotp({"plan", WriteConfig(config), "--out", Out(), "--no-plots", "--set",
+                               "execution.simulate=false", "--set", "tp.limits.jerk=500"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = Summary();
+  ASSERT_TRUE(j["pp"]["converged"].get<bool>());
+  const auto& jp = j["tp"]["jerk_path"];
+  EXPECT_GT(jp["first_error_ratio"].get<double>(), 1.0) << "the case must need the refinement";
+  EXPECT_GE(jp["refinements"].get<int>(), 1);
+  EXPECT_GT(jp["pieces"].get<int>(), 2 * (j["pp"]["key_nodes"].get<int>() - 1));
+  EXPECT_LE(jp["error_ratio"].get<double>(), 1.0);
+  EXPECT_LE(jp["joint_error_rad"].get<double>(), 7.25e-4);
+  EXPECT_LE(jp["cartesian_error_mm"].get<double>(), 2e-3);
+  EXPECT_EQ(jp["tol_joint_rad"].get<double>(), 7.25e-4);
+  // The executed motion (servo samples, against the path itself) within δ2 as well.
+  EXPECT_LE(j["execution"]["max_cartesian_deviation_mm"].get<double>(), 2e-3);
+  EXPECT_LE(j["execution"]["max_jerk_ratio"].get<double>(), 1 + 1e-3);
+  EXPECT_EQ(j["status"], "ok");
+}
+
 TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
   ExpectBadInput(kCircle, "convex only",
                  {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=full"});

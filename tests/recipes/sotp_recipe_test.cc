@@ -942,6 +942,38 @@ TrajectoryPlanningOptions CircleConvexOptions(int grid_per_phase) {
   return o;
 }
 
+// The C2 joint path of a jerk limit is held to the PP's tolerances: on the circle (PP within
+// 2e-3 mm) the spline's own path errors are measured and reported within them; with a PP result
+// that claims a tolerance no joint path can meet (1e-7 mm), the refinement gives up with an
+// input error naming the key and the tolerance instead of planning along a path outside it.
+TEST(SotpRecipe, JerkLimitedPathIsHeldToThePpTolerances) {
+  const CircleCase& c = Circle();
+  ASSERT_TRUE(c.pp.converged) << c.pp.message;
+  TrajectoryPlanningOptions o = CircleConvexOptions(4);
+  o.limits.jerk = Eigen::VectorXd::Constant(6, 500.0);
+  const TrajectoryPlanningResult r = PlanTrajectory(Rocr6(), c.path, c.orientation, c.pp, o);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(r.jerk_path.used);
+  EXPECT_LE(r.jerk_path.ratio, 1.0);
+  EXPECT_GT(r.jerk_path.cartesian_mm, 0.0);
+  EXPECT_LE(r.jerk_path.cartesian_mm, c.pp.tol_cartesian_mm);
+  EXPECT_LE(r.jerk_path.joint_rad, c.pp.tol_joint_rad);
+  EXPECT_EQ(r.phases, r.jerk_path.pieces);
+  PathPlanningResult tight = c.pp;
+  tight.tol_cartesian_mm = 1e-7;
+  try {
+    PlanTrajectory(Rocr6(), c.path, c.orientation, tight, o);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("tp.limits.jerk"), std::string::npos) << m;
+    EXPECT_NE(m.find("pp.tol_cartesian_mm = 1e-07 mm"), std::string::npos) << m;
+  }
+  // Without a jerk limit nothing is measured.
+  o.limits.jerk.resize(0);
+  EXPECT_FALSE(PlanTrajectory(Rocr6(), c.path, c.orientation, tight, o).jerk_path.used);
+}
+
 // Only the limit rows that can bind enter the NLP, at a few points per segment. A limit that is
 // not in the first NLP between those points (the circle's joint-3 acceleration, 1.0008 x its
 // limit between the points of the first solve) is caught by the dense check and enforced by a

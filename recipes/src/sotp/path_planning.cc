@@ -267,6 +267,8 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
   const Eigen::Matrix3d R0 = models::tool_pose<double>(*model, q0).R;
 
   PathPlanningResult result;
+  result.tol_joint_rad = options.tol_joint_rad;
+  result.tol_cartesian_mm = options.tol_cartesian_mm;
   Mesh mesh = Mesh::Uniform(options.initial_intervals);
   Solution previous;
   bool have_previous = false;

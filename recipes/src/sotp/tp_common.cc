@@ -82,16 +82,18 @@ double TimeLawGuess::ArcLength(double t) const {
   return length - ramp_d * r * r;
 }
 
-std::vector<PpCubic> C2JointPath(const std::vector<PpCubic>& pp, std::vector<double>* knots) {
+std::vector<PpCubic> C2JointPath(const std::vector<PpCubic>& pp, std::vector<double>* knots,
+                                 const std::vector<int>& pieces) {
   const int n = static_cast<int>(pp.front().c.rows());
   std::vector<double> s;
   std::vector<Eigen::VectorXd> y;
   Eigen::VectorXd q(n), dq(n), ddq(n), d0(n), d1(n);
   for (size_t j = 0; j < pp.size(); ++j) {
-    for (double f : {0.0, 0.5}) {
-      const double x = pp[j].s0 + f * (pp[j].s1 - pp[j].s0);
+    const int p = pieces.empty() ? 2 : std::max(1, pieces[j]);
+    for (int m = 0; m < p; ++m) {
+      const double x = pp[j].s0 + (pp[j].s1 - pp[j].s0) * m / p;
       EvalCubic(pp[j], x, q.data(), dq.data(), ddq.data());
-      if (j == 0 && f == 0.0) d0 = dq;
+      if (j == 0 && m == 0) d0 = dq;
       s.push_back(x);
       y.push_back(q);
     }
@@ -136,6 +138,27 @@ std::vector<PpCubic> C2JointPath(const std::vector<PpCubic>& pp, std::vector<dou
   }
   *knots = s;
   return out;
+}
+
+C2PathFit FitC2JointPath(const std::vector<PpCubic>& pp,
+                         const std::function<std::vector<double>(const C2PathFit&)>& ratio,
+                         int max_rounds) {
+  C2PathFit f;
+  f.per_interval.assign(pp.size(), 2);
+  for (;;) {
+    f.pieces = C2JointPath(pp, &f.knots, f.per_interval);
+    const std::vector<double> r = ratio(f);
+    f.ratio = r.empty() ? 0.0 : *std::max_element(r.begin(), r.end());
+    if (f.rounds == 0) f.first_ratio = f.ratio;
+    if (f.ratio <= 1.0 || f.rounds == max_rounds) return f;
+    // The spline's error comes from the PP cubics' q~'' jumps at the key nodes (and their
+    // fourth derivative in between): both shrink with the piece length squared or faster, so
+    // halving the pieces of every interval above its tolerance converges.
+    for (size_t k = 0; k < pp.size(); ++k) {
+      if (r[k] > 1.0) f.per_interval[k] *= 2;
+    }
+    ++f.rounds;
+  }
 }
 
 TimeLawGuess MakeTimeLawGuess(const std::vector<PpCubic>& cubics, const JointLimits& limits,

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <vector>
 
 #include "sotp/recipes/path_planning.h"
@@ -19,11 +20,28 @@ struct PpCubic {
 std::vector<PpCubic> PpCubics(const PhaseSolution& pp);
 
 /// A C2 joint path for a jerk limit (issue 13): the clamped cubic spline through the PP path's
-/// key nodes and its values at the interval midpoints (2 pieces per key-node interval), with the
-/// PP slopes at both ends. The PP's Hermite cubics are only C1 (q~'' jumps at key nodes, and so
-/// would q'' = q~'' sd^2 + q~' sdd whenever sd != 0). Returns the pieces; `knots` receives their
-/// 2K - 1 arc lengths.
-std::vector<PpCubic> C2JointPath(const std::vector<PpCubic>& pp, std::vector<double>* knots);
+/// values at `pieces[k]` equal parts of every key-node interval k (empty: 2 each, the key nodes
+/// and the midpoints), with the PP slopes at both ends. The PP's Hermite cubics are only C1
+/// (q~'' jumps at key nodes, and so would q'' = q~'' sd^2 + q~' sdd whenever sd != 0). Returns
+/// the pieces; `knots` receives their arc lengths (sum of pieces + 1).
+std::vector<PpCubic> C2JointPath(const std::vector<PpCubic>& pp, std::vector<double>* knots,
+                                 const std::vector<int>& pieces = {});
+
+/// A C2 joint path held to the PP's path-error tolerances (FitC2JointPath).
+struct C2PathFit {
+  std::vector<PpCubic> pieces;
+  std::vector<double> knots;
+  std::vector<int> per_interval;  ///< spline pieces per key-node interval
+  double first_ratio = 0;         ///< largest error / tolerance of the first spline (2 pieces each)
+  double ratio = 0;               ///< the same of the returned spline
+  int rounds = 0;                 ///< refinements made
+};
+/// C2JointPath with 2 pieces per key-node interval, then, while `ratio` (per key-node interval:
+/// the spline's path error over its tolerance) exceeds 1 somewhere, those intervals' pieces
+/// doubled, at most `max_rounds` times. The caller decides what a ratio above 1 at the end means.
+C2PathFit FitC2JointPath(const std::vector<PpCubic>& pp,
+                         const std::function<std::vector<double>(const C2PathFit&)>& ratio,
+                         int max_rounds);
 
 /// q, dq/ds, d2q/ds2 of a cubic at s, for any scalar type T (n entries each).
 template <typename T>

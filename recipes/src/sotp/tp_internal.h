@@ -205,6 +205,13 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
 std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c, const Solution& reduced,
                                                         double fraction);
 
+/// With a jerk limit: replaces c's PP cubics, key nodes and key q by a C2 spline through the PP
+/// path (FitC2JointPath) whose own path errors (MeasurePathErrors on the PP's key-node
+/// intervals) are within the PP's tolerances pp.tol_joint_rad and pp.tol_cartesian_mm (or the
+/// PP's own largest errors, if its refinement did not converge). @throws InputError naming
+/// tp.limits.jerk when refinement cannot get there.
+JerkPathReport UseC2JointPath(const PathPlanningResult& pp, TpContext* c);
+
 TrajectoryPlanningResult PlanFull(const TpContext& c);
 TrajectoryPlanningResult PlanReduced(const TpContext& c);
 

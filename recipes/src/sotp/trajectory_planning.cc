@@ -312,42 +312,9 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
   c.progress = progress;
   c.constant_speed = options.speed_profile == SpeedProfile::kConstant;
   c.jerk = options.limits.jerk.size() > 0 && options.limits.jerk.array().isFinite().any();
-  if (c.jerk) {
-    // A C2 joint path through the key nodes and the PP path's midpoints; how far its tool
-    // point strays from the PP path's (8 points per piece).
-    std::vector<double> knots;
-    std::vector<internal::PpCubic> spline = internal::C2JointPath(c.cubics, &knots);
-    double dev = 0;
-    const int n = c.model->dof();
-    Eigen::VectorXd q1(n), q2(n), d(n), dd(n);
-    for (size_t k = 0; k < spline.size(); ++k) {
-      const size_t j = k / 2;  // two pieces per key-node interval
-      for (int m = 1; m < 8; ++m) {
-        const double x = spline[k].s0 + (spline[k].s1 - spline[k].s0) * m / 8.0;
-        internal::EvalCubic(spline[k], x, q1.data(), d.data(), dd.data());
-        internal::EvalCubic(c.cubics[j], x, q2.data(), d.data(), dd.data());
-        dev = std::max(
-            dev, (models::tool_position_mm(*c.model, q1) - models::tool_position_mm(*c.model, q2))
-                     .norm());
-      }
-    }
-    c.cubics = std::move(spline);
-    c.key_s = knots;
-    c.key_q.resize(static_cast<int>(knots.size()), n);
-    for (size_t k = 0; k < knots.size(); ++k) {
-      const internal::PpCubic& cu = c.cubics[std::min(k, c.cubics.size() - 1)];
-      internal::EvalCubic(cu, knots[k], q1.data(), d.data(), dd.data());
-      c.key_q.row(static_cast<int>(k)) = q1.transpose();
-    }
-    if (progress) {
-      char line[200];
-      std::snprintf(line, sizeof(line),
-                    "TP: jerk limit: C2 spline through the %zu key nodes and midpoints, tool "
-                    "within %.3g mm of the PP path\n",
-                    knots.size(), dev);
-      *progress << line;
-    }
-  }
+  // A C2 joint path through the PP path, within the PP's tolerances of the path.
+  JerkPathReport jerk_path;
+  if (c.jerk) jerk_path = internal::UseC2JointPath(pp, &c);
   const double L = c.key_s.back();
   const double ramp = options.ramp_length_mm > 0 ? options.ramp_length_mm : 0.1 * L;
   c.ramps = internal::SplitRamps(c.key_s, ramp);
@@ -374,6 +341,7 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
     r.status = "sample-budget";
     r.message = e.what();
   }
+  r.jerk_path = jerk_path;
   r.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

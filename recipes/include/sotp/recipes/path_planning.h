@@ -94,6 +94,9 @@ struct PathPlanningResult {
   double solve_time_s = 0;    ///< NLP solves only
   double total_time_s = 0;    ///< including IK, error estimation and set-up
   int total_solver_iterations = 0;
+  /// The tolerances δ1 (rad) and δ2 (mm) the mesh was refined to (PlanPath copies them from its
+  /// options). TP holds a joint path of its own (the C2 spline under a jerk limit) to them.
+  double tol_joint_rad = 1e-3, tol_cartesian_mm = 2e-3;
 };
 
 /// Runs PP with refinement. `q0` (n) must put the tool on the path start (and orientation);

@@ -126,6 +126,22 @@ struct TrajectoryPlanningOptions {
   std::string Validate(int dof) const;
 };
 
+/// With tp.limits.jerk: the C2 joint path that replaces the PP cubics (C2JointPath), measured
+/// with the PP's own path-error definitions on the PP's key-node intervals and refined until it
+/// meets the PP's tolerances.
+struct JerkPathReport {
+  bool used = false;
+  int pieces = 0;               ///< spline pieces (the TP's phases)
+  int refinements = 0;          ///< rounds that added knots
+  double cartesian_mm = 0;      ///< largest Cartesian error c_k of the spline, mm
+  double joint_rad = 0;         ///< largest joint error e_k of the spline, rad
+  double first_ratio = 0;       ///< max(e_k/δ1, c_k/δ2) of the first spline (2 pieces each)
+  double ratio = 0;             ///< the same of the spline used (<= 1)
+  double tol_cartesian_mm = 0;  ///< δ2 it was held to
+  double tol_joint_rad = 0;     ///< δ1 it was held to
+  double time_s = 0;            ///< building and measuring it (in total_time_s)
+};
+
 struct TrajectoryPlanningResult {
   bool solved = false;
   std::string status;   ///< solver status
@@ -156,6 +172,7 @@ struct TrajectoryPlanningResult {
   std::string max_limit_label;   ///< e.g. "qdd3 in phase 0"
   double limit_scale_min = 1;    ///< smallest factor a bound was tightened to (1: none)
   PlannedTrajectory trajectory;  ///< samples every sample_period_s (see the options)
+  JerkPathReport jerk_path;
 };
 
 /// Plans the time law along the PP result. @throws sotp::InputError for invalid options or
