@@ -863,15 +863,15 @@ struct JerkRun {
   double T_star = 0;
 };
 
-// The one-joint line with velocity, acceleration and jerk limits, minimum time, convex form.
-JerkRun RunOneJointJerk(double L_mm, double v, double a, double j, int grid) {
+// The one-joint line with velocity, acceleration and jerk limits, minimum time, convex form, at
+// the default grid (tp.grid_per_phase 4: 2 segments per spline piece, graded at the rest ends).
+JerkRun RunOneJointJerk(double L_mm, double v, double a, double j) {
   const ModelPtr model = OneJointModel(v, a);
   const PathPtr path = OneJointLine(*model, L_mm);
   TrajectoryPlanningOptions o;
   o.formulation = TpFormulation::kConvex;
   o.objective = TpObjective::kTime;
   o.speed_profile = SpeedProfile::kFree;
-  o.grid_per_phase = grid;
   o.limits = OneJointLimits(v, a);
   o.limits.jerk = Eigen::VectorXd::Constant(1, j);
   JerkRun run;
@@ -896,12 +896,12 @@ void ExpectDoubleS(const JerkRun& run, const char* tag) {
 
 TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithAllLimitsActive) {
   // v j = 0.5 >= a^2 = 0.25: jerk, acceleration and velocity limits all reached; T* = 2.3 s.
-  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 5.0, 16), "double_s_vaj");
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 5.0), "double_s_vaj");
 }
 
 TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithoutReachingTheAcceleration) {
   // v j = 0.2 < a^2 = 0.25: the acceleration peaks at sqrt(v j) = 0.447 < a; T* = 2.4472 s.
-  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 2.0, 16), "double_s_vj");
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 2.0), "double_s_vj");
 }
 
 // One key-node interval: both ramps are that one phase, and the guess's accelerations do not
