@@ -467,7 +467,8 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
        s.tp.limits.jerk.array().isFinite().any())) {
     throw InputError(
         "compare_formulations: the other TP formulations do not support tp.cruise_speed_mm_s, "
-        "tp.limits.jerk and the tool limits set here; turn one of them off");
+        "tp.limits.jerk and the tool limits set here (the full one supports none of them); turn "
+        "one of them off");
   }
   s.paper_case = rocr6 && IsPaperCircle(s);
   return s;

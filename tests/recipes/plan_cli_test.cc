@@ -390,6 +390,41 @@ pp: {intervals: 10, tol_joint_rad: 7.25e-4, tol_cartesian_mm: 2.0e-3}
   EXPECT_EQ(j["status"], "ok");
 }
 
+// tp.cruise_speed_mm_s and tp.limits.tool_speed_mm_s in the reduced formulation (bounds on sd
+// on the whole of every Hermite–Simpson interval) against the convex one on the 98 mm example
+// line: the fixed speed held exactly on the cruise, the tool speed within its limit at every
+// servo sample, the durations of the two forms within their discretization (measured 0.11 % and
+// 0.54 % apart; the convex tool-speed plan cruises 0.2 % below the limit after its back-off).
+TEST_F(PlanCli, ReducedHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
+  auto run = [&](const char* formulation, const char* key_value) {
+    fs::remove_all(Out());
+    const RunResult r = RunSotp({"plan", Example("rocr6_line.yaml"), "--out", Out(), "--no-plots",
+                                 "--set", "execution.simulate=false", "--set",
+                                 std::string("tp.formulation=") + formulation, "--set", key_value});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return Summary();
+  };
+  const auto reduced_cruise = run("reduced", "tp.cruise_speed_mm_s=100");
+  const auto convex_cruise = run("convex", "tp.cruise_speed_mm_s=100");
+  EXPECT_EQ(reduced_cruise["status"], "ok");
+  EXPECT_NEAR(reduced_cruise["tp"]["cruise_speed_mm_s"].get<double>(), 100.0, 1e-9);
+  // The tool speed is |p'| sd, |p'| = 1 within the PP's path-error slope.
+  EXPECT_LE(reduced_cruise["execution"]["max_tool_speed_mm_s"].get<double>(), 100.0 * (1 + 2e-4));
+  const double tr = reduced_cruise["tp"]["duration_s"].get<double>();
+  const double tc = convex_cruise["tp"]["duration_s"].get<double>();
+  EXPECT_NEAR(tr, tc, 5e-3 * tc);
+
+  const auto reduced_tool = run("reduced", "tp.limits.tool_speed_mm_s=150");
+  const auto convex_tool = run("convex", "tp.limits.tool_speed_mm_s=150");
+  EXPECT_EQ(reduced_tool["status"], "ok");
+  EXPECT_LE(reduced_tool["execution"]["max_tool_speed_ratio"].get<double>(), 1 + 1e-6);
+  EXPECT_GE(reduced_tool["execution"]["max_tool_speed_ratio"].get<double>(), 0.99);  // binds
+  const double vr = reduced_tool["tp"]["duration_s"].get<double>();
+  const double vc = convex_tool["tp"]["duration_s"].get<double>();
+  EXPECT_NEAR(vr, vc, 1e-2 * vc);
+  EXPECT_GT(vr, 98.4 / 150.0);  // no faster than the whole line at the limit
+}
+
 TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
   ExpectBadInput(kCircle, "convex only",
                  {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=full"});
@@ -413,8 +448,21 @@ TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
                  {"--set", "tp.cruise_speed_mm_s=360", "--set", "tp.ramp_length_mm=3"});
   ExpectBadInput(kCircle, "tp.speed_profile: constant",
                  {"--set", "tp.cruise_speed_mm_s=100", "--set", "tp.speed_profile=free"});
+  // The full form: neither the fixed speed nor the tool limits; the reduced one: no tool
+  // acceleration; both vet a fixed speed on the cruise as the convex form does.
+  ExpectBadInput(kCircle, "convex and reduced only",
+                 {"--set", "tp.limits.tool_speed_mm_s=100", "--set", "tp.formulation=full"});
+  ExpectBadInput(kCircle, "convex and reduced only",
+                 {"--set", "tp.cruise_speed_mm_s=100", "--set", "tp.formulation=full"});
+  ExpectBadInput(
+      kCircle, "convex only",
+      {"--set", "tp.limits.tool_acceleration_mm_s2=1000", "--set", "tp.formulation=reduced"});
   ExpectBadInput(kCircle, "convex only",
-                 {"--set", "tp.limits.tool_speed_mm_s=100", "--set", "tp.formulation=reduced"});
+                 {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=reduced"});
+  for (const char* needle : {"tp.cruise_speed_mm_s", "joint 3", "at s = "}) {
+    ExpectBadInput(kCircle, needle,
+                   {"--set", "tp.cruise_speed_mm_s=400", "--set", "tp.formulation=reduced"});
+  }
 }
 
 // One Ipopt iteration is too few for the PP's first solve (it needs 2 from the IK guess).

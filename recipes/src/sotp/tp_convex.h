@@ -19,4 +19,10 @@ namespace sotp::recipes::internal {
 
 TrajectoryPlanningResult PlanConvex(const TpContext& c);
 
+/// tp.cruise_speed_mm_s (set) against every limit on the constant-speed phases of c's joint
+/// path, on the convex form's grid and check points (CheckFixedCruise): the reduced and full
+/// forms vet the fixed speed with it before their solve. @throws InputError naming the limit,
+/// the joint and s.
+void CheckFixedCruiseSpeed(const TpContext& c);
+
 }  // namespace sotp::recipes::internal

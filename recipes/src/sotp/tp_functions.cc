@@ -311,7 +311,37 @@ struct ReducedTermsBetween {
   }
 };
 
+// The arc speed sd(a) on a Hermite–Simpson interval (a in [0, 1]) is the cubic
+// sd_k + ht (sdd_k a + (-3 sdd_k + 4 sdd_m - sdd_1) a^2 / 2 + (2 sdd_k - 4 sdd_m + 2 sdd_1) a^3 /
+// 3) (the method's state interpolant, as ReducedTermsBetween). Outputs: the two inner Bernstein
+// coefficients of each half, [0, 1/2] and [1/2, 1]; each half lies in the convex hull of its
+// four coefficients, whose outer two are the collocation points' own sd.
+struct ArcSpeedHull {
+  double h;  // normalized interval width
+  template <typename T>
+  bool operator()(const T* z, T* out) const {
+    const T ht = (z[10] - z[9]) * h;
+    const T &sdk = z[1], &uk = z[2], &um = z[5], &u1 = z[8];
+    const T c1 = ht * uk, c2 = ht * (-3.0 * uk + 4.0 * um - u1) * 0.5;
+    const T c3 = ht * (2.0 * uk - 4.0 * um + 2.0 * u1) * (1.0 / 3.0);
+    for (int half = 0; half < 2; ++half) {
+      // sd(a0 + sigma / 2) = d0 + d1 sigma + d2 sigma^2 + d3 sigma^3
+      const double a0 = 0.5 * half;
+      const T d0 = sdk + a0 * (c1 + a0 * (c2 + a0 * c3));
+      const T d1 = 0.5 * (c1 + a0 * (2.0 * c2 + 3.0 * a0 * c3));
+      const T d2 = 0.25 * (c2 + 3.0 * a0 * c3);
+      out[2 * half] = d0 + d1 * (1.0 / 3.0);
+      out[2 * half + 1] = d0 + d1 * (2.0 / 3.0) + d2 * (1.0 / 3.0);
+    }
+    return true;
+  }
+};
+
 }  // namespace
+
+std::shared_ptr<NlpFunction> MakeArcSpeedHull(double h) {
+  return std::make_shared<AutoDiffFunction<ArcSpeedHull, 11>>(ArcSpeedHull{h}, 11, 4);
+}
 
 FullPointLayout FullPointLayout::Make(int n) {
   FullPointLayout l;

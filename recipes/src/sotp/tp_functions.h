@@ -36,6 +36,12 @@ std::shared_ptr<NlpFunction> MakeControlEnergy(int nx, int nu, int np, int count
 /// Event function tf (a Mayer term for minimum time).
 std::shared_ptr<NlpFunction> MakeFinalTime(int nx, int np);
 
+/// The arc speed's Hermite–Simpson interpolant on one interval of normalized width h, from
+/// z = [s, sd, sdd] at node k, the midpoint and node k+1, then t0, tf (11 inputs): the inner
+/// Bernstein coefficients of its two halves (4 outputs). With them and the points' own sd
+/// within a bound, sd stays within it on the whole interval.
+std::shared_ptr<NlpFunction> MakeArcSpeedHull(double h);
+
 struct ReducedFunctions {
   std::shared_ptr<NlpFunction> joint_terms;  ///< [tau, qd, qdd] (3n)
   std::shared_ptr<NlpFunction> energy;       ///< w |tau|^2, null if energy_weight == 0

@@ -56,6 +56,9 @@ struct TpContext {
   /// cubics are then a C2 spline, see C2JointPath).
   bool jerk = false;
   RampSplit ramps;
+  /// Reduced and full forms: an upper bound on the arc speed sd per phase (kInf: none), from
+  /// tp.cruise_speed_mm_s and tp.limits.tool_speed_mm_s (ArcSpeedCaps). Empty: none.
+  std::vector<double> sd_upper;
   TimeLawGuess law;
   /// Guess of the time and arc speed at every key node (K each). From `law` by default; the
   /// full formulation may take them from a reduced solve instead (warm start).
@@ -204,6 +207,20 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
 /// coefficients of their quadratic, reach `fraction` of the limit.
 std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c, const Solution& reduced,
                                                         double fraction);
+
+/// The reduced and full forms' arc-speed caps per phase (TpContext::sd_upper): sd <= v_c with a
+/// fixed tp.cruise_speed_mm_s (the ramps do not overshoot the process speed), and the tool speed
+/// |p'(s)| sd <= tp.limits.tool_speed_mm_s, p = fKine(q~(s)), as sd <= v_max / max |p'| over the
+/// phase (33 points of its cubic; |p'| = 1 up to the PP's path-error slope, 1e-4 on the circle).
+std::vector<double> ArcSpeedCaps(const TpContext& c);
+
+/// The caps TpContext::sd_upper on the whole of every Hermite–Simpson interval, not only at its
+/// points (the state interpolant bulges between them: 1.8 % above a fixed 100 mm/s on the
+/// circle's ramps): four rows per interval on MakeArcSpeedHull. `sd_index(j, pt, which)` is the
+/// NLP index of s (which 0), sd (1) or sdd (2) at point pt of phase j. Phases whose sd is fixed
+/// (a fixed cruise) or uncapped get none.
+void AddArcSpeedHullRows(const TpContext& c, const CollocationProblem& cp, Nlp& nlp,
+                         const std::function<int(int, int, int)>& sd_index);
 
 /// With a jerk limit: replaces c's PP cubics, key nodes and key q by a C2 spline through the PP
 /// path (FitC2JointPath) whose own path errors (MeasurePathErrors on the PP's key-node

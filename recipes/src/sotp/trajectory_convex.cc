@@ -294,39 +294,66 @@ PointwiseCheck CheckPointwise(const ConvexSetup& cs, const Profile& prof, PathPo
 
 }  // namespace
 
-TrajectoryPlanningResult PlanConvex(const TpContext& c) {
-  const auto start = std::chrono::steady_clock::now();
+namespace {
+// The set-up's grid, rows and limits for c, before any point (`ev` gets the tool terms when a
+// tool limit is set).
+void InitSetup(const TpContext& c, PathPointEvaluator* ev, ConvexSetup* cs) {
   const models::RobotModel& model = *c.model;
-  ConvexSetup cs;
-  cs.c = &c;
-  cs.n = model.dof();
-  if (cs.n > 16) throw InputError("tp.formulation: convex supports up to 16 joints");
-  cs.grid = MakeGrid(c, c.options.grid_per_phase);
+  cs->c = &c;
+  cs->n = model.dof();
+  if (cs->n > 16) throw InputError("tp.formulation: convex supports up to 16 joints");
+  cs->grid = MakeGrid(c, c.options.grid_per_phase);
   const JointLimits& lim = c.options.limits;
   const bool tool =
       std::isfinite(lim.tool_speed_mm_s) || std::isfinite(lim.tool_acceleration_mm_s2);
-  cs.R = 3 * cs.n;
-  if (tool) cs.tool_row = cs.R, cs.R += 1 + kToolDirections;
-  if (c.options.cruise_speed_mm_s > 0) cs.arc_row = cs.R++;
-  if (c.jerk) cs.jerk_row = cs.R, cs.R += cs.n;
-  cs.limits = Eigen::VectorXd::Constant(cs.R, lim.tool_acceleration_mm_s2);
-  cs.limits.head(3 * cs.n) = c.Limits();
-  if (c.jerk) cs.limits.segment(cs.jerk_row, cs.n) = lim.jerk;
-  if (tool) cs.limits[cs.tool_row] = lim.tool_speed_mm_s;
-  if (cs.arc_row >= 0) cs.limits[cs.arc_row] = c.options.cruise_speed_mm_s;
-  const Grid& g = cs.grid;
-  const int M = g.segments(), phases = static_cast<int>(c.key_s.size()) - 1;
-  PathPointEvaluator ev(model, c.cubics);
-  if (tool) ev.EnableTool();
-  cs.fixed_cruise_b = c.options.cruise_speed_mm_s > 0
-                          ? c.options.cruise_speed_mm_s * c.options.cruise_speed_mm_s
-                          : -1.0;
-  if (cs.fixed_cruise_b > 0 &&
+  cs->R = 3 * cs->n;
+  if (tool) cs->tool_row = cs->R, cs->R += 1 + kToolDirections;
+  if (c.options.cruise_speed_mm_s > 0) cs->arc_row = cs->R++;
+  if (c.jerk) cs->jerk_row = cs->R, cs->R += cs->n;
+  cs->limits = Eigen::VectorXd::Constant(cs->R, lim.tool_acceleration_mm_s2);
+  cs->limits.head(3 * cs->n) = c.Limits();
+  if (c.jerk) cs->limits.segment(cs->jerk_row, cs->n) = lim.jerk;
+  if (tool) cs->limits[cs->tool_row] = lim.tool_speed_mm_s;
+  if (cs->arc_row >= 0) cs->limits[cs->arc_row] = c.options.cruise_speed_mm_s;
+  if (tool) ev->EnableTool();
+  cs->fixed_cruise_b = c.options.cruise_speed_mm_s > 0
+                           ? c.options.cruise_speed_mm_s * c.options.cruise_speed_mm_s
+                           : -1.0;
+  const Grid& g = cs->grid;
+  if (cs->fixed_cruise_b > 0 &&
       std::none_of(g.al.begin(), g.al.end(), [](int v) { return v < 0; })) {
     throw InputError("tp.cruise_speed_mm_s: the path has no constant-speed phase (the ramps of "
                      "tp.ramp_length_mm cover it all); shorten the ramps or drop the fixed speed");
   }
-  cs.friction_model = ev.friction() ? &model : nullptr;
+  cs->friction_model = ev->friction() ? &model : nullptr;
+}
+}  // namespace
+
+void CheckFixedCruiseSpeed(const TpContext& c) {
+  ConvexSetup cs;
+  PathPointEvaluator ev(*c.model, c.cubics);
+  InitSetup(c, &ev, &cs);
+  const Grid& g = cs.grid;
+  cs.check_points.resize(g.segments());
+  for (int i = 0; i < g.segments(); ++i) {
+    if (!g.Cruise(i)) continue;
+    for (int q = 0; q <= ConvexSetup::kChecks; ++q) {
+      const double th = static_cast<double>(q) / ConvexSetup::kChecks;
+      cs.check_points[i].push_back(ev.At(g.phase[i], g.At(i, th)));
+    }
+  }
+  CheckFixedCruise(cs);
+}
+
+TrajectoryPlanningResult PlanConvex(const TpContext& c) {
+  const auto start = std::chrono::steady_clock::now();
+  const models::RobotModel& model = *c.model;
+  ConvexSetup cs;
+  PathPointEvaluator ev(model, c.cubics);
+  InitSetup(c, &ev, &cs);
+  const JointLimits& lim = c.options.limits;
+  const Grid& g = cs.grid;
+  const int M = g.segments(), phases = static_cast<int>(c.key_s.size()) - 1;
   cs.b_ref = c.law.v * c.law.v;
   cs.a_ref = cs.b_ref / (2 * std::max(c.law.ramp_a, 1e-3 * c.law.length));
 

@@ -9,11 +9,13 @@
 #include <cstdio>
 #include <ostream>
 
+#include "path_point.h"
 #include "sotp/core/errors.h"
 #include "sotp/models/dynamics.h"
 #include "sotp/models/kinematics.h"
 #include "sotp/transcription/transcription.h"
 #include "tp_convex.h"
+#include "tp_functions.h"
 #include "tp_internal.h"
 
 namespace sotp::recipes {
@@ -67,10 +69,6 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
     return "tp.cruise_speed_mm_s needs tp.speed_profile: constant (the fixed speed is that of "
            "the constant-speed phases)";
   }
-  if (cruise_speed_mm_s > 0 && !convex) {
-    return "tp.cruise_speed_mm_s is supported by tp.formulation: convex only, got " +
-           ToString(formulation);
-  }
   for (const auto& [name, v] :
        {std::pair<const char*, double>{"tool_speed_mm_s", limits.tool_speed_mm_s},
         {"tool_acceleration_mm_s2", limits.tool_acceleration_mm_s2}}) {
@@ -78,10 +76,23 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
       return std::string("tp.limits.") + name + " must be positive (or none), got " +
              std::to_string(v);
     }
-    if (std::isfinite(v) && !convex) {
-      return std::string("tp.limits.") + name +
-             " is supported by tp.formulation: convex only, got " + ToString(formulation);
-    }
+  }
+  // tp.cruise_speed_mm_s and tp.limits.tool_speed_mm_s: convex and reduced (as bounds on sd on
+  // the whole of every interval); not full, whose joint velocity states are not tied to
+  // q~'(s) sd between its points (measured: the tool 2.3 % above a fixed 100 mm/s on the
+  // circle's last ramp with sd within it). The tool acceleration and the jerk: convex only.
+  const bool full = formulation == TpFormulation::kFull;
+  if (cruise_speed_mm_s > 0 && full) {
+    return "tp.cruise_speed_mm_s is supported by tp.formulation: convex and reduced only, got "
+           "full";
+  }
+  if (std::isfinite(limits.tool_speed_mm_s) && full) {
+    return "tp.limits.tool_speed_mm_s is supported by tp.formulation: convex and reduced only, "
+           "got full";
+  }
+  if (std::isfinite(limits.tool_acceleration_mm_s2) && !convex) {
+    return "tp.limits.tool_acceleration_mm_s2 is supported by tp.formulation: convex only, got " +
+           ToString(formulation);
   }
   if (cruise_speed_mm_s > 0 && cruise_speed_mm_s > limits.tool_speed_mm_s) {
     return "tp.limits.tool_speed_mm_s (" + std::to_string(limits.tool_speed_mm_s) +
@@ -230,6 +241,53 @@ Eigen::VectorXd TpContext::Limits() const {
   return l;
 }
 
+std::vector<double> ArcSpeedCaps(const TpContext& c) {
+  const int phases = static_cast<int>(c.key_s.size()) - 1;
+  const double v_tool = c.options.limits.tool_speed_mm_s;
+  std::vector<double> caps(
+      phases, c.options.cruise_speed_mm_s > 0 ? c.options.cruise_speed_mm_s : INFINITY);
+  if (!std::isfinite(v_tool)) return caps;
+  PathPointEvaluator ev(*c.model, c.cubics);
+  ev.EnableTool();
+  constexpr int kPoints = 32;
+  for (int j = 0; j < phases; ++j) {
+    double top = 0;  // max |p'| over the phase
+    for (int k = 0; k <= kPoints; ++k) {
+      top =
+          std::max(top, ev.At(j, c.key_s[j] + (c.key_s[j + 1] - c.key_s[j]) * k / kPoints).tool_t);
+    }
+    if (top > 0) caps[j] = std::min(caps[j], v_tool / top);
+  }
+  return caps;
+}
+
+void AddArcSpeedHullRows(const TpContext& c, const CollocationProblem& cp, Nlp& nlp,
+                         const std::function<int(int, int, int)>& sd_index) {
+  const int phases = static_cast<int>(c.key_s.size()) - 1;
+  for (int j = 0; j < phases && j < static_cast<int>(c.sd_upper.size()); ++j) {
+    const bool fixed =
+        c.options.cruise_speed_mm_s > 0 && c.constant_speed && !c.ramps.IsRamp(j, phases);
+    if (fixed || !std::isfinite(c.sd_upper[j])) continue;
+    const Mesh& mesh = cp.meshes()[j];
+    for (int k = 0; k < mesh.intervals(); ++k) {
+      std::vector<int> in;
+      for (int pt : {2 * k, 2 * k + 1, 2 * k + 2}) {
+        for (int w = 0; w < 3; ++w) in.push_back(sd_index(j, pt, w));
+      }
+      in.push_back(cp.t0_index(j));
+      in.push_back(cp.tf_index(j));
+      const std::string where =
+          "phase " + std::to_string(j) + " / interval " + std::to_string(k) + " / arc speed cap";
+      const int fid = nlp.AddFunction(MakeArcSpeedHull(mesh.width(k)), in, where);
+      for (int r = 0; r < 4; ++r) {
+        const int row = nlp.AddConstraint(-INFINITY, c.sd_upper[j],
+                                          where + (r < 2 ? " (first half)" : " (second half)"));
+        nlp.AddTerm(row, fid, r, 1.0);
+      }
+    }
+  }
+}
+
 LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
                             const std::vector<double>& key_times) {
   const Eigen::VectorXd lim = c.Limits();
@@ -323,6 +381,13 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
   const double ramp_d = L - c.key_s[phases - c.ramps.end];
   c.law = internal::MakeTimeLawGuess(c.cubics, options.limits, L, ramp_a, ramp_d);
   if (options.cruise_speed_mm_s > 0) c.law.v = options.cruise_speed_mm_s;
+  if (options.formulation != TpFormulation::kConvex) {
+    c.sd_upper = internal::ArcSpeedCaps(c);
+    // Start from a guess within the caps (the fixed cruise speed stays as it is).
+    if (options.cruise_speed_mm_s <= 0) {
+      for (double cap : c.sd_upper) c.law.v = std::min(c.law.v, cap);
+    }
+  }
   c.minimize_time = options.objective != TpObjective::kEnergy;
   c.energy_weight = options.objective == TpObjective::kTime     ? 0.0
                     : options.objective == TpObjective::kEnergy ? 1.0
@@ -354,6 +419,7 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
   if (options.formulation == TpFormulation::kConvex) {
     r = internal::PlanConvex(c);
   } else if (options.formulation == TpFormulation::kReduced) {
+    if (options.cruise_speed_mm_s > 0) internal::CheckFixedCruiseSpeed(c);
     r = internal::SolveWithLimitCheck(c, internal::PlanReduced);
   } else {
     double warm_s = 0.0;
@@ -389,6 +455,15 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
                                             {"mumps_mem_percent", "100"}});
     r = internal::SolveWithLimitCheck(c, internal::PlanFull);
     r.warm_start_time_s = warm_s;
+  }
+  if (!r.solved && options.cruise_speed_mm_s > 0 && r.status == "infeasible" &&
+      options.formulation != TpFormulation::kConvex) {
+    // The cruise was vetted (CheckFixedCruiseSpeed): the ramps cannot reach the fixed speed.
+    throw InputError("tp.cruise_speed_mm_s: " + std::to_string(options.cruise_speed_mm_s) +
+                     " mm/s cannot be reached from rest within the ramps (tp.ramp_length_mm, "
+                     "rounded out to whole key-node intervals) under the limits; the solver's "
+                     "worst constraint: " +
+                     r.max_violation_label);
   }
   return r;
 }

@@ -45,7 +45,17 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
     ph.xf_lower[0] = ph.xf_upper[0] = s1;
     if (j == 0) ph.x0_lower[1] = ph.x0_upper[1] = 0.0;
     if (j == phases - 1) ph.xf_lower[1] = ph.xf_upper[1] = 0.0;
-    if (c.constant_speed && !c.ramps.IsRamp(j, phases)) ph.u_lower[0] = ph.u_upper[0] = 0.0;
+    if (c.constant_speed && !c.ramps.IsRamp(j, phases)) {
+      ph.u_lower[0] = ph.u_upper[0] = 0.0;
+      // A fixed process speed: the cruise runs at exactly it (vetted by CheckFixedCruiseSpeed).
+      if (c.options.cruise_speed_mm_s > 0) {
+        ph.x_lower[1] = ph.x_upper[1] = c.options.cruise_speed_mm_s;
+      }
+    }
+    if (j < static_cast<int>(c.sd_upper.size()) && ph.x_upper[1] > c.sd_upper[j] &&
+        ph.x_lower[1] < ph.x_upper[1]) {
+      ph.x_upper[1] = c.sd_upper[j];  // the fixed speed on the ramps, the tool-speed limit
+    }
     ph.dynamics = MakePointFunction<2, 1, 0>(ArcDynamics{}, 2);
     BoundedFunction terms;
     terms.name = "joint";
@@ -87,6 +97,9 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
     ForEachTightenedLimit(c, cp, [&](int j, int pt, int r, double b) {
       const int row0 = cp.path_row(j, pt, 0);  // the "joint" terms [tau, qd, qdd]
       if (row0 >= 0) nlp.SetConstraintBounds(row0 + r, -b, b);
+    });
+    AddArcSpeedHullRows(c, cp, nlp, [&](int j, int pt, int which) {
+      return which < 2 ? cp.state_index(j, pt) + which : cp.control_index(j, pt);
     });
     if (between <= 0) return;
     for (int j = 0; j < phases; ++j) {

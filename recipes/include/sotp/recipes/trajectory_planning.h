@@ -91,14 +91,16 @@ struct TrajectoryPlanningOptions {
   /// servo period is then bounded by the checked one.
   double check_period_s = 0.001;
   /// Fixed process speed, mm/s: the constant-speed phases run at exactly this arc speed
-  /// (speed_profile constant; convex formulation), the ramps reach it from rest and return.
+  /// (speed_profile constant; convex or reduced formulation), the ramps reach it from rest and
+  /// return.
   /// <= 0 (default): the cruise speed is optimized. A speed some limit forbids on the cruise is
   /// an InputError naming the limit (joint) and s.
   double cruise_speed_mm_s = 0.0;
-  /// Limits the trajectory must respect (n each; +inf for none). The jerk limit and the
-  /// tool-point limits (JointLimits::jerk, tool_speed_mm_s, tool_acceleration_mm_s2) need the
-  /// convex formulation (Validate refuses them with the others). With a jerk limit the TP
-  /// follows a C2 spline through the PP key nodes and midpoints instead of the PP cubics, and
+  /// Limits the trajectory must respect (n each; +inf for none). JointLimits::jerk and
+  /// tool_acceleration_mm_s2 need the convex formulation, tool_speed_mm_s (like
+  /// cruise_speed_mm_s) the convex or the reduced one (Validate refuses them with the others).
+  /// With a jerk limit the TP follows a C2 spline through the PP path (key nodes, midpoints and
+  /// more knots where needed to stay within the PP tolerances) instead of the PP cubics, and
   /// the result's phases and key times are those of its pieces.
   JointLimits limits;
   std::string solver = "ipopt";
