@@ -241,5 +241,53 @@ TEST(DynamicsResidual, HessianMatchesCentralDifferencesOfTheJacobian) {
   }
 }
 
+// The arc speed's Hermite–Simpson cubic on one interval (reduced form, sd(a) = sd_k +
+// ht ∫ of the quadratic sdd through the interval's three values): with its points' sd and the
+// four inner Bernstein coefficients of its halves (MakeArcSpeedHull) within a cap, the cubic,
+// sampled densely, never exceeds the cap; each half's coefficients reproduce that half exactly
+// (de Casteljau at its midpoint), and a constant speed gives coefficients equal to it.
+TEST(ArcSpeedHull, BernsteinCoefficientsOfBothHalvesBoundTheCubic) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const double h = 0.25;  // normalized width
+  for (int trial = 0; trial < 50; ++trial) {
+    // z = [s, sd, sdd] at node k, midpoint, node k+1, then t0, tf.
+    std::vector<double> z(11, 0.0);
+    z[1] = 100 + 10 * U(rng);
+    z[2] = 400 * U(rng), z[5] = 400 * U(rng), z[8] = 400 * U(rng);
+    z[9] = 0.3, z[10] = 0.3 + 0.2 * (1.5 + U(rng));
+    const double ht = (z[10] - z[9]) * h;
+    const double uk = z[2], um = z[5], u1 = z[8];
+    auto sd = [&](double a) {
+      return z[1] + ht * (uk * a + (-3 * uk + 4 * um - u1) * a * a / 2 +
+                          (2 * uk - 4 * um + 2 * u1) * a * a * a / 3);
+    };
+    const auto f = MakeArcSpeedHull(h);
+    ASSERT_EQ(f->num_inputs(), 11);
+    ASSERT_EQ(f->num_outputs(), 4);
+    double b[4];
+    ASSERT_TRUE(f->Evaluate(z.data(), b));
+    for (int half = 0; half < 2; ++half) {
+      const double b0 = sd(0.5 * half), b1 = b[2 * half], b2 = b[2 * half + 1];
+      const double b3 = sd(0.5 * half + 0.5);
+      double top = -1e300, hull = std::max({b0, b1, b2, b3});
+      for (int m = 0; m <= 200; ++m) {
+        const double t = m / 200.0;
+        const double bern = b0 * (1 - t) * (1 - t) * (1 - t) + 3 * b1 * t * (1 - t) * (1 - t) +
+                            3 * b2 * t * t * (1 - t) + b3 * t * t * t;
+        const double exact = sd(0.5 * half + 0.5 * t);
+        EXPECT_NEAR(bern, exact, 1e-9 * std::abs(exact)) << trial << " half " << half;
+        top = std::max(top, exact);
+      }
+      EXPECT_LE(top, hull * (1 + 1e-12)) << trial;
+    }
+  }
+  std::vector<double> z(11, 0.0);
+  z[1] = 80.0, z[10] = 1.0;  // sdd = 0: constant speed
+  double b[4];
+  ASSERT_TRUE(MakeArcSpeedHull(0.1)->Evaluate(z.data(), b));
+  for (double v : b) EXPECT_DOUBLE_EQ(v, 80.0);
+}
+
 }  // namespace
 }  // namespace sotp::recipes::internal
