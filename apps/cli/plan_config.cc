@@ -463,7 +463,8 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
        s.tp.limits.jerk.array().isFinite().any())) {
     throw InputError(
         "compare_formulations: the other TP formulations do not support tp.cruise_speed_mm_s, "
-        "tp.limits.jerk and the tool limits set here; turn one of them off");
+        "tp.limits.jerk and the tool limits set here (the full one supports none of them); turn "
+        "one of them off");
   }
   // TP on the initial mesh must fit, in the plan's formulation and in the one the comparison
   // solves (a finer PP mesh is checked again before each TP runs).

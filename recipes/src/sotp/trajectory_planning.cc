@@ -9,11 +9,13 @@
 #include <cstdio>
 #include <ostream>
 
+#include "path_point.h"
 #include "sotp/core/errors.h"
 #include "sotp/models/dynamics.h"
 #include "sotp/models/kinematics.h"
 #include "sotp/transcription/transcription.h"
 #include "tp_convex.h"
+#include "tp_functions.h"
 #include "tp_internal.h"
 
 namespace sotp::recipes {
@@ -67,10 +69,6 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
     return "tp.cruise_speed_mm_s needs tp.speed_profile: constant (the fixed speed is that of "
            "the constant-speed phases)";
   }
-  if (cruise_speed_mm_s > 0 && !convex) {
-    return "tp.cruise_speed_mm_s is supported by tp.formulation: convex only, got " +
-           ToString(formulation);
-  }
   for (const auto& [name, v] :
        {std::pair<const char*, double>{"tool_speed_mm_s", limits.tool_speed_mm_s},
         {"tool_acceleration_mm_s2", limits.tool_acceleration_mm_s2}}) {
@@ -78,10 +76,23 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
       return std::string("tp.limits.") + name + " must be positive (or none), got " +
              std::to_string(v);
     }
-    if (std::isfinite(v) && !convex) {
-      return std::string("tp.limits.") + name +
-             " is supported by tp.formulation: convex only, got " + ToString(formulation);
-    }
+  }
+  // tp.cruise_speed_mm_s and tp.limits.tool_speed_mm_s: convex and reduced (as bounds on sd on
+  // the whole of every interval); not full, whose joint velocity states are not tied to
+  // q~'(s) sd between its points (measured: the tool 2.3 % above a fixed 100 mm/s on the
+  // circle's last ramp with sd within it). The tool acceleration and the jerk: convex only.
+  const bool full = formulation == TpFormulation::kFull;
+  if (cruise_speed_mm_s > 0 && full) {
+    return "tp.cruise_speed_mm_s is supported by tp.formulation: convex and reduced only, got "
+           "full";
+  }
+  if (std::isfinite(limits.tool_speed_mm_s) && full) {
+    return "tp.limits.tool_speed_mm_s is supported by tp.formulation: convex and reduced only, "
+           "got full";
+  }
+  if (std::isfinite(limits.tool_acceleration_mm_s2) && !convex) {
+    return "tp.limits.tool_acceleration_mm_s2 is supported by tp.formulation: convex only, got " +
+           ToString(formulation);
   }
   if (cruise_speed_mm_s > 0 && cruise_speed_mm_s > limits.tool_speed_mm_s) {
     return "tp.limits.tool_speed_mm_s (" + std::to_string(limits.tool_speed_mm_s) +
@@ -225,6 +236,53 @@ Eigen::VectorXd TpContext::Limits() const {
   return l;
 }
 
+std::vector<double> ArcSpeedCaps(const TpContext& c) {
+  const int phases = static_cast<int>(c.key_s.size()) - 1;
+  const double v_tool = c.options.limits.tool_speed_mm_s;
+  std::vector<double> caps(
+      phases, c.options.cruise_speed_mm_s > 0 ? c.options.cruise_speed_mm_s : INFINITY);
+  if (!std::isfinite(v_tool)) return caps;
+  PathPointEvaluator ev(*c.model, c.cubics);
+  ev.EnableTool();
+  constexpr int kPoints = 32;
+  for (int j = 0; j < phases; ++j) {
+    double top = 0;  // max |p'| over the phase
+    for (int k = 0; k <= kPoints; ++k) {
+      top =
+          std::max(top, ev.At(j, c.key_s[j] + (c.key_s[j + 1] - c.key_s[j]) * k / kPoints).tool_t);
+    }
+    if (top > 0) caps[j] = std::min(caps[j], v_tool / top);
+  }
+  return caps;
+}
+
+void AddArcSpeedHullRows(const TpContext& c, const CollocationProblem& cp, Nlp& nlp,
+                         const std::function<int(int, int, int)>& sd_index) {
+  const int phases = static_cast<int>(c.key_s.size()) - 1;
+  for (int j = 0; j < phases && j < static_cast<int>(c.sd_upper.size()); ++j) {
+    const bool fixed =
+        c.options.cruise_speed_mm_s > 0 && c.constant_speed && !c.ramps.IsRamp(j, phases);
+    if (fixed || !std::isfinite(c.sd_upper[j])) continue;
+    const Mesh& mesh = cp.meshes()[j];
+    for (int k = 0; k < mesh.intervals(); ++k) {
+      std::vector<int> in;
+      for (int pt : {2 * k, 2 * k + 1, 2 * k + 2}) {
+        for (int w = 0; w < 3; ++w) in.push_back(sd_index(j, pt, w));
+      }
+      in.push_back(cp.t0_index(j));
+      in.push_back(cp.tf_index(j));
+      const std::string where =
+          "phase " + std::to_string(j) + " / interval " + std::to_string(k) + " / arc speed cap";
+      const int fid = nlp.AddFunction(MakeArcSpeedHull(mesh.width(k)), in, where);
+      for (int r = 0; r < 4; ++r) {
+        const int row = nlp.AddConstraint(-INFINITY, c.sd_upper[j],
+                                          where + (r < 2 ? " (first half)" : " (second half)"));
+        nlp.AddTerm(row, fid, r, 1.0);
+      }
+    }
+  }
+}
+
 LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
                             const std::vector<double>& key_times) {
   const Eigen::VectorXd lim = c.Limits();
@@ -307,42 +365,9 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
   c.progress = progress;
   c.constant_speed = options.speed_profile == SpeedProfile::kConstant;
   c.jerk = options.limits.jerk.size() > 0 && options.limits.jerk.array().isFinite().any();
-  if (c.jerk) {
-    // A C2 joint path through the key nodes and the PP path's midpoints; how far its tool
-    // point strays from the PP path's (8 points per piece).
-    std::vector<double> knots;
-    std::vector<internal::PpCubic> spline = internal::C2JointPath(c.cubics, &knots);
-    double dev = 0;
-    const int n = c.model->dof();
-    Eigen::VectorXd q1(n), q2(n), d(n), dd(n);
-    for (size_t k = 0; k < spline.size(); ++k) {
-      const size_t j = k / 2;  // two pieces per key-node interval
-      for (int m = 1; m < 8; ++m) {
-        const double x = spline[k].s0 + (spline[k].s1 - spline[k].s0) * m / 8.0;
-        internal::EvalCubic(spline[k], x, q1.data(), d.data(), dd.data());
-        internal::EvalCubic(c.cubics[j], x, q2.data(), d.data(), dd.data());
-        dev = std::max(
-            dev, (models::tool_position_mm(*c.model, q1) - models::tool_position_mm(*c.model, q2))
-                     .norm());
-      }
-    }
-    c.cubics = std::move(spline);
-    c.key_s = knots;
-    c.key_q.resize(static_cast<int>(knots.size()), n);
-    for (size_t k = 0; k < knots.size(); ++k) {
-      const internal::PpCubic& cu = c.cubics[std::min(k, c.cubics.size() - 1)];
-      internal::EvalCubic(cu, knots[k], q1.data(), d.data(), dd.data());
-      c.key_q.row(static_cast<int>(k)) = q1.transpose();
-    }
-    if (progress) {
-      char line[200];
-      std::snprintf(line, sizeof(line),
-                    "TP: jerk limit: C2 spline through the %zu key nodes and midpoints, tool "
-                    "within %.3g mm of the PP path\n",
-                    knots.size(), dev);
-      *progress << line;
-    }
-  }
+  // A C2 joint path through the PP path, within the PP's tolerances of the path.
+  JerkPathReport jerk_path;
+  if (c.jerk) jerk_path = internal::UseC2JointPath(pp, &c);
   const double L = c.key_s.back();
   const double ramp = options.ramp_length_mm > 0 ? options.ramp_length_mm : 0.1 * L;
   c.ramps = internal::SplitRamps(c.key_s, ramp);
@@ -351,6 +376,13 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
   const double ramp_d = L - c.key_s[phases - c.ramps.end];
   c.law = internal::MakeTimeLawGuess(c.cubics, options.limits, L, ramp_a, ramp_d);
   if (options.cruise_speed_mm_s > 0) c.law.v = options.cruise_speed_mm_s;
+  if (options.formulation != TpFormulation::kConvex) {
+    c.sd_upper = internal::ArcSpeedCaps(c);
+    // Start from a guess within the caps (the fixed cruise speed stays as it is).
+    if (options.cruise_speed_mm_s <= 0) {
+      for (double cap : c.sd_upper) c.law.v = std::min(c.law.v, cap);
+    }
+  }
   c.minimize_time = options.objective != TpObjective::kEnergy;
   c.energy_weight = options.objective == TpObjective::kTime     ? 0.0
                     : options.objective == TpObjective::kEnergy ? 1.0
@@ -369,6 +401,7 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
     r.status = "sample-budget";
     r.message = e.what();
   }
+  r.jerk_path = jerk_path;
   r.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
@@ -381,6 +414,7 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
   if (options.formulation == TpFormulation::kConvex) {
     r = internal::PlanConvex(c);
   } else if (options.formulation == TpFormulation::kReduced) {
+    if (options.cruise_speed_mm_s > 0) internal::CheckFixedCruiseSpeed(c);
     r = internal::SolveWithLimitCheck(c, internal::PlanReduced);
   } else {
     double warm_s = 0.0;
@@ -416,6 +450,15 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
                                             {"mumps_mem_percent", "100"}});
     r = internal::SolveWithLimitCheck(c, internal::PlanFull);
     r.warm_start_time_s = warm_s;
+  }
+  if (!r.solved && options.cruise_speed_mm_s > 0 && r.status == "infeasible" &&
+      options.formulation != TpFormulation::kConvex) {
+    // The cruise was vetted (CheckFixedCruiseSpeed): the ramps cannot reach the fixed speed.
+    throw InputError("tp.cruise_speed_mm_s: " + std::to_string(options.cruise_speed_mm_s) +
+                     " mm/s cannot be reached from rest within the ramps (tp.ramp_length_mm, "
+                     "rounded out to whole key-node intervals) under the limits; the solver's "
+                     "worst constraint: " +
+                     r.max_violation_label);
   }
   return r;
 }
