@@ -2,6 +2,8 @@
 // dynamics on numpy arrays; every function also takes a batch of N configurations as (N, n).
 #include <pybind11/stl.h>
 
+#include <Eigen/LU>  // determinant
+
 #include <limits>
 #include <memory>
 
@@ -49,6 +51,12 @@ py::object Map(const RobotModel& m, py::handle q,
   if (!batched) {
     const Eigen::MatrixXd& r = out.front();
     return vectors ? py::object(ToNumpy(Eigen::VectorXd(r.col(0)))) : py::object(ToNumpy(r));
+  }
+  if (out.empty()) {  // (0, ...): the shape of one result, from f at zeros
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.dof());
+    const std::vector<const Eigen::VectorXd*> a(args.size(), &zero);
+    const Eigen::MatrixXd shape = f(zero, a);
+    return Stack(out, vectors, shape.rows(), shape.cols());
   }
   return Stack(out, vectors);
 }
@@ -128,7 +136,7 @@ or a batch (N, n); the result is then stacked along a first axis of length N.)")
               }
             }
             if (!batched) return py::make_tuple(ToNumpy(Eigen::VectorXd(p[0])), ToNumpy(r[0]));
-            return py::make_tuple(Stack(p, true), Stack(r, false));
+            return py::make_tuple(Stack(p, true, 3, 1), Stack(r, false, 3, 3));
           },
           py::arg("q"),
           "Tool pose: (position in mm (3,), rotation (3, 3)); batched (N, 3), (N, 3, 3).")
@@ -184,6 +192,16 @@ or a batch (N, n); the result is then stacked along a first axis of length N.)")
               }
               for (int i = 0; i < 3; ++i)
                 for (int k = 0; k < 3; ++k) target.R(i, k) = r.at(i, k);
+              // Bad input, not an IK miss: a rotation must be one.
+              if (!target.R.allFinite()) throw InputError("rotation: must be finite");
+              const double off = (target.R * target.R.transpose() - Eigen::Matrix3d::Identity())
+                                     .cwiseAbs()
+                                     .maxCoeff();
+              if (off > 1e-6 || target.R.determinant() < 0) {
+                throw InputError(
+                    "rotation: not a rotation matrix (|R R^T - I| = " + std::to_string(off) +
+                    ", det R = " + std::to_string(target.R.determinant()) + ")");
+              }
             }
             const Eigen::VectorXd seed = q_seed.is_none() ? Eigen::VectorXd::Zero(m.dof()).eval()
                                                           : ToVector(q_seed, "q_seed", m.dof());

@@ -1,5 +1,5 @@
-// sotp.plan: the `sotp plan` pipeline (recipes/cli/plan_run.h) from Python, on the same validated
-// setup (recipes/cli/plan_config.h) and writing the same files (recipes/cli/plan_output.h).
+// sotp.plan: the `sotp plan` pipeline (apps/cli/plan_run.h) from Python, on the same validated
+// setup (apps/cli/plan_config.h) and writing the same files (apps/cli/plan_output.h).
 #include <pybind11/stl.h>
 
 #include <chrono>
@@ -29,7 +29,7 @@ std::shared_ptr<PlanOutcome> Plan(const std::string& source, bool is_path,
       is_path ? cli::Config::Load(source, sets) : cli::Config::Parse(source, sets);
   auto out = std::make_shared<PlanOutcome>();
   out->setup = cli::LoadPlanSetup(cfg, is_path ? source : std::string("<dict>"));
-  const double budget = cli::LoadTimeBudget(cfg, 0);
+  const double budget = cli::LoadTimeBudget(cfg);
   Interrupt interrupt;
   const auto stop = [&interrupt] { return interrupt.Check(); };
   out->setup.pp.solver_options.stop_requested = stop;

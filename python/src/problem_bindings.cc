@@ -69,8 +69,14 @@ class PyFunction final : public NlpFunction {
     } catch (py::error_already_set& e) {
       e.restore();
       interrupt_->Record();
+    } catch (const InputError& e) {  // e.g. a wrong output size: as at the guess (CheckAt)
+      PyErr_SetString(InputErrorType(), e.what());
+      interrupt_->Record();
+    } catch (const NumericalError& e) {
+      PyErr_SetString(NumericalErrorType(), e.what());
+      interrupt_->Record();
     } catch (const std::exception& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(PyExc_RuntimeError, e.what());
       interrupt_->Record();
     }
     return false;
@@ -185,8 +191,15 @@ TrajectoryGuess Guess(py::handle g, int nx, int nu, const std::string& what) {
                        std::to_string(n) + ")");
     }
     Eigen::MatrixXd m(n, k);
-    for (Eigen::Index j = 0; j < k; ++j)
-      for (int i = 0; i < n; ++i) m(i, j) = a.at(j, i);
+    for (Eigen::Index j = 0; j < k; ++j) {
+      for (int i = 0; i < n; ++i) {
+        m(i, j) = a.at(j, i);
+        if (!std::isfinite(m(i, j))) {
+          throw InputError(what + " " + name + "[" + std::to_string(j) + ", " + std::to_string(i) +
+                           "]: must be finite, got " + std::to_string(m(i, j)));
+        }
+      }
+    }
     return m;
   };
   guess.x = samples(parts[1], nx, "x");
@@ -199,18 +212,36 @@ std::vector<std::string> Names(py::handle phase, const char* name) {
   return v.is_none() ? std::vector<std::string>{} : v.cast<std::vector<std::string>>();
 }
 
+// A Python int within [lowest, highest], else InputError naming `what`.
+int BoundedInt(py::handle v, const std::string& what, long long lowest, long long highest) {
+  if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v)) {
+    throw InputError(what + ": expected an integer, got " + py::repr(v).cast<std::string>());
+  }
+  long long n = 0;
+  try {
+    n = v.cast<long long>();
+  } catch (const py::cast_error&) {
+    n = highest + 1;  // beyond long long: certainly too large
+  }
+  if (n < lowest || n > highest) {
+    throw InputError(what + ": must be in [" + std::to_string(lowest) + ", " +
+                     std::to_string(highest) + "], got " + py::repr(v).cast<std::string>());
+  }
+  return static_cast<int>(n);
+}
+
+constexpr long long kMaxPhaseSize = 1000000;
+
 // Builds the C++ phase of a sotp.Phase, wrapping its callables; `checks` collects the functions
 // with the point they are first called at (the guess), so sizes are checked before solving.
 Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
                 std::vector<std::pair<std::shared_ptr<PyFunction>, std::vector<double>>>* checks) {
   const std::string name = p.attr("name").cast<std::string>();
-  const int nx = p.attr("nx").cast<int>(), nu = p.attr("nu").cast<int>(),
-            np = p.attr("np").cast<int>();
   const std::string where = "phase '" + name + "'";
-  if (nx < 1 || nu < 0 || np < 0) {
-    throw InputError(where + ": needs nx >= 1, nu >= 0, np >= 0 (got " + std::to_string(nx) + ", " +
-                     std::to_string(nu) + ", " + std::to_string(np) + ")");
-  }
+  // Sizes are bounded before anything is allocated (and so that nx + nu + np + 1 fits an int).
+  const int nx = BoundedInt(p.attr("nx"), where + ".nx", 1, kMaxPhaseSize),
+            nu = BoundedInt(p.attr("nu"), where + ".nu", 0, kMaxPhaseSize),
+            np = BoundedInt(p.attr("np"), where + ".np", 0, kMaxPhaseSize);
   Phase ph(name, nx, nu, np);
   ph.state_names = Names(p, "state_names");
   ph.control_names = Names(p, "control_names");
@@ -231,8 +262,17 @@ Phase MakePhase(py::handle p, const std::shared_ptr<Interrupt>& interrupt,
     if (std::isfinite(b.lower) && std::isfinite(b.upper)) return 0.5 * (b.lower + b.upper);
     return std::isfinite(b.lower) ? b.lower + 1.0 : std::isfinite(b.upper) ? b.upper - 1.0 : 0.0;
   };
-  ph.t0_guess = p.attr("t0_guess").is_none() ? middle(ph.t0) : p.attr("t0_guess").cast<double>();
-  ph.tf_guess = p.attr("tf_guess").is_none() ? middle(ph.tf) : p.attr("tf_guess").cast<double>();
+  auto time_guess = [&](const char* key, const EndpointBounds& b) {
+    const py::object v = p.attr(key);
+    if (v.is_none()) return middle(b);
+    const double t = v.cast<double>();
+    if (!std::isfinite(t)) {
+      throw InputError(where + "." + key + ": must be finite, got " + std::to_string(t));
+    }
+    return t;
+  };
+  ph.t0_guess = time_guess("t0_guess", ph.t0);
+  ph.tf_guess = time_guess("tf_guess", ph.tf);
   auto finite_or = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     Eigen::VectorXd v(a.size());
     for (Eigen::Index i = 0; i < a.size(); ++i) {
@@ -320,7 +360,8 @@ void BindProblems(py::module_& m) {
         if (b.problem.phases.empty()) throw InputError("problem '" + b.name + "': has no phase");
         if (b.problem.phases.size() > 1) b.problem.LinkConsecutivePhases();
         for (const auto& [fn, z] : checks) fn->CheckAt(z);
-        b.default_intervals = problem.attr("default_intervals").cast<int>();
+        b.default_intervals =
+            BoundedInt(problem.attr("default_intervals"), "problem.default_intervals", 1, 1000000);
         return Solve(source, is_path, sets, std::move(log), &b, interrupt.get());
       },
       py::arg("problem"), py::arg("source"), py::arg("is_path"), py::arg("sets"), py::arg("log"),

@@ -73,6 +73,13 @@ def test_batched_forms_equal_single(rocr6):
         np.testing.assert_array_equal(M[k], rocr6.mass_matrix(qs[k]))
         np.testing.assert_array_equal(tau[k], rocr6.inverse_dynamics(qs[k], qds[k], qdds[k]))
     np.testing.assert_allclose(qdd, qdds, rtol=1e-9, atol=1e-9)
+    # An empty batch keeps the shape of one result.
+    empty = np.zeros((0, 6))
+    p0, R0 = rocr6.fk(empty)
+    assert p0.shape == (0, 3) and R0.shape == (0, 3, 3)
+    assert rocr6.jacobian(empty).shape == (0, 6, 6)
+    assert rocr6.mass_matrix(empty).shape == (0, 6, 6)
+    assert rocr6.inverse_dynamics(empty, empty, empty).shape == (0, 6)
 
 
 def test_mass_matrix_and_bias_reproduce_inverse_dynamics(rocr6):
@@ -91,6 +98,16 @@ def test_jacobian_linear_rows_are_fk_derivatives(rocr6):
         qm = np.array(Q); qm[i] -= h
         dp_m = (rocr6.fk(qp)[0] - rocr6.fk(qm)[0]) / 1000.0 / (2 * h)
         np.testing.assert_allclose(J[:3, i], dp_m, atol=1e-8)
+
+
+def test_ik_refuses_a_matrix_that_is_no_rotation(rocr6):
+    p, R = rocr6.fk(Q)
+    with pytest.raises(sotp.InputError, match="rotation: must be finite"):
+        rocr6.ik(p, np.full((3, 3), np.nan))
+    with pytest.raises(sotp.InputError, match="rotation: not a rotation matrix"):
+        rocr6.ik(p, 2 * R)
+    with pytest.raises(sotp.InputError, match="rotation: not a rotation matrix"):
+        rocr6.ik(p, -R)  # det -1: a reflection
 
 
 def test_ik_recovers_a_configuration(rocr6):

@@ -50,6 +50,13 @@ void ValidateOcpSolveOptions(const OcpSolveOptions& options) {
     throw InputError("time_budget_s: must be > 0 (or inf), got " +
                      std::to_string(options.time_budget_s));
   }
+  // Each interval is split into at most this many pieces per refinement iteration.
+  constexpr int kMaxNewPoints = 1000;
+  const int new_points = options.refinement.max_new_points_per_interval;
+  if (options.refine && (new_points < 1 || new_points > kMaxNewPoints)) {
+    throw InputError("mesh_refinement.max_new_points_per_interval: must be in [1, " +
+                     std::to_string(kMaxNewPoints) + "], got " + std::to_string(new_points));
+  }
 }
 
 OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) {
@@ -81,13 +88,7 @@ OcpSolveReport SolveOcp(const Problem& problem, const OcpSolveOptions& options) 
       report.projection_iterations += pr.iterations;
       nlp.set_initial_point(pr.x);
     }
-    // What is left of the budget, at least 1 ms: a spent budget still ends in a max-time result.
-    SolverOptions budgeted = so;
-    const double used =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    budgeted.max_wall_time_s =
-        std::min(so.max_wall_time_s, std::max(1e-3, options.time_budget_s - used));
-    report.result = solver->Solve(nlp, budgeted);
+    report.result = solver->Solve(nlp, WithDeadline(so, options.time_budget_s, start));
     report.total_iterations += report.result.iterations;
     report.total_solve_time_s += report.result.wall_time_s;
     report.total_eval_time_s += report.result.eval_time_s;

@@ -863,15 +863,15 @@ struct JerkRun {
   double T_star = 0;
 };
 
-// The one-joint line with velocity, acceleration and jerk limits, minimum time, convex form.
-JerkRun RunOneJointJerk(double L_mm, double v, double a, double j, int grid) {
+// The one-joint line with velocity, acceleration and jerk limits, minimum time, convex form, at
+// the default grid (tp.grid_per_phase 4: 2 segments per spline piece, graded at the rest ends).
+JerkRun RunOneJointJerk(double L_mm, double v, double a, double j) {
   const ModelPtr model = OneJointModel(v, a);
   const PathPtr path = OneJointLine(*model, L_mm);
   TrajectoryPlanningOptions o;
   o.formulation = TpFormulation::kConvex;
   o.objective = TpObjective::kTime;
   o.speed_profile = SpeedProfile::kFree;
-  o.grid_per_phase = grid;
   o.limits = OneJointLimits(v, a);
   o.limits.jerk = Eigen::VectorXd::Constant(1, j);
   JerkRun run;
@@ -896,12 +896,12 @@ void ExpectDoubleS(const JerkRun& run, const char* tag) {
 
 TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithAllLimitsActive) {
   // v j = 0.5 >= a^2 = 0.25: jerk, acceleration and velocity limits all reached; T* = 2.3 s.
-  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 5.0, 16), "double_s_vaj");
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 5.0), "double_s_vaj");
 }
 
 TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithoutReachingTheAcceleration) {
   // v j = 0.2 < a^2 = 0.25: the acceleration peaks at sqrt(v j) = 0.447 < a; T* = 2.4472 s.
-  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 2.0, 16), "double_s_vj");
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 2.0), "double_s_vj");
 }
 
 // One key-node interval: both ramps are that one phase, and the guess's accelerations do not
@@ -940,6 +940,38 @@ TrajectoryPlanningOptions CircleConvexOptions(int grid_per_phase) {
   o.grid_per_phase = grid_per_phase;
   o.limits = ModelLimits(*Rocr6(), models::Rocr6Qmax());
   return o;
+}
+
+// The C2 joint path of a jerk limit is held to the PP's tolerances: on the circle (PP within
+// 2e-3 mm) the spline's own path errors are measured and reported within them; with a PP result
+// that claims a tolerance no joint path can meet (1e-7 mm), the refinement gives up with an
+// input error naming the key and the tolerance instead of planning along a path outside it.
+TEST(SotpRecipe, JerkLimitedPathIsHeldToThePpTolerances) {
+  const CircleCase& c = Circle();
+  ASSERT_TRUE(c.pp.converged) << c.pp.message;
+  TrajectoryPlanningOptions o = CircleConvexOptions(4);
+  o.limits.jerk = Eigen::VectorXd::Constant(6, 500.0);
+  const TrajectoryPlanningResult r = PlanTrajectory(Rocr6(), c.path, c.orientation, c.pp, o);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(r.jerk_path.used);
+  EXPECT_LE(r.jerk_path.ratio, 1.0);
+  EXPECT_GT(r.jerk_path.cartesian_mm, 0.0);
+  EXPECT_LE(r.jerk_path.cartesian_mm, c.pp.tol_cartesian_mm);
+  EXPECT_LE(r.jerk_path.joint_rad, c.pp.tol_joint_rad);
+  EXPECT_EQ(r.phases, r.jerk_path.pieces);
+  PathPlanningResult tight = c.pp;
+  tight.tol_cartesian_mm = 1e-7;
+  try {
+    PlanTrajectory(Rocr6(), c.path, c.orientation, tight, o);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("tp.limits.jerk"), std::string::npos) << m;
+    EXPECT_NE(m.find("pp.tol_cartesian_mm = 1e-07 mm"), std::string::npos) << m;
+  }
+  // Without a jerk limit nothing is measured.
+  o.limits.jerk.resize(0);
+  EXPECT_FALSE(PlanTrajectory(Rocr6(), c.path, c.orientation, tight, o).jerk_path.used);
 }
 
 // Only the limit rows that can bind enter the NLP, at a few points per segment. A limit that is

@@ -91,14 +91,16 @@ struct TrajectoryPlanningOptions {
   /// servo period is then bounded by the checked one.
   double check_period_s = 0.001;
   /// Fixed process speed, mm/s: the constant-speed phases run at exactly this arc speed
-  /// (speed_profile constant; convex formulation), the ramps reach it from rest and return.
+  /// (speed_profile constant; convex or reduced formulation), the ramps reach it from rest and
+  /// return.
   /// <= 0 (default): the cruise speed is optimized. A speed some limit forbids on the cruise is
   /// an InputError naming the limit (joint) and s.
   double cruise_speed_mm_s = 0.0;
-  /// Limits the trajectory must respect (n each; +inf for none). The jerk limit and the
-  /// tool-point limits (JointLimits::jerk, tool_speed_mm_s, tool_acceleration_mm_s2) need the
-  /// convex formulation (Validate refuses them with the others). With a jerk limit the TP
-  /// follows a C2 spline through the PP key nodes and midpoints instead of the PP cubics, and
+  /// Limits the trajectory must respect (n each; +inf for none). JointLimits::jerk and
+  /// tool_acceleration_mm_s2 need the convex formulation, tool_speed_mm_s (like
+  /// cruise_speed_mm_s) the convex or the reduced one (Validate refuses them with the others).
+  /// With a jerk limit the TP follows a C2 spline through the PP path (key nodes, midpoints and
+  /// more knots where needed to stay within the PP tolerances) instead of the PP cubics, and
   /// the result's phases and key times are those of its pieces.
   JointLimits limits;
   std::string solver = "ipopt";
@@ -126,6 +128,22 @@ struct TrajectoryPlanningOptions {
   std::string Validate(int dof) const;
 };
 
+/// With tp.limits.jerk: the C2 joint path that replaces the PP cubics (C2JointPath), measured
+/// with the PP's own path-error definitions on the PP's key-node intervals and refined until it
+/// meets the PP's tolerances.
+struct JerkPathReport {
+  bool used = false;
+  int pieces = 0;               ///< spline pieces (the TP's phases)
+  int refinements = 0;          ///< rounds that added knots
+  double cartesian_mm = 0;      ///< largest Cartesian error c_k of the spline, mm
+  double joint_rad = 0;         ///< largest joint error e_k of the spline, rad
+  double first_ratio = 0;       ///< max(e_k/δ1, c_k/δ2) of the first spline (2 pieces each)
+  double ratio = 0;             ///< the same of the spline used (<= 1)
+  double tol_cartesian_mm = 0;  ///< δ2 it was held to
+  double tol_joint_rad = 0;     ///< δ1 it was held to
+  double time_s = 0;            ///< building and measuring it (in total_time_s)
+};
+
 struct TrajectoryPlanningResult {
   bool solved = false;
   std::string status;   ///< solver status
@@ -138,7 +156,8 @@ struct TrajectoryPlanningResult {
   int phases = 0;
   int ramp_phases_start = 0, ramp_phases_end = 0;
   int variables = 0, constraints = 0;
-  /// Structural nonzeros of the last NLP's Jacobian and Hessian (lower triangle) patterns.
+  /// Nonzeros of the last NLP's Jacobian and Hessian (lower triangle) patterns, as handed to the
+  /// solver.
   int jacobian_nonzeros = 0, hessian_nonzeros = 0;
   int iterations = 0;
   double solve_time_s = 0;  ///< NLP solve
@@ -158,6 +177,7 @@ struct TrajectoryPlanningResult {
   std::string max_limit_label;   ///< e.g. "qdd3 in phase 0"
   double limit_scale_min = 1;    ///< smallest factor a bound was tightened to (1: none)
   PlannedTrajectory trajectory;  ///< samples every sample_period_s (see the options)
+  JerkPathReport jerk_path;
 };
 
 /// Plans the time law along the PP result. @throws sotp::InputError for invalid options or

@@ -37,36 +37,16 @@ const std::vector<std::string> kKnownKeys = {"problem",
                                              "mesh_refinement.max_new_points_per_interval",
                                              "time_budget_s"};
 
-// Points with their own x and u per mesh interval (an upper bound for the compressed form,
-// whose midpoints have u only).
-double PointsPerInterval(TranscriptionKind kind, int degree) {
-  switch (kind) {
-    case TranscriptionKind::kTrapezoidal: return 1;
-    case TranscriptionKind::kHermiteSimpson:
-    case TranscriptionKind::kHermiteSimpsonCompressed: return 2;
-    case TranscriptionKind::kRadau: return degree > 0 ? degree : kDefaultRadauDegree;
-  }
-  return 2;
-}
-
 // The NLP of the largest mesh the run may build (refinement grows up to its max_intervals)
 // must fit the memory budget (cli/budget.h).
 void CheckSolveBudget(const SolveSetup& s) {
   const OcpSolveOptions& o = s.options;
   const bool refined_larger = o.refine && o.refinement.max_intervals > o.intervals;
   const int intervals = refined_larger ? o.refinement.max_intervals : o.intervals;
-  double variables = 0;
-  for (const Phase& ph : s.builtin.problem.phases) {
-    variables += (intervals + 1.0) * PointsPerInterval(o.transcription, o.transcription_degree) *
-                     (ph.nx + ph.nu) +
-                 ph.np;
-  }
+  const double variables =
+      OcpVariables(s.builtin.problem, o.transcription, o.transcription_degree, intervals);
   CheckNlpBudget(refined_larger ? "mesh_refinement.max_intervals" : "intervals", intervals,
                  variables, "the NLP of " + s.builtin.name);
-}
-
-nlohmann::json Number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(FormatNumber(v));
 }
 
 }  // namespace
@@ -149,7 +129,7 @@ SolveSetup LoadSolveSetup(const Config& cfg, const std::filesystem::path& base_d
     if (msg.rfind("solver.", 0) == 0) throw;
     throw InputError("solver.options: " + msg);
   }
-  o.time_budget_s = LoadTimeBudget(cfg, 0);
+  o.time_budget_s = LoadTimeBudget(cfg);
   return s;
 }
 
@@ -173,14 +153,14 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
   j["status"] = ToString(r.status);
   j["success"] = r.success();
   j["message"] = r.message;
-  j["objective"] = Number(rep.objective);
+  j["objective"] = JsonNumber(rep.objective);
   if (s.builtin.reference) {
     j["reference_objective"] = *s.builtin.reference;
-    j["relative_error"] = Number(std::abs(rep.objective - *s.builtin.reference) /
-                                 std::max(1e-300, std::abs(*s.builtin.reference)));
+    j["relative_error"] = JsonNumber(std::abs(rep.objective - *s.builtin.reference) /
+                                     std::max(1e-300, std::abs(*s.builtin.reference)));
     j["reference_source"] = s.builtin.reference_source;
   }
-  j["final_time"] = Number(final_time);
+  j["final_time"] = JsonNumber(final_time);
   j["intervals"] = rep.problem->total_intervals();
   j["transcription"] = ToString(s.options.transcription);
   if (s.options.transcription == TranscriptionKind::kRadau) {
@@ -192,10 +172,10 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
   j["iterations"] = rep.total_iterations;
   j["solve_time_s"] = rep.total_solve_time_s;
   j["eval_time_s"] = rep.total_eval_time_s;
-  j["max_constraint_violation"] = Number(r.max_violation);
+  j["max_constraint_violation"] = JsonNumber(r.max_violation);
   j["max_violation_label"] = r.max_violation_label;
-  j["max_defect"] = Number(rep.max_defect);
-  j["estimated_error"] = Number(rep.estimated_error);
+  j["max_defect"] = JsonNumber(rep.max_defect);
+  j["estimated_error"] = JsonNumber(rep.estimated_error);
   j["variables"] = rep.problem->nlp().num_variables();
   j["constraints"] = rep.problem->nlp().num_constraints();
   j["sparsity"] = ToString(s.options.sparsity);
@@ -207,8 +187,8 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
   j["hessian_nonzeros"] = exact_hessian ? rep.problem->nlp().hessian_pattern().nnz() : 0;
   if (s.options.warm_start == WarmStartMode::kProject) {
     j["warm_start"] = {{"mode", "project"},
-                       {"initial_violation", Number(rep.projection_initial_violation)},
-                       {"final_violation", Number(rep.projection_final_violation)},
+                       {"initial_violation", JsonNumber(rep.projection_initial_violation)},
+                       {"final_violation", JsonNumber(rep.projection_final_violation)},
                        {"iterations", rep.projection_iterations}};
   }
   if (rep.refined) {
@@ -216,8 +196,8 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
     for (const auto& it : rep.refinement) {
       its.push_back({{"iteration", it.iteration},
                      {"intervals", it.intervals},
-                     {"max_error", Number(it.max_error)},
-                     {"estimated_error", Number(it.estimated_error)},
+                     {"max_error", JsonNumber(it.max_error)},
+                     {"estimated_error", JsonNumber(it.estimated_error)},
                      {"solver_status", it.solver_status},
                      {"solver_iterations", it.solver_iterations}});
     }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sotp/core/errors.h"
+#include "sotp/core/files.h"
 
 namespace sotp::cli {
 
@@ -50,6 +51,22 @@ std::string Show(const YAML::Node& n) {
   return e.c_str();
 }
 
+}  // namespace
+
+std::optional<double> ParseWholeNumber(const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used == 0 || text.find_first_not_of(" \t", used) != std::string::npos) return std::nullopt;
+  return v;
+}
+
+namespace {
+
 double ParseNumber(const std::string& key, const YAML::Node& n) {
   if (!n.IsScalar()) throw InputError(key + ": expected a number, got " + Show(n));
   const std::string& s = n.Scalar();
@@ -57,14 +74,9 @@ double ParseNumber(const std::string& key, const YAML::Node& n) {
     return std::numeric_limits<double>::infinity();
   }
   if (s == "-inf" || s == "-.inf") return -std::numeric_limits<double>::infinity();
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size() || std::isnan(v)) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
-    throw InputError(key + ": expected a number, got '" + s + "'");
-  }
+  const std::optional<double> v = ParseWholeNumber(s);
+  if (!v || std::isnan(*v)) throw InputError(key + ": expected a number, got '" + s + "'");
+  return *v;
 }
 
 // More keys than any config of docs/plan.md or docs/framework.md has by far: a bound on YAML
@@ -93,6 +105,16 @@ void Walk(const YAML::Node& n, const std::string& prefix, std::vector<std::strin
     }
     const std::string name = kv.first.Scalar();
     const std::string k = prefix.empty() ? name : prefix + "." + name;
+    // Keys are looked up by their dotted path: a flat "solver.name" would pass the key check
+    // as solver.name and then be found by no getter (they split at the dots).
+    if (name.empty() || name.find('.') != std::string::npos) {
+      throw InputError("config: key '" + k + "' " +
+                       (name.empty()
+                            ? std::string("is empty")
+                            : "contains a '.'; write it nested (" + name.substr(0, name.find('.')) +
+                                  ": {" + name.substr(name.find('.') + 1) +
+                                  ": ...}) or pass it as an override (--set " + name + "=...)"));
+    }
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
       throw InputError("config: duplicate key '" + k + "' (each key may appear once)");
     }
@@ -121,7 +143,10 @@ void ApplySet(YAML::Node& root, const std::string& set) {
   } catch (const YAML::Exception& e) {
     throw InputError("--set " + key + ": cannot parse value '" + text + "': " + e.msg);
   }
-  if (!value.IsDefined() || value.IsNull()) value = YAML::Node(text);
+  // An empty value is the empty string; `null` and `~` are YAML's null (e.g. --set tp.limits=null
+  // drops the section, as `limits: null` in the file does).
+  const bool null_word = text == "null" || text == "~" || text == "Null" || text == "NULL";
+  if (!value.IsDefined() || (value.IsNull() && !null_word)) value = YAML::Node(text);
   const auto parts = SplitKey(key);
   std::vector<YAML::Node> chain{root};
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -162,15 +187,8 @@ Config Config::Parse(const std::string& text, const std::vector<std::string>& se
 }
 
 Config Config::Load(const std::string& path, const std::vector<std::string>& sets) {
-  std::error_code ec;
-  const auto st = std::filesystem::status(path, ec);
-  if (std::filesystem::is_directory(st)) {
-    throw InputError("config: '" + path + "' is a directory, expected a YAML file");
-  }
-  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    throw InputError("config: '" + path +
-                     "' is not a regular file (a device, socket or pipe), "
-                     "expected a YAML file");
+  if (const std::string why = IrregularFileReason(path); !why.empty()) {
+    throw InputError("config: '" + path + "' " + why + ", expected a YAML file");
   }
   std::ifstream in(path);
   if (!in) throw InputError("config: cannot read '" + path + "'");
