@@ -129,6 +129,10 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
   // What is left of the run's wall-time budget (at least 1 ms: a spent budget ends the next
   // solve as max-time rather than skipping it).
   auto remaining = [&] { return std::max(1e-3, time_budget_s - Seconds(start)); };
+  // The caller's stop hook (the Python bindings' Ctrl-C): once it fires, the stages after the
+  // current one are skipped rather than run with solves that stop at once.
+  const auto& stop_hook = setup.tp.solver_options.stop_requested;
+  auto stopped = [&] { return stop_hook && stop_hook(); };
   PlanRun run;
   run.setup = &setup;
   recipes::PathPlanningOptions pp_options = setup.pp;
@@ -137,7 +141,9 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
                              pp_options, &log);
   log << FormatRefinementTable(setup, run.pp) << std::flush;
 
-  if (!run.pp.solved || run.pp.key_s.size() < 2) {
+  if (stopped()) {
+    log << "TP skipped: stopped by the caller\n";
+  } else if (!run.pp.solved || run.pp.key_s.size() < 2) {
     log << "TP skipped: path planning failed\n";
   } else if (!run.pp.converged) {
     // Key nodes of an unconverged refinement are no plan to follow, and their number can be
@@ -157,8 +163,10 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
   }
 
   std::string execution_error;
-  if (run.tp && run.tp->solved &&
-      !(execution_error = ExecutionBudgetMessage(setup, run.tp->duration_s)).empty()) {
+  if (run.tp && run.tp->solved && stopped()) {
+    log << "execution check skipped: stopped by the caller\n";
+  } else if (run.tp && run.tp->solved &&
+             !(execution_error = ExecutionBudgetMessage(setup, run.tp->duration_s)).empty()) {
     log << "execution check skipped: " << execution_error << "\n";
   } else if (run.tp && run.tp->solved) {
     const auto exec_start = Clock::now();
@@ -183,7 +191,7 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
     log << "execution check skipped: no solved trajectory\n";
   }
   run.total_time_s = Seconds(start);
-  if (setup.compare_formulations && run.tp) {
+  if (setup.compare_formulations && run.tp && !stopped()) {
     recipes::TrajectoryPlanningOptions other = setup.tp;
     other.time_budget_s = remaining();
     // The paper's full form against the plan's path-parameterized one, or the default
@@ -206,7 +214,7 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
           << r->solves << " solves, " << r->iterations << " iterations)\n";
     }
   }
-  if (setup.baseline) {
+  if (setup.baseline && !stopped()) {
     recipes::BaselineOptions bo;
     bo.initial_nodes = setup.pp.initial_intervals + 1;
     bo.tol_joint_rad = setup.pp.tol_joint_rad;

@@ -26,4 +26,10 @@ if(TARGET sotp)
                    sotp_test_throwing_plugin)
   sotp_target_defaults(sotp_cli_tests)
   gtest_discover_tests(sotp_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli" TIMEOUT 120)
+
+  # The plan pipeline in process (apps/cli/plan_run.h).
+  add_executable(sotp_plan_run_tests plan_run_test.cc)
+  target_link_libraries(sotp_plan_run_tests PRIVATE sotp_cli_config GTest::gtest_main)
+  sotp_target_defaults(sotp_plan_run_tests)
+  gtest_discover_tests(sotp_plan_run_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli")
 endif()
