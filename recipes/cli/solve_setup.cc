@@ -34,6 +34,9 @@ const std::vector<std::string> kKnownKeys = {"problem",
                                              "mesh_refinement.max_iterations",
                                              "mesh_refinement.max_intervals",
                                              "mesh_refinement.max_new_points_per_interval",
+                                             "mesh_refinement.method",
+                                             "mesh_refinement.min_degree",
+                                             "mesh_refinement.max_degree",
                                              "time_budget_s"};
 
 // Points with their own x and u per mesh interval (an upper bound for the compressed form,
@@ -55,13 +58,62 @@ void CheckSolveBudget(const SolveSetup& s) {
   const bool refined_larger = o.refine && o.refinement.max_intervals > o.intervals;
   const int intervals = refined_larger ? o.refinement.max_intervals : o.intervals;
   double variables = 0;
+  // hp refinement may raise every interval's degree up to max_degree.
+  const bool hp = o.refine && o.refinement.method == RefinementMethod::kHp;
+  const int degree =
+      hp ? std::max(o.refinement.max_degree, o.transcription_degree) : o.transcription_degree;
   for (const Phase& ph : s.builtin.problem.phases) {
-    variables += (intervals + 1.0) * PointsPerInterval(o.transcription, o.transcription_degree) *
-                     (ph.nx + ph.nu) +
-                 ph.np;
+    variables +=
+        (intervals + 1.0) * PointsPerInterval(o.transcription, degree) * (ph.nx + ph.nu) + ph.np;
   }
   CheckNlpBudget(refined_larger ? "mesh_refinement.max_intervals" : "intervals", intervals,
                  variables, "the NLP of " + s.builtin.name);
+}
+
+// mesh_refinement.method / min_degree / max_degree, resolved (default: hp for radau, h for the
+// others) and checked against the transcription.
+void LoadRefinementMethod(const Config& cfg, OcpSolveOptions* o) {
+  MeshRefinementOptions& r = o->refinement;
+  if (cfg.Has("mesh_refinement.method")) {
+    r.method = ParseRefinementMethod(cfg.GetString("mesh_refinement.method", "hp"));
+  }
+  const auto transcription = MakeTranscription(o->transcription, o->transcription_degree);
+  const std::string tname = ToString(o->transcription);
+  if (r.method == RefinementMethod::kHp && !transcription->PerIntervalDegrees()) {
+    throw InputError("mesh_refinement.method: 'hp' needs a degree per interval, which only "
+                     "radau has (transcription is '" +
+                     tname + "'); use h");
+  }
+  r.method = ResolveRefinementMethod(r.method, *transcription);
+  for (const char* key : {"mesh_refinement.min_degree", "mesh_refinement.max_degree"}) {
+    if (cfg.Has(key) && r.method != RefinementMethod::kHp) {
+      throw InputError(std::string(key) + ": '" + cfg.Dump(key) +
+                       "' given, but only hp refinement (radau) has degrees (method is h, "
+                       "transcription '" +
+                       tname + "')");
+    }
+  }
+  if (r.method != RefinementMethod::kHp) return;
+  const int k = transcription->degree();
+  r.min_degree = cfg.GetInt("mesh_refinement.min_degree", 3);
+  r.max_degree = cfg.GetInt("mesh_refinement.max_degree", std::max(10, k));
+  const std::string range = "must be an integer in [1, " + std::to_string(kMaxRadauDegree) + "]";
+  if (r.min_degree < 1 || r.min_degree > kMaxRadauDegree) {
+    throw InputError("mesh_refinement.min_degree: " + range + ", got " +
+                     std::to_string(r.min_degree));
+  }
+  if (r.max_degree < 1 || r.max_degree > kMaxRadauDegree) {
+    throw InputError("mesh_refinement.max_degree: " + range + ", got " +
+                     std::to_string(r.max_degree));
+  }
+  if (r.max_degree < r.min_degree) {
+    throw InputError("mesh_refinement.max_degree: " + std::to_string(r.max_degree) +
+                     " is below mesh_refinement.min_degree " + std::to_string(r.min_degree));
+  }
+  if (r.max_degree < k) {
+    throw InputError("mesh_refinement.max_degree: " + std::to_string(r.max_degree) +
+                     " is below transcription.degree " + std::to_string(k));
+  }
 }
 
 nlohmann::json Number(double v) {
@@ -137,6 +189,7 @@ SolveSetup LoadSolveSetup(const Config& cfg, const std::filesystem::path& base_d
       throw InputError("mesh_refinement.max_intervals: must be a positive integer, got " +
                        std::to_string(o.refinement.max_intervals));
     }
+    LoadRefinementMethod(cfg, &o);
   }
   CheckSolveBudget(s);
   try {
@@ -183,6 +236,14 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
   j["transcription"] = ToString(s.options.transcription);
   if (s.options.transcription == TranscriptionKind::kRadau) {
     j["transcription_degree"] = rep.problem->points_per_interval();
+    // hp refinement: the final mesh's degree of every interval, per phase.
+    nlohmann::json degrees = nlohmann::json::array();
+    bool any = false;
+    for (const Mesh& m : rep.problem->meshes()) {
+      degrees.push_back(m.degree);
+      any = any || !m.degree.empty();
+    }
+    if (any) j["interval_degrees"] = degrees;
   }
   j["solver"] = s.options.solver;
   j["derivatives"] = ToString(s.options.derivatives);
@@ -208,14 +269,20 @@ std::string SolveSummaryJson(const SolveSetup& s, const OcpSolveReport& rep) {
     for (const auto& it : rep.refinement) {
       its.push_back({{"iteration", it.iteration},
                      {"intervals", it.intervals},
+                     {"variables", it.variables},
                      {"max_error", Number(it.max_error)},
                      {"estimated_error", Number(it.estimated_error)},
                      {"solver_status", it.solver_status},
                      {"solver_iterations", it.solver_iterations}});
+      if (it.max_degree > 0) {
+        its.back()["min_degree"] = it.min_degree;
+        its.back()["max_degree"] = it.max_degree;
+      }
     }
     j["mesh_refinement"] = {{"converged", rep.refinement_converged},
                             {"message", rep.refinement_message},
                             {"tolerance", s.options.refinement.tolerance},
+                            {"method", ToString(s.options.refinement.method)},
                             {"iterations", its}};
   }
   return j.dump(2) + "\n";
@@ -240,10 +307,12 @@ std::string SolutionCsv(const examples::BuiltinProblem& b, const Solution& sol) 
       if (k < ps.intervals() && ps.xm.cols() > 0) {
         row(0.5 * (ps.t[k] + ps.t[k + 1]), ps.xm.col(k), ps.um.col(k));
       }
-      const int m = static_cast<int>(ps.interior.size());  // Radau's interior points
-      for (int j = 0; k < ps.intervals() && j < m && ps.xc.cols() > 0; ++j) {
-        row(ps.t[k] + ps.interior[j] * (ps.t[k + 1] - ps.t[k]), ps.xc.col(k * m + j),
-            ps.uc.col(k * m + j));
+      // Radau's interior points (each interval its own number under hp refinement).
+      const int m = k < ps.intervals() && ps.xc.cols() > 0 ? ps.InteriorCount(k) : 0;
+      for (int j = 0; j < m; ++j) {
+        const int c = ps.InteriorBegin(k) + j;
+        row(ps.t[k] + ps.InteriorOffset(k, j) * (ps.t[k + 1] - ps.t[k]), ps.xc.col(c),
+            ps.uc.col(c));
       }
     }
   }

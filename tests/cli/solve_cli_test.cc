@@ -153,6 +153,47 @@ TEST_F(SolveCli, MeshRefinementReportsEachIteration) {
   EXPECT_LT(its.back()["max_error"].get<double>(), its.front()["max_error"].get<double>());
 }
 
+TEST_F(SolveCli, RadauRefinesHpByDefaultAndReportsTheDegrees) {
+  const RunResult r = RunSotp({"solve",
+                               WriteConfig("problem: brachistochrone\nintervals: 8\n"
+                                           "transcription: {name: radau, degree: 3}\n"
+                                           "mesh_refinement: {tolerance: 1e-6, max_degree: 8}\n"),
+                               "--out", Out()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = Summary();
+  EXPECT_EQ(j["mesh_refinement"]["method"], "hp") << j.dump(2);
+  EXPECT_TRUE(j["mesh_refinement"]["converged"].get<bool>()) << j.dump(2);
+  ASSERT_TRUE(j.contains("interval_degrees")) << j.dump(2);
+  const auto degrees = j["interval_degrees"][0].get<std::vector<int>>();
+  EXPECT_EQ(static_cast<int>(degrees.size()), j["intervals"].get<int>());
+  int points = 0, top = 0;
+  for (int d : degrees) {
+    points += d;
+    top = std::max(top, d);
+    EXPECT_LE(d, 8);
+  }
+  EXPECT_GT(top, 3);
+  EXPECT_EQ(j["mesh_refinement"]["iterations"].back()["max_degree"].get<int>(), top);
+  EXPECT_NE(r.output.find(", degrees 3-3, "), std::string::npos) << r.output;
+  // One row per collocation point: sum of the degrees + the last node.
+  const std::string csv = ReadFile(dir_ / "out" / "solution.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + points + 1);
+  EXPECT_NEAR(j["objective"].get<double>(), 1.8016, 2e-4);
+
+  // method: h keeps the degree and has no interval_degrees.
+  const RunResult h = RunSotp({"solve",
+                               WriteConfig("problem: brachistochrone\nintervals: 8\n"
+                                           "transcription: {name: radau, degree: 3}\n"
+                                           "mesh_refinement: {tolerance: 1e-6, method: h}\n"),
+                               "--out", Out() + "-h"});
+  ASSERT_EQ(h.exit_code, 0) << h.output;
+  const nlohmann::json jh =
+      nlohmann::json::parse(ReadFile(fs::path(Out() + "-h") / "summary.json"));
+  EXPECT_EQ(jh["mesh_refinement"]["method"], "h");
+  EXPECT_FALSE(jh.contains("interval_degrees"));
+  EXPECT_GT(jh["variables"].get<int>(), j["variables"].get<int>());
+}
+
 TEST_F(SolveCli, SolverFailureExitsOneAndStillWritesTheSummary) {
   const RunResult r = RunSotp({"solve", WriteConfig("problem: robot-arm\nintervals: 20\n"), "--out",
                                Out(), "--set", "solver.options.max_iterations=2"});
@@ -288,6 +329,43 @@ INSTANTIATE_TEST_SUITE_P(
                  kBase + "transcription: {name: radau}\n",
                  {"transcription.degree=0"},
                  {"transcription.degree", "0"}},
+        BadInput{"RefinementMethodUnknown",
+                 kBase + "transcription: radau\nmesh_refinement: {method: p}\n",
+                 {},
+                 {"mesh_refinement.method", "'p'"}},
+        BadInput{"HpOnHermiteSimpson",
+                 kBase + "mesh_refinement: {method: hp}\n",
+                 {},
+                 {"mesh_refinement.method", "hermite-simpson"}},
+        BadInput{"MinDegreeWithH",
+                 kBase + "transcription: radau\nmesh_refinement: {method: h, min_degree: 2}\n",
+                 {},
+                 {"mesh_refinement.min_degree", "method is h"}},
+        BadInput{"MaxDegreeOnTrapezoidal",
+                 kBase + "transcription: trapezoidal\nmesh_refinement: {max_degree: 6}\n",
+                 {},
+                 {"mesh_refinement.max_degree", "trapezoidal"}},
+        BadInput{"MinDegreeZero",
+                 kBase + "transcription: radau\nmesh_refinement: {min_degree: 0}\n",
+                 {},
+                 {"mesh_refinement.min_degree", "got 0"}},
+        BadInput{"MaxDegreeTooLarge",
+                 kBase + "transcription: radau\nmesh_refinement: {max_degree: 31}\n",
+                 {},
+                 {"mesh_refinement.max_degree", "got 31"}},
+        BadInput{"MaxDegreeBelowMin",
+                 kBase + "transcription: radau\nmesh_refinement: {min_degree: 5, max_degree: 4}\n",
+                 {},
+                 {"mesh_refinement.max_degree", "4", "min_degree 5"}},
+        BadInput{
+            "MaxDegreeBelowTheDegree",
+            kBase + "transcription: {name: radau, degree: 6}\nmesh_refinement: {max_degree: 5}\n",
+            {},
+            {"mesh_refinement.max_degree", "5", "transcription.degree 6"}},
+        BadInput{"MinDegreeNotAnInteger",
+                 kBase + "transcription: radau\nmesh_refinement: {min_degree: 2.5}\n",
+                 {},
+                 {"mesh_refinement.min_degree", "2.5"}},
         BadInput{"DegreeOnTrapezoidal",
                  kBase + "transcription: {name: trapezoidal, degree: 2}\n",
                  {},

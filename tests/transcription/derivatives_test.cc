@@ -258,6 +258,29 @@ TEST_P(TimeDependentDerivatives, CheckerCatchesAWrongHessian) {
   EXPECT_GT(report.max_rel_error_hessian, 1e-3) << report.ToString();
 }
 
+// Radau on hp meshes: every interval its own degree (1 to 6), in both phases, with the path
+// constraints, the free times, the Lagrange quadrature per degree and the last node's
+// extrapolated control of a degree-1 and a degree-4 last interval.
+TEST(MixedDegreeDerivatives, JacobianAndHessianMatchFiniteDifferences) {
+  const Problem problem = TimeDependentProblem();
+  Mesh a = Mesh::FromPoints({0, 0.3, 0.5, 0.6, 1});
+  a.degree = {2, 5, 3, 1};
+  Mesh b = Mesh::Uniform(3);
+  b.degree = {6, 1, 4};
+  auto cp = MakeTranscription(TranscriptionKind::kRadau)->Build(problem, {a, b});
+  Nlp& nlp = cp->nlp();
+  EXPECT_EQ(cp->num_points(0), 2 + 5 + 3 + 1 + 1);
+  EXPECT_EQ(cp->num_points(1), 6 + 1 + 4 + 1);
+  for (const Eigen::VectorXd& x : {nlp.initial_point(), Scrambled(nlp, 0.2)}) {
+    const sparse::DerivativeCheckReport report = sparse::CheckDerivatives(nlp, x);
+    SCOPED_TRACE(report.ToString());
+    EXPECT_TRUE(report.passed(1e-6));
+    EXPECT_TRUE(report.hessian_checked);
+    EXPECT_EQ(report.num_pattern_errors_jacobian, 0);
+    EXPECT_EQ(report.num_pattern_errors_hessian, 0);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, TimeDependentDerivatives,
                          ::testing::ValuesIn(TranscriptionKinds()), [](const auto& param_info) {
                            std::string n = ToString(param_info.param);

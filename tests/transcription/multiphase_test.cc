@@ -445,6 +445,38 @@ TEST_P(MultiphaseNewMethods, LinkagesAndFreeSwitchingTimeGiveTheOnePhaseOptimum)
   EXPECT_NEAR(s.solution.phases[0].tf, s.solution.phases[1].t0, 1e-9);
 }
 
+// Radau with a degree per interval, different in the two phases (>= 3, so the cubic optimum is
+// exact): the same J = 12 with continuity linkages on unequal meshes and a free switching time.
+TEST(MultiphaseMixedDegrees, LinkagesAndFreeSwitchingTimeGiveTheOnePhaseOptimum) {
+  Problem p = TwoPhaseBlockMove(0.3);
+  p.LinkConsecutivePhases();
+  Mesh a = Mesh::Uniform(3), b = Mesh::FromPoints({0.0, 0.4, 1.0});
+  a.degree = {3, 6, 4};
+  b.degree = {5, 3};
+  const Solved s = Solve(p, TranscriptionKind::kRadau, {a, b});
+  EXPECT_NEAR(s.objective, 12.0, 12.0 * 1e-6);
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i / 100.0;
+    const PhaseSolution& ps = t <= 0.3 ? s.solution.phases[0] : s.solution.phases[1];
+    EXPECT_NEAR(ps.State(t)[0], 3 * t * t - 2 * t * t * t, 1e-7) << t;
+    EXPECT_NEAR(ps.Control(t)[0], 6 - 12 * t, 1e-6) << t;
+  }
+  EXPECT_EQ(s.solution.phases[0].InteriorCount(1), 5);
+  EXPECT_EQ(s.solution.phases[1].InteriorCount(0), 4);
+  // A degree-1 interval (implicit Euler) cannot hold the cubic: J is off, so the check above can
+  // fail. (Degree 2 still gives J = 12 to round-off: LGR with 2 points is exact for the linear
+  // control and its square.)
+  a.degree = {3, 1, 4};
+  const Solved coarse = Solve(p, TranscriptionKind::kRadau, {a, b});
+  EXPECT_GT(std::abs(coarse.objective - 12.0), 1e-6);
+  Mesh fa = Mesh::Uniform(4), fb = Mesh::Uniform(3);
+  fa.degree = {4, 3, 3, 5};
+  fb.degree = {3, 7, 3};
+  const Solved f = Solve(FreeSwitchBlockMove(), TranscriptionKind::kRadau, {fa, fb});
+  EXPECT_NEAR(f.objective, 12.0, 12.0 * 1e-6);
+  EXPECT_NEAR(f.solution.phases[0].tf, f.solution.phases[1].t0, 1e-9);
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, MultiphaseNewMethods,
                          ::testing::Values(TranscriptionKind::kHermiteSimpsonCompressed,
                                            TranscriptionKind::kRadau),

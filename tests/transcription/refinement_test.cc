@@ -53,6 +53,8 @@ TEST_P(Refinement, ReducesTheResidualAndReportsEachIteration) {
   MeshRefinementOptions options;
   options.tolerance = kind == TranscriptionKind::kTrapezoidal ? 1e-4 : 1e-6;
   options.max_iterations = 6;
+  // The h driver on every method (Radau's default is hp, tested in hp_refinement_test.cc).
+  options.method = RefinementMethod::kH;
   std::ostringstream progress;
   const MeshRefinementResult r = RefineMesh(bp.problem, *transcription, {Mesh::Uniform(8)},
                                             IpoptSolve(), options, nullptr, &progress);

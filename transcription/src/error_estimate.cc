@@ -55,7 +55,7 @@ std::vector<std::vector<double>> DynamicsResidualErrors(const Problem& problem,
 DiscretizationError EstimateDiscretizationError(const Problem& problem, const Solution& solution,
                                                 const Transcription& transcription) {
   DiscretizationError err;
-  const std::vector<double> interior = transcription.InteriorPoints();
+  const std::vector<double> interior = transcription.InteriorPoints();  // of the uniform degree
   double duration = 0.0;
   for (const PhaseSolution& ps : solution.phases) duration += std::abs(ps.tf - ps.t0);
   // Scale of J: |J|, or the integral of |L| where the objective nearly cancels.
@@ -88,9 +88,17 @@ DiscretizationError EstimateDiscretizationError(const Problem& problem, const So
         ok = EvalAt(ph, ps, *ph.lagrange, t, z, l);
         exact += 0.5 * (b - a) * GaussLegendre8::kWeights[q] * l[0];
       }
-      const std::vector<double> weights = transcription.QuadratureWeights(b - a);
+      // A Radau interval of its own degree: its weights and the solution's interior points.
+      const bool own_degree = !ps.mesh.degree.empty() && !ps.interior_start.empty();
+      const std::vector<double> weights = own_degree
+                                              ? transcription.QuadratureWeightsForDegree(
+                                                    b - a, transcription.IntervalDegree(ps.mesh, k))
+                                              : transcription.QuadratureWeights(b - a);
       for (size_t i = 0; i < weights.size() && ok; ++i) {
-        const double s = i == 0 ? 0.0 : i == weights.size() - 1 ? 1.0 : interior[i - 1];
+        const double s = i == 0                    ? 0.0
+                         : i == weights.size() - 1 ? 1.0
+                         : own_degree              ? ps.InteriorOffset(k, static_cast<int>(i) - 1)
+                                                   : interior[i - 1];
         ok = EvalAt(ph, ps, *ph.lagrange, a + s * (b - a), z, l);
         method += weights[i] * l[0];
       }

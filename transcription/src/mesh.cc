@@ -38,10 +38,21 @@ Mesh Mesh::Split(const std::vector<int>& pieces) const {
   m.tau.clear();
   for (int k = 0; k < intervals(); ++k) {
     const int p = pieces[k] < 1 ? 1 : pieces[k];
-    for (int i = 0; i < p; ++i) m.tau.push_back(tau[k] + width(k) * i / p);
+    for (int i = 0; i < p; ++i) {
+      m.tau.push_back(tau[k] + width(k) * i / p);
+      if (!degree.empty()) m.degree.push_back(degree[k]);
+    }
   }
   m.tau.push_back(1.0);
   return m;
+}
+
+Mesh Mesh::Split(const std::vector<int>& pieces, const std::vector<int>& degrees) const {
+  if (static_cast<int>(degrees.size()) != intervals()) {
+    throw InputError("Mesh::Split: one degree per interval expected");
+  }
+  const Mesh with_degrees{tau, degrees};
+  return with_degrees.Split(pieces);
 }
 
 void Mesh::Validate(const std::string& what) const {
@@ -53,6 +64,17 @@ void Mesh::Validate(const std::string& what) const {
     if (!(tau[k] > tau[k - 1]) || !std::isfinite(tau[k])) {
       throw InputError(what + ": mesh node " + std::to_string(k) + " is not after node " +
                        std::to_string(k - 1));
+    }
+  }
+  if (!degree.empty() && static_cast<int>(degree.size()) != intervals()) {
+    throw InputError(what + ": " + std::to_string(degree.size()) + " degrees for " +
+                     std::to_string(intervals()) + " intervals");
+  }
+  for (size_t k = 0; k < degree.size(); ++k) {
+    if (degree[k] < 1 || degree[k] > kMaxRadauDegree) {
+      throw InputError(what + ": degree of interval " + std::to_string(k) +
+                       " must be an integer in [1, " + std::to_string(kMaxRadauDegree) + "], got " +
+                       std::to_string(degree[k]));
     }
   }
 }

@@ -1,6 +1,8 @@
 // The built-in collocation methods: only their interval equations and quadrature differ.
 #include <limits>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "lagrange.h"
@@ -18,8 +20,10 @@ std::string RowLabel(const Phase& ph, int k, const std::string& kind, int i) {
 class Trapezoidal final : public Transcription {
  public:
   TranscriptionKind kind() const override { return TranscriptionKind::kTrapezoidal; }
-  std::vector<double> InteriorPoints() const override { return {}; }
-  std::vector<double> QuadratureWeights(double h) const override { return {h / 2, h / 2}; }
+  std::vector<double> InteriorPointsForDegree(int /*degree*/) const override { return {}; }
+  std::vector<double> QuadratureWeightsForDegree(double h, int /*degree*/) const override {
+    return {h / 2, h / 2};
+  }
 
  protected:
   void AddIntervalRows(Nlp& nlp, const Phase& ph, int k, double h, const IntervalPoints& p,
@@ -43,8 +47,8 @@ void AddSimpsonDefect(Nlp& nlp, const Phase& ph, int k, double h,
 class HermiteSimpson final : public Transcription {
  public:
   TranscriptionKind kind() const override { return TranscriptionKind::kHermiteSimpson; }
-  std::vector<double> InteriorPoints() const override { return {0.5}; }
-  std::vector<double> QuadratureWeights(double h) const override {
+  std::vector<double> InteriorPointsForDegree(int /*degree*/) const override { return {0.5}; }
+  std::vector<double> QuadratureWeightsForDegree(double h, int /*degree*/) const override {
     return {h / 6, 4 * h / 6, h / 6};
   }
 
@@ -83,8 +87,8 @@ void AddSimpsonDefect(Nlp& nlp, const Phase& ph, int k, double h,
 class HermiteSimpsonCompressed final : public Transcription {
  public:
   TranscriptionKind kind() const override { return TranscriptionKind::kHermiteSimpsonCompressed; }
-  std::vector<double> InteriorPoints() const override { return {0.5}; }
-  std::vector<double> QuadratureWeights(double h) const override {
+  std::vector<double> InteriorPointsForDegree(int /*degree*/) const override { return {0.5}; }
+  std::vector<double> QuadratureWeightsForDegree(double h, int /*degree*/) const override {
     return {h / 6, 4 * h / 6, h / 6};
   }
   bool InteriorStates() const override { return false; }
@@ -96,31 +100,26 @@ class HermiteSimpsonCompressed final : public Transcription {
   }
 };
 
-/// Legendre–Gauss–Radau orthogonal collocation of degree K on every mesh interval (Garg et al.,
-/// Automatica 46(11), 2010; GPOPS-II, Patterson & Rao 2014): the state is the degree-K
-/// polynomial through the K LGR points of the interval and its end, collocated at the K LGR
-/// points in differential form.
+/// Legendre–Gauss–Radau orthogonal collocation of degree K_k on mesh interval k (Garg et al.,
+/// Automatica 46(11), 2010; GPOPS-II, Patterson & Rao 2014): the state is the degree-K_k
+/// polynomial through the K_k LGR points of the interval and its end, collocated at the K_k LGR
+/// points in differential form. K_k is the mesh's degree of the interval (Mesh::degree), or the
+/// transcription's K where the mesh has none.
 class Radau final : public Transcription {
  public:
-  explicit Radau(int K) : K_(K), s_(internal::RadauPoints(K)), w_(internal::RadauWeights(K)) {
-    std::vector<double> support = s_;
-    support.push_back(1.0);
-    D_.assign(K, std::vector<double>(K + 1));
-    for (int i = 0; i < K; ++i)
-      internal::LagrangeBasis(support, s_[i], nullptr, D_[i].data(), nullptr);
-    // The last interval's control at s = 1 from its K collocation controls.
-    end_.resize(K);
-    internal::LagrangeBasis(s_, 1.0, end_.data(), nullptr, nullptr);
-  }
+  explicit Radau(int K) : K_(K) { rules_[K] = std::make_shared<const Rule>(K); }
   TranscriptionKind kind() const override { return TranscriptionKind::kRadau; }
   int degree() const override { return K_; }
+  bool PerIntervalDegrees() const override { return true; }
   int refinement_order() const override { return K_; }
-  std::vector<double> InteriorPoints() const override {
-    return std::vector<double>(s_.begin() + 1, s_.end());
+  int RefinementOrderForDegree(int degree) const override { return degree; }
+  std::vector<double> InteriorPointsForDegree(int degree) const override {
+    const Rule& r = RuleOf(degree);
+    return std::vector<double>(r.s.begin() + 1, r.s.end());
   }
-  std::vector<double> QuadratureWeights(double h) const override {
+  std::vector<double> QuadratureWeightsForDegree(double h, int degree) const override {
     std::vector<double> w;
-    for (double v : w_) w.push_back(h * v);
+    for (double v : RuleOf(degree).w) w.push_back(h * v);
     w.push_back(0.0);  // the interval's end is not a collocation point
     return w;
   }
@@ -128,11 +127,13 @@ class Radau final : public Transcription {
  protected:
   void AddIntervalRows(Nlp& nlp, const Phase& ph, int k, double h, const IntervalPoints& p,
                        bool last, std::vector<int>* rows) const override {
-    for (int c = 0; c < K_; ++c) {
+    const int K = static_cast<int>(p.x.size()) - 1;
+    const Rule& rule = RuleOf(K);
+    for (int c = 0; c < K; ++c) {
       for (int i = 0; i < ph.nx; ++i) {
         const int r = nlp.AddConstraint(
             0.0, 0.0, RowLabel(ph, k, "defect at LGR point " + std::to_string(c), i));
-        for (int j = 0; j <= K_; ++j) nlp.AddLinearTerm(r, p.x[j] + i, D_[c][j]);
+        for (int j = 0; j <= K; ++j) nlp.AddLinearTerm(r, p.x[j] + i, rule.D[c][j]);
         nlp.AddTerm(r, p.F[c], i, -h);
         rows->push_back(r);
       }
@@ -142,21 +143,47 @@ class Radau final : public Transcription {
     // last interval's, free of the control bounds (which hold at the collocation points; an
     // extrapolated polynomial may overshoot them without any collocated control doing so).
     for (int i = 0; i < ph.nu; ++i) {
-      nlp.SetVariableBounds(p.u[K_] + i, -std::numeric_limits<double>::infinity(),
+      nlp.SetVariableBounds(p.u[K] + i, -std::numeric_limits<double>::infinity(),
                             std::numeric_limits<double>::infinity());
     }
     for (int i = 0; i < ph.nu; ++i) {
       const int r = nlp.AddConstraint(
           0.0, 0.0, "phase '" + ph.name + "' / end / control extrapolated / " + ph.control_name(i));
-      nlp.AddLinearTerm(r, p.u[K_] + i, 1.0);
-      for (int j = 0; j < K_; ++j) nlp.AddLinearTerm(r, p.u[j] + i, -end_[j]);
+      nlp.AddLinearTerm(r, p.u[K] + i, 1.0);
+      for (int j = 0; j < K; ++j) nlp.AddLinearTerm(r, p.u[j] + i, -rule.end[j]);
     }
   }
 
  private:
+  // The LGR points s, weights w, differentiation matrix D (D_ij = l_j'(s_i) over s_0..s_{K-1}, 1)
+  // and the extrapolation to s = 1 of the collocated values (end) of degree K.
+  struct Rule {
+    explicit Rule(int K) : s(internal::RadauPoints(K)), w(internal::RadauWeights(K)), end(K) {
+      std::vector<double> support = s;
+      support.push_back(1.0);
+      D.assign(K, std::vector<double>(K + 1));
+      for (int i = 0; i < K; ++i)
+        internal::LagrangeBasis(support, s[i], nullptr, D[i].data(), nullptr);
+      internal::LagrangeBasis(s, 1.0, end.data(), nullptr, nullptr);
+    }
+    std::vector<double> s, w, end;
+    std::vector<std::vector<double>> D;
+  };
+  // The rule of `degree`, computed on first use (a mesh's degrees are known only at Build).
+  const Rule& RuleOf(int degree) const {
+    if (degree < 1 || degree > kMaxRadauDegree) {
+      throw InputError("radau: interval degree must be an integer in [1, " +
+                       std::to_string(kMaxRadauDegree) + "], got " + std::to_string(degree));
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = rules_.find(degree);
+    if (it == rules_.end()) it = rules_.emplace(degree, std::make_shared<const Rule>(degree)).first;
+    return *it->second;
+  }
+
   int K_;
-  std::vector<double> s_, w_, end_;
-  std::vector<std::vector<double>> D_;
+  mutable std::mutex mutex_;
+  mutable std::map<int, std::shared_ptr<const Rule>> rules_;
 };
 
 }  // namespace
@@ -167,9 +194,9 @@ std::unique_ptr<Transcription> MakeTranscription(TranscriptionKind kind, int deg
     case TranscriptionKind::kHermiteSimpsonCompressed:
       return std::make_unique<HermiteSimpsonCompressed>();
     case TranscriptionKind::kRadau:
-      if (degree < 0 || degree > 30) {
-        throw InputError("radau degree: must be an integer in [1, 30], got " +
-                         std::to_string(degree));
+      if (degree < 0 || degree > kMaxRadauDegree) {
+        throw InputError("radau degree: must be an integer in [1, " +
+                         std::to_string(kMaxRadauDegree) + "], got " + std::to_string(degree));
       }
       return std::make_unique<Radau>(degree == 0 ? kDefaultRadauDegree : degree);
     default: return std::make_unique<HermiteSimpson>();

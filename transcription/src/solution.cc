@@ -51,10 +51,10 @@ RadauInterval RadauNodes(const PhaseSolution& ps, int k) {
   RadauInterval r;
   r.s.push_back(0.0);
   r.cols.push_back(-1);
-  const int m = static_cast<int>(ps.interior.size());
+  const int m = ps.InteriorCount(k), first = ps.InteriorBegin(k);
   for (int j = 0; j < m; ++j) {
-    r.s.push_back(ps.interior[j]);
-    r.cols.push_back(k * m + j);
+    r.s.push_back(ps.InteriorOffset(k, j));
+    r.cols.push_back(first + j);
   }
   r.s.push_back(1.0);
   r.cols.push_back(-2);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "midpoint_function.h"
 #include "phase_point_function.h"
@@ -61,7 +62,12 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
                      std::to_string(problem.phases.size()) + " phases");
   }
   for (size_t j = 0; j < meshes.size(); ++j) {
-    meshes[j].Validate("phase '" + problem.phases[j].name + "' mesh");
+    const std::string what = "phase '" + problem.phases[j].name + "' mesh";
+    meshes[j].Validate(what);
+    if (!meshes[j].degree.empty() && !PerIntervalDegrees()) {
+      throw InputError(what + ": a degree per interval needs the radau transcription, not " +
+                       name());
+    }
   }
   auto cp = std::unique_ptr<CollocationProblem>(new CollocationProblem());
   cp->problem_ = problem;
@@ -70,11 +76,8 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
   cp->nlp_ = std::make_unique<Nlp>();
   Nlp& nlp = *cp->nlp_;
   const bool warm = WarmStartMatches(problem, warm_start);
-  const std::vector<double> interior = InteriorPoints();
-  const int per_interval = 1 + static_cast<int>(interior.size());
   const bool interior_states = InteriorStates();
-  cp->points_per_interval_ = per_interval;
-  cp->interior_ = interior;
+  cp->points_per_interval_ = 1 + static_cast<int>(InteriorPoints().size());
   const double sign = problem.maximize ? -1.0 : 1.0;
   nlp.set_maximization(problem.maximize);
 
@@ -102,20 +105,41 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
     nlp.AddVariables(pre + "p", ph.np, ph.p_lower, ph.p_upper, pg,
                      Names(ph.np, [&](int i) { return ph.parameter_name(i); }));
 
-    // Collocation points: node k, interior points of interval k, ..., node N.
+    // Interior points of every interval (by its degree for Radau), each degree's once.
+    std::vector<const std::vector<double>*> interior(n_int);
+    std::map<int, std::vector<double>> by_degree;
+    for (int k = 0; k < n_int; ++k) {
+      const int d = IntervalDegree(mesh, k);
+      auto it = by_degree.find(d);
+      if (it == by_degree.end()) it = by_degree.emplace(d, InteriorPointsForDegree(d)).first;
+      interior[k] = &it->second;
+    }
+    // Collocation points: node k, interior points of interval k, ..., node N. Per point: its
+    // interval and its index in it (0 at a node).
+    std::vector<int> point_interval, point_offset;
     for (int k = 0; k <= n_int; ++k) {
+      lay.node_points.push_back(static_cast<int>(lay.sigma.size()));
       lay.sigma.push_back(mesh.tau[k]);
+      lay.offsets.push_back(0.0);
+      point_interval.push_back(k);
+      point_offset.push_back(0);
       if (k == n_int) break;
-      for (double a : interior) lay.sigma.push_back(mesh.tau[k] + a * mesh.width(k));
+      int i = 0;
+      for (double a : *interior[k]) {
+        lay.sigma.push_back(mesh.tau[k] + a * mesh.width(k));
+        lay.offsets.push_back(a);
+        point_interval.push_back(k);
+        point_offset.push_back(++i);
+      }
     }
     const int n_pts = static_cast<int>(lay.sigma.size());
     // "start", "node 3", "mid 3" (interior point of interval 3), "end": in labels and messages.
     auto point_name = [&](int pt) -> std::string {
       if (pt == 0) return "start";
       if (pt == n_pts - 1) return "end";
-      const int k = pt / per_interval, i = pt % per_interval;
+      const int k = point_interval[pt], i = point_offset[pt];
       if (i == 0) return "node " + std::to_string(k);
-      return (per_interval == 2 ? "mid " : "point " + std::to_string(i) + " of interval ") +
+      return (interior[k]->size() == 1 ? "mid " : "point " + std::to_string(i) + " of interval ") +
              std::to_string(k);
     };
     const auto x_names = Names(ph.nx, [&](int i) { return ph.state_name(i); });
@@ -161,7 +185,7 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
         }
       }
       const std::string where = point_name(pt);
-      const bool has_state = interior_states || pt % per_interval == 0;
+      const bool has_state = interior_states || point_offset[pt] == 0;
       lay.point_start.push_back(has_state ? nlp.AddVariables(pre + "x@" + where, ph.nx, xl, xu,
                                                              xg.cwiseMax(xl).cwiseMin(xu), x_names)
                                           : -1);
@@ -198,7 +222,7 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
                               bool scale) -> std::shared_ptr<const NlpFunction> {
       auto g = std::make_shared<internal::PhasePointFunction>(f, lay.sigma[pt], scale);
       if (lay.point_start[pt] >= 0) return g;
-      const int k = pt / per_interval;
+      const int k = point_interval[pt];
       return std::make_shared<internal::MidpointFunction>(
           g, std::make_shared<internal::PhasePointFunction>(ph.dynamics, lay.sigma[pt - 1], true),
           std::make_shared<internal::PhasePointFunction>(ph.dynamics, lay.sigma[pt + 1], true),
@@ -252,7 +276,8 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
 
     // Interval rows and Lagrange quadrature.
     for (int k = 0; k < n_int; ++k) {
-      const int pk = k * per_interval;
+      const int pk = lay.node_points[k];
+      const int per_interval = 1 + static_cast<int>(interior[k]->size());
       const double h = mesh.width(k);
       IntervalPoints points;
       for (int q = 0; q <= per_interval; ++q) {
@@ -262,7 +287,7 @@ std::unique_ptr<CollocationProblem> Transcription::Build(const Problem& problem,
       }
       AddIntervalRows(nlp, ph, k, h, points, k == n_int - 1, &cp->defect_rows_);
       if (ph.lagrange) {
-        const std::vector<double> w = QuadratureWeights(h);
+        const std::vector<double> w = QuadratureWeightsForDegree(h, IntervalDegree(mesh, k));
         for (int q = 0; q <= per_interval; ++q) {
           if (w[q] != 0.0) nlp.AddObjectiveTerm(lag[pk + q], 0, sign * w[q]);
         }
@@ -361,7 +386,6 @@ Solution CollocationProblem::Reconstruct(const Eigen::VectorXd& xv) const {
                      std::to_string(nlp_->num_variables()) + " variables");
   }
   Solution sol;
-  const int per = points_per_interval_;
   const bool radau = kind_ == TranscriptionKind::kRadau;
   for (size_t j = 0; j < problem_.phases.size(); ++j) {
     const Phase& ph = problem_.phases[j];
@@ -381,15 +405,23 @@ Solution CollocationProblem::Reconstruct(const Eigen::VectorXd& xv) const {
     Eigen::MatrixXd* xi = &ps.xm;  // interior points
     Eigen::MatrixXd* ui = &ps.um;
     Eigen::MatrixXd* fi = &ps.fm;
+    const int n_inner = static_cast<int>(lay.sigma.size()) - (n + 1);
     if (radau) {
-      ps.interior = interior_;
+      if (meshes_[j].degree.empty()) {
+        ps.interior.assign(lay.offsets.begin() + 1, lay.offsets.begin() + lay.node_points[1]);
+      } else {
+        for (int k = 0; k <= n; ++k) ps.interior_start.push_back(lay.node_points[k] - k);
+        for (int pt = 0; pt < static_cast<int>(lay.offsets.size()); ++pt) {
+          if (lay.offsets[pt] != 0.0) ps.interior_offsets.push_back(lay.offsets[pt]);
+        }
+      }
       xi = &ps.xc;
       ui = &ps.uc;
       fi = &ps.fc;
     }
-    xi->resize(ph.nx, n * (per - 1));
-    ui->resize(ph.nu, n * (per - 1));
-    fi->resize(ph.nx, n * (per - 1));
+    xi->resize(ph.nx, n_inner);
+    ui->resize(ph.nu, n_inner);
+    fi->resize(ph.nx, n_inner);
     Eigen::VectorXd z(ph.nx + ph.nu + ph.np + 1), fv(ph.nx);
     auto eval = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u, double t) {
       z.head(ph.nx) = x;
@@ -401,15 +433,15 @@ Solution CollocationProblem::Reconstruct(const Eigen::VectorXd& xv) const {
     };
     // Nodes first: a compressed midpoint's state comes from them (eq. 15).
     for (int k = 0; k <= n; ++k) {
-      const int pt = k * per;
+      const int pt = lay.node_points[k];
       ps.t[k] = ps.t0 + lay.sigma[pt] * (ps.tf - ps.t0);
       ps.x.col(k) = xv.segment(lay.point_start[pt], ph.nx);
       ps.u.col(k) = xv.segment(lay.control_start[pt], ph.nu);
       ps.f.col(k) = eval(ps.x.col(k), ps.u.col(k), ps.t[k]);
     }
     for (int k = 0; k < n; ++k) {
-      for (int q = 1; q < per; ++q) {
-        const int pt = k * per + q, c = k * (per - 1) + q - 1;
+      for (int pt = lay.node_points[k] + 1; pt < lay.node_points[k + 1]; ++pt) {
+        const int c = pt - k - 1;
         const double t = ps.t0 + lay.sigma[pt] * (ps.tf - ps.t0);
         if (lay.point_start[pt] >= 0) {
           xi->col(c) = xv.segment(lay.point_start[pt], ph.nx);

@@ -41,12 +41,29 @@ struct PhaseSolution {
   Eigen::MatrixXd u;           ///< controls at nodes, nu x (N+1)
   Eigen::MatrixXd f;           ///< dynamics dx/dt at nodes, nx x (N+1)
   Eigen::MatrixXd xm, um, fm;  ///< Hermite–Simpson midpoints, nx|nu x N (empty otherwise)
-  /// Radau: the K - 1 collocation points of each interval after its first node, at normalized
-  /// offsets `interior` in (0, 1); column k (K - 1) + j is point j of interval k (empty
-  /// otherwise). The state and control interpolants of interval k go through node k, these
-  /// points and node k+1.
+  /// Radau: the K_k - 1 collocation points of interval k after its first node (K_k its degree),
+  /// at normalized offsets in (0, 1), are the columns InteriorBegin(k) ... InteriorBegin(k) +
+  /// InteriorCount(k) - 1 of xc, uc, fc (empty otherwise). The state and control interpolants of
+  /// interval k go through node k, these points and node k+1.
+  ///  - Every interval of degree K (mesh.degree empty): the offsets are `interior` (K - 1 of
+  ///    them) and column k (K - 1) + j is point j of interval k; `interior_start` is empty.
+  ///  - Per-interval degrees: `interior_start` (N + 1 entries) is the first column of each
+  ///    interval and `interior_offsets` the offset of every column; `interior` is empty.
   std::vector<double> interior;
+  std::vector<int> interior_start;
+  std::vector<double> interior_offsets;
   Eigen::MatrixXd xc, uc, fc;
+  int InteriorBegin(int k) const {
+    return interior_start.empty() ? k * static_cast<int>(interior.size()) : interior_start[k];
+  }
+  int InteriorCount(int k) const {
+    return interior_start.empty() ? static_cast<int>(interior.size())
+                                  : interior_start[k + 1] - interior_start[k];
+  }
+  /// Normalized offset in (0, 1) of interior point j of interval k.
+  double InteriorOffset(int k, int j) const {
+    return interior_start.empty() ? interior[j] : interior_offsets[interior_start[k] + j];
+  }
 
   int intervals() const { return static_cast<int>(t.size()) - 1; }
   int nx() const { return static_cast<int>(x.rows()); }
@@ -57,7 +74,7 @@ struct PhaseSolution {
   Eigen::VectorXd State(double time) const;
   Eigen::VectorXd StateRate(double time) const;
   /// Second time derivative of the state interpolant (piecewise constant for trapezoidal,
-  /// piecewise linear for Hermite–Simpson, degree K - 2 for Radau; discontinuous at the nodes).
+  /// piecewise linear for Hermite–Simpson, degree K_k - 2 for Radau; discontinuous at the nodes).
   Eigen::VectorXd StateAcceleration(double time) const;
   Eigen::VectorXd Control(double time) const;
 };

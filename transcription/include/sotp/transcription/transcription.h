@@ -72,10 +72,13 @@ class CollocationProblem {
   int path_row(int phase, int point, int path) const {
     return layout_[phase].path_rows[point][path];
   }
-  /// Point index of node k.
+  /// Point index of node k on a mesh without per-interval degrees (k · points_per_interval()).
   int node_point(int k) const { return k * points_per_interval_; }
+  /// Point index of node k of `phase`, on any mesh (Radau intervals may differ in degree).
+  int node_point(int phase, int k) const { return layout_[phase].node_points[k]; }
   /// Collocation points per interval counting its first node (1 trapezoidal, 2 Hermite–Simpson,
-  /// K Radau).
+  /// K Radau) where the mesh has no per-interval degrees; Mesh::degree[k] for interval k of a
+  /// Radau mesh that has them.
   int points_per_interval() const { return points_per_interval_; }
 
  private:
@@ -86,6 +89,8 @@ class CollocationProblem {
     std::vector<int> control_start;           // per collocation point: u
     std::vector<double> sigma;                // normalized time per point
     std::vector<std::vector<int>> path_rows;  // per point, per path constraint: first row or -1
+    std::vector<int> node_points;             // per node: its point index
+    std::vector<double> offsets;              // per point: its offset in its interval (0: node)
   };
   CollocationProblem() = default;
 
@@ -93,7 +98,6 @@ class CollocationProblem {
   std::vector<Mesh> meshes_;
   TranscriptionKind kind_ = TranscriptionKind::kHermiteSimpson;
   int points_per_interval_ = 2;
-  std::vector<double> interior_;
   std::unique_ptr<Nlp> nlp_;
   std::vector<PhaseLayout> layout_;
   std::vector<int> defect_rows_;
@@ -105,8 +109,13 @@ class Transcription {
   virtual ~Transcription() = default;
   virtual TranscriptionKind kind() const = 0;
   std::string name() const { return ToString(kind()); }
-  /// Polynomial degree K (collocation points per interval) of Radau; 0 for the others.
+  /// Polynomial degree K (collocation points per interval) of Radau; 0 for the others. The
+  /// degree of the intervals of a mesh without per-interval degrees (Mesh::degree).
   virtual int degree() const { return 0; }
+  /// Whether meshes may give each interval its own degree (Mesh::degree; Radau only).
+  virtual bool PerIntervalDegrees() const { return false; }
+  /// Degree of interval k of `mesh` (Mesh::DegreeOf with degree()).
+  int IntervalDegree(const Mesh& mesh, int k) const { return mesh.DegreeOf(k, degree()); }
   /// Order p of the method (2 trapezoidal, 4 Hermite–Simpson, 2K - 1 Radau).
   int order() const { return MethodOrder(kind(), degree()); }
   /// The p with which mesh refinement expects an interval's estimated error to fall like
@@ -114,6 +123,9 @@ class Transcription {
   /// estimate (the residual of its degree-K interpolant between the collocation points) falls
   /// like h^(K+1) although its node values converge like h^(2K-1).
   virtual int refinement_order() const { return order(); }
+  /// refinement_order() of an interval of degree `degree` (Radau: the degree; the others ignore
+  /// it).
+  virtual int RefinementOrderForDegree(int /*degree*/) const { return refinement_order(); }
 
   /// Builds the NLP of `problem` on `meshes` (one per phase). The initial point comes from
   /// `warm_start` (interpolated with its own interpolants) if given and shaped like the
@@ -130,18 +142,25 @@ class Transcription {
                                             const Solution* warm_start,
                                             const Extension& extend) const;
 
-  /// Collocation points of one interval other than its nodes: normalized offsets in (0, 1).
-  virtual std::vector<double> InteriorPoints() const = 0;
-  /// Quadrature weights of node k, the interior points, node k+1 for an interval of width h
-  /// (the method's quadrature of the Lagrange term).
-  virtual std::vector<double> QuadratureWeights(double h) const = 0;
+  /// Collocation points of one interval of degree `degree` (Radau; the others ignore it) other
+  /// than its nodes: normalized offsets in (0, 1).
+  virtual std::vector<double> InteriorPointsForDegree(int degree) const = 0;
+  /// Quadrature weights of node k, the interior points, node k+1 for an interval of width h and
+  /// degree `degree` (the method's quadrature of the Lagrange term).
+  virtual std::vector<double> QuadratureWeightsForDegree(double h, int degree) const = 0;
+  /// The same for an interval of degree degree().
+  std::vector<double> InteriorPoints() const { return InteriorPointsForDegree(degree()); }
+  std::vector<double> QuadratureWeights(double h) const {
+    return QuadratureWeightsForDegree(h, degree());
+  }
   /// Whether the interior points carry state variables (false: compressed Hermite–Simpson,
   /// whose midpoint state is eq. 15's expression of the node values).
   virtual bool InteriorStates() const { return true; }
 
   /// The variables and dynamics of one interval's points: node k, the interior points, node
-  /// k+1. `x` / `u` the first state / control index (x -1 where there is no state variable),
-  /// `F` the id of the scaled-dynamics function at the point.
+  /// k+1 (for Radau, the interval's degree is x.size() - 1). `x` / `u` the first state / control
+  /// index (x -1 where there is no state variable), `F` the id of the scaled-dynamics function at
+  /// the point.
   struct IntervalPoints {
     std::vector<int> x, u, F;
   };
