@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "ipopt_solve.h"
 #include "sotp/core/errors.h"
 #include "sotp/examples/problems.h"
 #include "sotp/solvers/ocp_solve.h"
@@ -241,27 +242,12 @@ TEST(HpDecision, FollowsPattersonHagerRao) {
   EXPECT_EQ(HpFromErrors({1e30}, {3}, 1e-6, 3, 10, 4).pieces[0], 4);
 }
 
-NlpSolveFn IpoptSolveFn() {
-  return [](CollocationProblem& cp) {
-    SolverOptions options;
-    options.tolerance = 1e-10;
-    const SolveResult r = MakeSolver("ipopt")->Solve(cp.nlp(), options);
-    NlpSolveOutcome out;
-    out.success = r.success();
-    out.x = r.x;
-    out.status = ToString(r.status);
-    out.iterations = r.iterations;
-    out.seconds = r.wall_time_s;
-    return out;
-  };
-}
-
 TEST(HpRefinementInput, IsRefusedWithTheKeyNamed) {
   const examples::BuiltinProblem bp = examples::MakeLqScalar();
   auto message = [&](TranscriptionKind kind, int degree, const MeshRefinementOptions& o) {
     try {
-      RefineMesh(bp.problem, *MakeTranscription(kind, degree), {Mesh::Uniform(4)}, IpoptSolveFn(),
-                 o);
+      RefineMesh(bp.problem, *MakeTranscription(kind, degree), {Mesh::Uniform(4)},
+                 testing_support::IpoptSolve(), o);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -333,7 +319,9 @@ TEST_P(HpRefinement, ReachesTheOptimum) {
   const OcpSolveReport hp = Refine(bp, RefinementMethod::kHp, c, &progress);
   SCOPED_TRACE(progress.str() + hp.refinement_message);
   EXPECT_TRUE(hp.success());
-  if (c.must_converge) EXPECT_TRUE(hp.refinement_converged);
+  if (c.must_converge) {
+    EXPECT_TRUE(hp.refinement_converged);
+  }
   double hp_error = std::nan("");
   if (c.reference_digits >= 0) {
     ASSERT_TRUE(bp.reference.has_value());

@@ -11,6 +11,7 @@
 #include <string>
 #include <tuple>
 
+#include "ipopt_solve.h"
 #include "sotp/core/errors.h"
 #include "sotp/core/quadrature.h"
 #include "sotp/examples/problems.h"
@@ -20,21 +21,7 @@
 namespace sotp {
 namespace {
 
-NlpSolveFn IpoptSolve(int* calls = nullptr) {
-  return [calls](CollocationProblem& cp) {
-    if (calls) ++*calls;
-    SolverOptions options;
-    options.tolerance = 1e-10;
-    const SolveResult r = MakeSolver("ipopt")->Solve(cp.nlp(), options);
-    NlpSolveOutcome out;
-    out.success = r.success();
-    out.x = r.x;
-    out.status = ToString(r.status);
-    out.iterations = r.iterations;
-    out.seconds = r.wall_time_s;
-    return out;
-  };
-}
+using testing_support::IpoptSolve;
 
 int CountLines(const std::string& s, const std::string& prefix) {
   std::istringstream in(s);
