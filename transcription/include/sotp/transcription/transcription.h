@@ -5,7 +5,8 @@
 ///
 /// Per phase the variables are [t0, tf, p, then for every collocation point (x, u)], the points
 /// being the mesh nodes and each interval's interior points (Hermite–Simpson: the midpoint;
-/// Radau of degree K: K - 1 Legendre–Gauss–Radau points). With F = (tf - t0) f(x, u, p, t) the
+/// Radau of degree K: K - 1 Legendre–Gauss–Radau points, K = K_k per interval on a mesh with
+/// Mesh::degree). With F = (tf - t0) f(x, u, p, t) the
 /// dynamics in normalized time, the constraints per interval are
 ///  - trapezoidal:      x_{k+1} - x_k - h/2 (F_k + F_{k+1}) = 0
 ///  - Hermite–Simpson:  x_{k+1} - x_k - h/6 (F_k + 4 F_m + F_{k+1}) = 0                (eq. 14)
