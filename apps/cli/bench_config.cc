@@ -277,7 +277,11 @@ BenchConfig LoadBenchConfig(const Config& cfg, const std::filesystem::path& base
   const std::string key = b.refinement_axis() ? "mesh_refinement (refined up to)" : "intervals";
   for (const BenchProblem& p : b.problems) {
     for (const TranscriptionChoice& t : b.transcriptions) {
-      CheckNlpBudget(key, largest, OcpVariables(p.problem.problem, t.kind, t.degree, largest),
+      // Radau's default hp refinement may raise every degree to max_degree.
+      const int degree = b.refinement_axis() && t.kind == TranscriptionKind::kRadau
+                             ? std::max(MeshRefinementOptions{}.max_degree, t.degree)
+                             : t.degree;
+      CheckNlpBudget(key, largest, OcpVariables(p.problem.problem, t.kind, degree, largest),
                      "the " + t.Label() + " NLP of " + p.spec.Label());
     }
     if (b.reference == "fine-mesh" || !p.problem.reference) {
