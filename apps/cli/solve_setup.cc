@@ -100,10 +100,6 @@ void LoadRefinementMethod(const Config& cfg, OcpSolveOptions* o) {
   }
 }
 
-nlohmann::json JsonNumber(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(FormatNumber(v));
-}
-
 }  // namespace
 
 const std::vector<std::string>& SolveKnownKeys() { return kKnownKeys; }
