@@ -124,6 +124,7 @@ Row RunCell(const BenchConfig& cfg, const BenchProblem& p, const Reference& ref,
     o.refine = true;
     o.refinement.tolerance = tolerance;
     o.refinement.max_iterations = cfg.refinement_max_iterations;
+    o.refinement.method = cfg.refinement_method;
   } else {
     o.intervals = intervals;
   }

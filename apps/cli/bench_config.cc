@@ -31,6 +31,7 @@ const std::vector<std::string> kKnownKeys = {"problems",
                                              "mesh_refinement.tolerances.*",
                                              "mesh_refinement.intervals",
                                              "mesh_refinement.max_iterations",
+                                             "mesh_refinement.method",
                                              "reference",
                                              "reference.source",
                                              "reference.intervals",
@@ -238,6 +239,21 @@ BenchConfig LoadBenchConfig(const Config& cfg, const std::filesystem::path& base
       throw InputError("mesh_refinement.max_iterations: must be at least 1, got " +
                        std::to_string(b.refinement_max_iterations));
     }
+    const std::string method = cfg.GetString("mesh_refinement.method", "default");
+    if (method != "default") {
+      try {
+        b.refinement_method = ParseRefinementMethod(method);
+      } catch (const InputError& e) {
+        throw InputError(std::string(e.what()) + " (or default: hp for radau, h for the others)");
+      }
+    }
+    for (const TranscriptionChoice& t : b.transcriptions) {
+      if (b.refinement_method == RefinementMethod::kHp && t.kind != TranscriptionKind::kRadau) {
+        throw InputError("mesh_refinement.method: hp needs a degree per interval, which only "
+                         "radau has (transcriptions lists " +
+                         t.Label() + "); use default or h");
+      }
+    }
   } else {
     const std::vector<YAML::Node> ns = Items(cfg, "intervals");
     if (ns.empty())
@@ -278,7 +294,8 @@ BenchConfig LoadBenchConfig(const Config& cfg, const std::filesystem::path& base
   for (const BenchProblem& p : b.problems) {
     for (const TranscriptionChoice& t : b.transcriptions) {
       // Radau's default hp refinement may raise every degree to max_degree.
-      const int degree = b.refinement_axis() && t.kind == TranscriptionKind::kRadau
+      const int degree = b.refinement_axis() && t.kind == TranscriptionKind::kRadau &&
+                                 b.refinement_method != RefinementMethod::kH
                              ? std::max(MeshRefinementOptions{}.max_degree, t.degree)
                              : t.degree;
       CheckNlpBudget(key, largest, OcpVariables(p.problem.problem, t.kind, degree, largest),

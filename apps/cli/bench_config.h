@@ -12,6 +12,7 @@
 #include "cli/transcription_choice.h"
 #include "sotp/examples/problems.h"
 #include "sotp/solvers/solver.h"
+#include "sotp/transcription/mesh_refinement.h"
 #include "sotp/transcription/solution.h"
 
 namespace sotp::cli {
@@ -39,6 +40,8 @@ struct BenchConfig {
   std::vector<double> refinement_tolerances;
   int refinement_intervals = 10;
   int refinement_max_iterations = 10;
+  /// mesh_refinement.method: default (hp for radau, h for the others), h, or hp (radau only).
+  RefinementMethod refinement_method = RefinementMethod::kDefault;
   /// Reference objective: "auto" uses the problem's known optimum when it has one and a fine-mesh
   /// solve otherwise; "fine-mesh" always solves on the fine mesh.
   std::string reference = "auto";

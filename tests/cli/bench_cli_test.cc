@@ -170,6 +170,23 @@ TEST_F(BenchCli, RefinementAxis) {
   EXPECT_NE(ReadFile(dir_ / "out" / "bench.md").find("tol 1.0e-06"), std::string::npos);
 }
 
+// The refinement method of a bench: radau refines hp by default (raising degrees: fewer
+// intervals than h for the same smooth problem and tolerance), h when asked.
+TEST_F(BenchCli, RefinementMethodOfRadau) {
+  const std::string cfg = "problems: [brachistochrone]\ntranscriptions: [radau]\n"
+                          "mesh_refinement: {tolerances: [1e-6], intervals: 8, max_iterations: 20";
+  ASSERT_EQ(Bench(cfg + "}\n", {"--no-plots"}).exit_code, 0);
+  const auto hp = ReadCsv(dir_ / "out" / "bench.csv");
+  fs::remove_all(dir_ / "out");
+  ASSERT_EQ(Bench(cfg + ", method: h}\n", {"--no-plots"}).exit_code, 0);
+  const auto h = ReadCsv(dir_ / "out" / "bench.csv");
+  ASSERT_EQ(hp.size(), 1u);
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_EQ(hp[0].at("status"), "solved");
+  EXPECT_EQ(h[0].at("status"), "solved");
+  EXPECT_LT(Num(hp[0], "intervals"), Num(h[0], "intervals"));
+}
+
 // A cell whose solve fails is a row with its status; the others still run; exit 1.
 TEST_F(BenchCli, FailedCellIsARowNotAnAbort) {
   const RunResult r =
@@ -254,6 +271,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadBench{"BothMeshAxes",
                  kMesh + "mesh_refinement: {tolerances: [1e-3]}\n",
                  {"intervals", "mesh_refinement", "not both"}},
+        BadBench{"RefinementMethodUnknown",
+                 "mesh_refinement: {tolerances: [1e-3], method: p}\n",
+                 {"mesh_refinement.method", "'p'"}},
+        BadBench{"RefinementHpOnTrapezoidal",
+                 "transcriptions: [radau, trapezoidal]\n"
+                 "mesh_refinement: {tolerances: [1e-3], method: hp}\n",
+                 {"mesh_refinement.method", "only radau", "trapezoidal"}},
         BadBench{"RefinementToleranceNegative",
                  "mesh_refinement: {tolerances: [1e-3, -1]}\n",
                  {"mesh_refinement.tolerances[1]", "'-1'"}},
