@@ -392,7 +392,8 @@ const std::vector<std::string>& PlanKnownKeys() {
                                                 "solver.options.*",
                                                 "baseline",
                                                 "compare_formulations",
-                                                "time_budget_s"};
+                                                "time_budget_s",
+                                                "sparsity"};
   return keys;
 }
 
@@ -455,6 +456,7 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
   // plan's own (and the limit check's 1 ms grid contains them when the period is a multiple).
   s.tp.sample_period_s = s.execution.servo_period_s;
   s.tp.max_samples = kMaxSamples;  // the library's guard, at the CLI's cap (cli/budget.h)
+  s.pp.sparsity = s.tp.sparsity = ParseSparsityMode(cfg.GetString("sparsity", "block"));
   s.baseline = cfg.GetBool("baseline", false);
   s.compare_formulations = cfg.GetBool("compare_formulations", false);
   if (s.compare_formulations &&

@@ -214,6 +214,8 @@ json TpJson(const PlanSetup& s, const std::optional<recipes::TrajectoryPlanningR
   j["ramp_phases"] = {tp->ramp_phases_start, tp->ramp_phases_end};
   j["variables"] = tp->variables;
   j["constraints"] = tp->constraints;
+  j["jacobian_nonzeros"] = tp->jacobian_nonzeros;  // as the solver sees them (sparsity)
+  j["hessian_nonzeros"] = tp->hessian_nonzeros;
   j["iterations"] = tp->iterations;
   j["max_violation"] = JsonNumber(tp->max_violation);
   j["max_violation_label"] = tp->max_violation_label;
@@ -317,6 +319,7 @@ std::string SummaryJson(const PlanRun& run) {
   if (s.qf) j["qf"] = List(*s.qf);
   j["qmax"] = LimitList(s.qmax);
   j["solver"] = s.pp.solver;
+  j["sparsity"] = ToString(s.pp.sparsity);
   j["paper_case"] = s.paper_case;
   j["pp"] = PpJson(s, run.pp);
   j["tp"] = TpJson(s, run.tp);

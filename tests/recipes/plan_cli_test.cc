@@ -301,6 +301,29 @@ TEST_F(PlanCli, ToolSpeedLimitHolds) {
   EXPECT_NE(FirstLine(fs::path(Out()) / "servo.csv").find(",tool_speed_mm_s"), std::string::npos);
 }
 
+// sparsity: exact hands the solvers fewer nonzeros and gives the same plan.
+TEST_F(PlanCli, ExactSparsityGivesTheSamePlan) {
+  nlohmann::json s[2];
+  for (int k = 0; k < 2; ++k) {
+    const RunResult r = RunSotp({"plan", WriteConfig(kCircle), "--out", Out(), "--no-plots",
+                                 "--set", "execution.simulate=false", "--set",
+                                 std::string("sparsity=") + (k ? "exact" : "block")});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    s[k] = Summary();
+  }
+  EXPECT_EQ(s[0]["sparsity"], "block");
+  EXPECT_EQ(s[1]["sparsity"], "exact");
+  EXPECT_NEAR(s[1]["tp"]["duration_s"].get<double>(), s[0]["tp"]["duration_s"].get<double>(),
+              1e-6 * s[0]["tp"]["duration_s"].get<double>());
+  EXPECT_EQ(s[1]["tp"]["variables"], s[0]["tp"]["variables"]);
+  EXPECT_LT(s[1]["tp"]["jacobian_nonzeros"].get<int>(), s[0]["tp"]["jacobian_nonzeros"].get<int>());
+  EXPECT_LE(s[1]["tp"]["hessian_nonzeros"].get<int>(), s[0]["tp"]["hessian_nonzeros"].get<int>());
+  const RunResult bad = RunSotp({"plan", WriteConfig(kCircle), "--out", Out() + "-bad",
+                                 "--no-plots", "--set", "sparsity=sparse"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("sparsity: unknown value 'sparse'"), std::string::npos) << bad.output;
+}
+
 // tp.cruise_speed_mm_s: 100: the arc speed of the cruise phases is 100 mm/s (the trajectory's s
 // advances 0.4 mm per 4 ms sample there), the ramps never exceed it.
 TEST_F(PlanCli, FixedCruiseSpeedIsHeld) {

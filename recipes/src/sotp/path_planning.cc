@@ -278,6 +278,7 @@ PathPlanningResult PlanPath(std::shared_ptr<const models::RobotModel> model,
                                    [&](CollocationProblem& c, Nlp& nlp) {
                                      AddPathRows(c, nlp, pose, pose_names, L, qf.has_value());
                                    });
+    cp->nlp().SetSparsity(options.sparsity, options.sparsity);
     const SolveResult r =
         solver->Solve(cp->nlp(), WithDeadline(solver_options, options.time_budget_s, start));
     result.solve_time_s += r.wall_time_s;

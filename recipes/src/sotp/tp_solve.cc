@@ -59,6 +59,7 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
                                  Mesh::Uniform(c.options.intervals_per_phase));
   auto cp = transcription->Build(problem, meshes, c.warm, extend);
   Nlp& nlp = cp->nlp();
+  nlp.SetSparsity(c.options.sparsity, c.options.sparsity);
   TrajectoryPlanningResult r;
   r.formulation = c.options.formulation;
   r.phases = static_cast<int>(problem.phases.size());

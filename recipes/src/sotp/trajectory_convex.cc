@@ -143,6 +143,7 @@ void BuildNlp(const ConvexSetup& cs, const std::vector<std::vector<LimitPoint>>&
       }
     }
   }
+  nlp->SetSparsity(c.options.sparsity, c.options.sparsity);
   nlp->Finalize();
 }
 

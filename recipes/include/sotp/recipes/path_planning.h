@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "sotp/core/nlp.h"
 #include "sotp/models/robot_model.h"
 #include "sotp/recipes/orientation.h"
 #include "sotp/recipes/path.h"
@@ -65,6 +66,9 @@ struct PathPlanningOptions {
   /// limited to what is left (SolverOptions::max_wall_time_s) and refinement stops, not
   /// converged, once it is spent, with the iterations so far.
   double time_budget_s = std::numeric_limits<double>::infinity();
+  /// Jacobian and Hessian patterns handed to the solver (Nlp::SetSparsity; docs/framework.md
+  /// "Sparsity"): per-point blocks (faster with Ipopt's MUMPS) or the structural nonzeros only.
+  SparsityMode sparsity = SparsityMode::kBlock;
   /// Empty if valid, otherwise a message naming the field.
   std::string Validate() const;
 };

@@ -119,6 +119,8 @@ struct TrajectoryPlanningOptions {
   /// is limited to what is left of it (SolverOptions::max_wall_time_s), so a spent budget ends
   /// the TP as a failed solve (status max-time) with the plan so far.
   double time_budget_s = std::numeric_limits<double>::infinity();
+  /// Jacobian and Hessian patterns of the TP NLP, as PathPlanningOptions::sparsity.
+  SparsityMode sparsity = SparsityMode::kBlock;
   /// Samples of one sampled trajectory at most (the limit check every check_period_s, the
   /// output every sample_period_s), >= 1: duration / period above it ends the TP unsolved with
   /// status `sample-budget` and a message naming the period and the estimate, instead of
