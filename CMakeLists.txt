@@ -62,7 +62,8 @@ if(SOTP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(SOTP_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
+  # Not part of `all` (make test builds less): `make bench` builds the target sotp_benchmarks.
+  add_subdirectory(benchmarks EXCLUDE_FROM_ALL)
 endif()
 
 include(SotpInstall)

@@ -32,6 +32,7 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target sotp_benchmarks
 	@./benchmarks/run_all.sh $(BUILD_DIR)
 
 # Development checks (README "Development"): one format, clang-tidy, and CI's warnings-as-errors.
