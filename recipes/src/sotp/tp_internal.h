@@ -177,13 +177,19 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
                                  const TpExtractor& extract,
                                  const Transcription::Extension& extend = nullptr);
 
-/// The phase walk the reduced and full extractors share: key-node times and path speeds (state
+/// One trajectory sample: arc length, joint positions, velocities and torques.
+struct TrajectorySample {
+  double s = 0.0;
+  Eigen::VectorXd q, qd, tau;
+};
+
+/// The extraction the reduced and full forms share: key-node times and path speeds (state
 /// `speed_state` of each phase), the cruise speed (the first constant-speed phase's), and
-/// `sample(j, ps, t)` at PhaseSampleTimes of every phase j.
-void WalkPhaseSamples(const TpContext& c, const Solution& sol, double period, int speed_state,
-                      const std::function<void(int, const PhaseSolution&, double)>& sample,
-                      std::vector<double>* key_times, std::vector<double>* key_speeds,
-                      double* cruise_speed);
+/// `traj` from `sample(j, ps, t)` at PhaseSampleTimes of every phase j.
+void SamplePhases(const TpContext& c, const Solution& sol, double period, int speed_state,
+                  const std::function<TrajectorySample(int, const PhaseSolution&, double)>& sample,
+                  PlannedTrajectory* traj, std::vector<double>* key_times,
+                  std::vector<double>* key_speeds, double* cruise_speed);
 
 /// Packs samples into a PlannedTrajectory (rows = samples).
 void FillTrajectory(const std::vector<double>& t, const std::vector<double>& s,

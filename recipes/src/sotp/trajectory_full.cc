@@ -226,20 +226,13 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
       c, problem,
       [&](const Solution& sol, double period, PlannedTrajectory* traj,
           std::vector<double>* key_times, std::vector<double>* key_speeds, double* cruise_speed) {
-        std::vector<double> t, s;
-        std::vector<Eigen::VectorXd> qs, qds, taus;
-        WalkPhaseSamples(
+        SamplePhases(
             c, sol, period, lay.sd,
-            [&](int, const PhaseSolution& ps, double tt) {
-              const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
-              t.push_back(tt);
-              s.push_back(x[lay.s]);
-              qs.push_back(x.head(n));
-              qds.push_back(x.segment(n, n));
-              taus.push_back(u.head(n));
+            [&](int, const PhaseSolution& ps, double t) {
+              const Eigen::VectorXd x = ps.State(t), u = ps.Control(t);
+              return TrajectorySample{x[lay.s], x.head(n), x.segment(n, n), u.head(n)};
             },
-            key_times, key_speeds, cruise_speed);
-        FillTrajectory(t, s, qs, qds, taus, traj);
+            traj, key_times, key_speeds, cruise_speed);
       },
       extend);
 }

@@ -176,10 +176,12 @@ std::vector<double> PhaseSampleTimes(const PhaseSolution& ps, double period, boo
   return GridSampleTimes(ps.t0, ps.tf, period, first);
 }
 
-void WalkPhaseSamples(const TpContext& c, const Solution& sol, double period, int speed_state,
-                      const std::function<void(int, const PhaseSolution&, double)>& sample,
-                      std::vector<double>* key_times, std::vector<double>* key_speeds,
-                      double* cruise_speed) {
+void SamplePhases(const TpContext& c, const Solution& sol, double period, int speed_state,
+                  const std::function<TrajectorySample(int, const PhaseSolution&, double)>& sample,
+                  PlannedTrajectory* traj, std::vector<double>* key_times,
+                  std::vector<double>* key_speeds, double* cruise_speed) {
+  std::vector<double> ts, ss;
+  std::vector<Eigen::VectorXd> qs, qds, taus;
   const int phases = static_cast<int>(sol.phases.size());
   *cruise_speed = 0.0;
   key_times->clear();
@@ -191,11 +193,19 @@ void WalkPhaseSamples(const TpContext& c, const Solution& sol, double period, in
     if (c.constant_speed && !c.ramps.IsRamp(j, phases) && *cruise_speed == 0.0) {
       *cruise_speed = ps.x(speed_state, 0);
     }
-    for (double t : PhaseSampleTimes(ps, period, j == 0)) sample(j, ps, t);
+    for (double t : PhaseSampleTimes(ps, period, j == 0)) {
+      TrajectorySample k = sample(j, ps, t);
+      ts.push_back(t);
+      ss.push_back(k.s);
+      qs.push_back(std::move(k.q));
+      qds.push_back(std::move(k.qd));
+      taus.push_back(std::move(k.tau));
+    }
   }
   const PhaseSolution& last = sol.phases.back();
   key_times->push_back(last.tf);
   key_speeds->push_back(last.x(speed_state, last.intervals()));
+  FillTrajectory(ts, ss, qs, qds, taus, traj);
 }
 
 std::vector<double> GridSampleTimes(double t0, double tf, double period, bool first) {

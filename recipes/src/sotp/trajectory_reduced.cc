@@ -136,22 +136,17 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
       c, problem,
       [&](const Solution& sol, double period, PlannedTrajectory* traj,
           std::vector<double>* key_times, std::vector<double>* key_speeds, double* cruise_speed) {
-        std::vector<double> t, s;
-        std::vector<Eigen::VectorXd> qs, qds, taus;
-        WalkPhaseSamples(
+        SamplePhases(
             c, sol, period, 1,
-            [&](int j, const PhaseSolution& ps, double tt) {
-              const Eigen::VectorXd x = ps.State(tt), u = ps.Control(tt);
-              Eigen::VectorXd qv, qdv, qddv;
-              JointMotion(c.cubics[j], x[0], x[1], u[0], &qv, &qdv, &qddv);
-              t.push_back(tt);
-              s.push_back(x[0]);
-              qs.push_back(qv);
-              qds.push_back(qdv);
-              taus.push_back(models::inverse_dynamics<double>(*c.model, qv, qdv, qddv));
+            [&](int j, const PhaseSolution& ps, double t) {
+              const Eigen::VectorXd x = ps.State(t), u = ps.Control(t);
+              TrajectorySample k{x[0], {}, {}, {}};
+              Eigen::VectorXd qdd;
+              JointMotion(c.cubics[j], x[0], x[1], u[0], &k.q, &k.qd, &qdd);
+              k.tau = models::inverse_dynamics<double>(*c.model, k.q, k.qd, qdd);
+              return k;
             },
-            key_times, key_speeds, cruise_speed);
-        FillTrajectory(t, s, qs, qds, taus, traj);
+            traj, key_times, key_speeds, cruise_speed);
       },
       extend);
 }
