@@ -319,7 +319,9 @@ MeshRefinementResult RefineMesh(const Problem& problem, const Transcription& tra
         // A degree raised last time whose error fell by less than half the predicted decades
         // (N^P, N the old degree and P the raise) is not smooth there: split it instead.
         std::vector<bool> split(degrees.size(), false);
-        for (size_t k = 0; k < degrees.size() && k < parent_degree[j].size(); ++k) {
+        for (size_t k = 0; k < degrees.size() && k < parent_degree[j].size() &&
+                           k < parent_error[j].size() && k < parent_pieces[j].size();
+             ++k) {
           const int old = parent_degree[j][k];
           const double e = rec.errors[j][k], ep = parent_error[j][k];
           if (parent_pieces[j][k] != 1 || old >= degrees[k] || !(e > tolerance) ||
