@@ -450,8 +450,43 @@ TEST_F(PlanCli, ReducedHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
   EXPECT_GT(vr, 98.4 / 150.0);  // no faster than the whole line at the limit
 }
 
+// tp.limits.jerk in the reduced formulation (states s, sd, sdd, control sddd, on the C2 joint
+// path) on the 98 mm example line, against the convex form: both within the jerk limit at
+// every servo period (1 + 1e-3), the acceleration continuous, the durations within their
+// discretizations of each other.
+TEST_F(PlanCli, ReducedHoldsTheJerkLimit) {
+  auto run = [&](const char* formulation, const char* extra) {
+    fs::remove_all(Out());
+    const RunResult r =
+        RunSotp({"plan", Example("rocr6_line.yaml"), "--out", Out(), "--no-plots", "--set",
+                 "execution.simulate=false", "--set", std::string("tp.formulation=") + formulation,
+                 "--set", "tp.limits.jerk=500", "--set", extra});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return Summary();
+  };
+  const auto reduced = run("reduced", "tp.speed_profile=constant");
+  const auto convex = run("convex", "tp.speed_profile=constant");
+  // With a tool-speed limit too: the arc-speed caps on the scaled jerk-form states.
+  const auto capped = run("reduced", "tp.limits.tool_speed_mm_s=150");
+  EXPECT_LE(capped["execution"]["max_tool_speed_ratio"].get<double>(), 1 + 1e-6);
+  EXPECT_GE(capped["execution"]["max_tool_speed_ratio"].get<double>(), 0.99);  // binds
+  for (const auto* j : {&reduced, &convex, &capped}) {
+    const auto& e = (*j)["execution"];
+    EXPECT_EQ((*j)["status"], "ok") << (*j)["tp"]["formulation"];
+    EXPECT_LE(e["max_jerk_ratio"].get<double>(), 1 + 1e-3);
+    EXPECT_GE(e["max_jerk_ratio"].get<double>(), 0.9);  // the limit shapes the plan
+    EXPECT_LE(e["max_acceleration_step_rad_s2"].get<double>(), 500 * 0.004 * (1 + 1e-3));
+    EXPECT_LE((*j)["tp"]["limit_check"]["max_ratio"].get<double>(), 1 + 1e-6);
+  }
+  EXPECT_EQ(reduced["tp"]["formulation"], "reduced");
+  const double tr = reduced["tp"]["duration_s"].get<double>();
+  const double tc = convex["tp"]["duration_s"].get<double>();
+  std::cout << "line, jerk 500: reduced " << tr << " s, convex " << tc << " s\n";
+  EXPECT_NEAR(tr, tc, 1e-2 * tc);
+}
+
 TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
-  ExpectBadInput(kCircle, "convex only",
+  ExpectBadInput(kCircle, "convex and reduced only",
                  {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=full"});
   ExpectBadInput(kCircle, "tp.limits.jerk[0]", {"--set", "tp.limits.jerk=-1"});
   ExpectBadInput(kCircle, "tp.limits.jerk[2]",
@@ -482,8 +517,6 @@ TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
   ExpectBadInput(
       kCircle, "convex only",
       {"--set", "tp.limits.tool_acceleration_mm_s2=1000", "--set", "tp.formulation=reduced"});
-  ExpectBadInput(kCircle, "convex only",
-                 {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=reduced"});
   for (const char* needle : {"tp.cruise_speed_mm_s", "joint 3", "at s = "}) {
     ExpectBadInput(kCircle, needle,
                    {"--set", "tp.cruise_speed_mm_s=400", "--set", "tp.formulation=reduced"});

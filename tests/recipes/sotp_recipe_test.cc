@@ -863,13 +863,16 @@ struct JerkRun {
   double T_star = 0;
 };
 
-// The one-joint line with velocity, acceleration and jerk limits, minimum time, convex form, at
-// the default grid (tp.grid_per_phase 4: 2 segments per spline piece, graded at the rest ends).
-JerkRun RunOneJointJerk(double L_mm, double v, double a, double j) {
+// The one-joint line with velocity, acceleration and jerk limits, minimum time, at the default
+// settings: the convex form's grid (tp.grid_per_phase 4: 2 segments per spline piece, graded at
+// the rest ends), the reduced form's intervals and limit check (states s, sd, sdd, control
+// sddd).
+JerkRun RunOneJointJerk(double L_mm, double v, double a, double j,
+                        TpFormulation formulation = TpFormulation::kConvex) {
   const ModelPtr model = OneJointModel(v, a);
   const PathPtr path = OneJointLine(*model, L_mm);
   TrajectoryPlanningOptions o;
-  o.formulation = TpFormulation::kConvex;
+  o.formulation = formulation;
   o.objective = TpObjective::kTime;
   o.speed_profile = SpeedProfile::kFree;
   o.limits = OneJointLimits(v, a);
@@ -902,6 +905,13 @@ TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithAllLimitsActive) {
 TEST(SotpRecipe, JerkLimitedOneJointMatchesDoubleSWithoutReachingTheAcceleration) {
   // v j = 0.2 < a^2 = 0.25: the acceleration peaks at sqrt(v j) = 0.447 < a; T* = 2.4472 s.
   ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 2.0), "double_s_vj");
+}
+
+TEST(SotpRecipe, JerkLimitedOneJointReducedMatchesDoubleS) {
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 5.0, TpFormulation::kReduced),
+                "reduced_double_s_vaj");
+  ExpectDoubleS(RunOneJointJerk(200.0, 0.1, 0.5, 2.0, TpFormulation::kReduced),
+                "reduced_double_s_vj");
 }
 
 // One key-node interval: both ramps are that one phase, and the guess's accelerations do not

@@ -305,23 +305,8 @@ LimitCertificate Certify(const PlannedTrajectory& d, const Eigen::VectorXd& limi
     }
   }
   if (tool.jerk_row >= 0) {
-    Eigen::VectorXd prev_mean;
-    double prev_mid = 0;
-    for (int k = 1; k < d.samples(); ++k) {
-      const double dt = d.t[k] - d.t[k - 1];
-      if (!(dt > 1e-5)) continue;
-      const Eigen::VectorXd mean = (d.qd.row(k) - d.qd.row(k - 1)).transpose() / dt;
-      const double mid = 0.5 * (d.t[k] + d.t[k - 1]);
-      if (prev_mean.size() > 0) {
-        for (int i = 0; i < n; ++i) {
-          if (!std::isfinite(tool.jerk[i])) continue;
-          take(tool.jerk_row + i,
-               std::abs(mean[i] - prev_mean[i]) / (mid - prev_mid) / tool.jerk[i], k, true);
-        }
-      }
-      prev_mean = mean;
-      prev_mid = mid;
-    }
+    ForEachJerkRatio(d, tool.jerk,
+                     [&](int i, double ratio, int k) { take(tool.jerk_row + i, ratio, k, true); });
   }
   const auto it = std::upper_bound(key_s.begin(), key_s.end(), c.s);
   const int phase =

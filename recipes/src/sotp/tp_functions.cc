@@ -262,17 +262,21 @@ class ArcTermsCache {
   int next_ = 0;
 };
 
+// With `jerk` the inputs are [s, sd, sdd, sddd, t] and the outputs [tau, qd, qdd, qddd] (4n),
+// qddd = q~''' sd^3 + 3 q~'' sd sdd + q~' sddd.
 struct ReducedTerms {
   std::shared_ptr<ArcTermsCache> cache;
   bool energy_only = false;
   double weight = 1.0;
+  bool jerk = false;
+  ArcScale scale;  // with jerk: z[2] = sdd / scale.sdd, z[3] = sddd / scale.sddd
   template <typename T>
   bool operator()(const T* z, T* out) const {
     const models::RobotModel& model = cache->model();
     const int n = model.dof();
     const double s0 = models::ValueOf(z[0]);
     const Eigen::MatrixXd& c = cache->Terms(s0);
-    const T ds = z[0] - s0, sd = z[1], sdd = z[2];
+    const T ds = z[0] - s0, sd = z[1], sdd = jerk ? z[2] * scale.sdd : z[2];
     const T sd2 = sd * sd;
     T q[16] = {}, dq[16] = {}, ddq[16] = {}, tau[16] = {};
     if (n > 16) return false;
@@ -300,34 +304,65 @@ struct ReducedTerms {
       out[n + i] = dq[i] * sd;
       out[2 * n + i] = ddq[i] * sd2 + dq[i] * sdd;
     }
+    if (jerk) {
+      const T sddd = z[3] * scale.sddd;
+      for (int i = 0; i < n; ++i) {
+        const double dddq = 6.0 * cache->cubic().c(i, 3);
+        out[3 * n + i] = dddq * sd2 * sd + 3.0 * ddq[i] * sd * sdd + dq[i] * sddd;
+      }
+    }
     return true;
   }
 };
 
 // ReducedTerms at fraction a of a Hermite–Simpson interval (see ReducedFunctions::between).
+// NX states per point, a chain: x_i' = rate[i] x_{i+1}, the last one's rate is the control's,
+// so each point's NLP variables [x, u] hold every state's rate right after it.
+template <int NX>
 struct ReducedTermsBetween {
   ReducedTerms terms;
   double a, h;  // fraction, normalized interval width
+  std::array<double, NX> rate;
   template <typename T>
   bool operator()(const T* z, T* out) const {
-    const T* xk = z;
-    const T* xm = z + 3;
-    const T* x1 = z + 6;
-    const T& uk = z[2];
-    const T& um = z[5];
-    const T& u1 = z[8];
-    const T ht = (z[10] - z[9]) * h;  // interval duration
-    // f = [sd, sdd] at node k, midpoint, node k+1.
-    const T fk[2] = {xk[1], uk}, fm[2] = {xm[1], um}, f1[2] = {x1[1], u1};
-    T x[2];
-    for (int i = 0; i < 2; ++i) {
-      x[i] = xk[i] + ht * (fk[i] * a + (-3.0 * fk[i] + 4.0 * fm[i] - f1[i]) * (0.5 * a * a) +
-                           (2.0 * fk[i] - 4.0 * fm[i] + 2.0 * f1[i]) * (a * a * a / 3.0));
+    constexpr int w = NX + 1;  // variables per point
+    const T* pk = z;
+    const T* pm = z + w;
+    const T* p1 = z + 2 * w;
+    const T ht = (z[3 * w + 1] - z[3 * w]) * h;  // interval duration
+    T y[NX + 2];
+    for (int i = 0; i < NX; ++i) {
+      const T fk = pk[i + 1] * rate[i], fm = pm[i + 1] * rate[i], f1 = p1[i + 1] * rate[i];
+      y[i] = pk[i] + ht * (fk * a + (-3.0 * fk + 4.0 * fm - f1) * (0.5 * a * a) +
+                           (2.0 * fk - 4.0 * fm + 2.0 * f1) * (a * a * a / 3.0));
     }
-    const T u = uk * (2.0 * (a - 0.5) * (a - 1.0)) - um * (4.0 * a * (a - 1.0)) +
-                u1 * (2.0 * a * (a - 0.5));
-    const T y[4] = {x[0], x[1], u, x[0]};  // the time argument is unused
+    y[NX] = pk[NX] * (2.0 * (a - 0.5) * (a - 1.0)) - pm[NX] * (4.0 * a * (a - 1.0)) +
+            p1[NX] * (2.0 * a * (a - 0.5));
+    y[NX + 1] = y[0];  // the time argument is unused
     return terms(y, out);
+  }
+};
+
+// The jerk qddd at one end of a Hermite–Simpson interval of the jerk form (states s, sd, sdd,
+// control sddd) as the sampled motion has it. The samples take sd from its state interpolant,
+// a cubic whose rate is the quadratic through the three points' sdd; its slope there, not the
+// control, is the sampled arc jerk: by the method's defect rows (2 u_k + 2 u_m - u_1) / 3 at the
+// start and (-u_k + 2 u_m + 2 u_1) / 3 at the end, up to 5/3 of |u| when the controls
+// alternate. Inputs [s, sd, sdd] of the end point, then u_k, u_m, u_1 (scaled as ReducedTerms
+// takes them); outputs qddd (n).
+struct ReducedJerkAtEnd {
+  ReducedTerms terms;
+  int end;  // 0: the interval's start, 1: its end
+  template <typename T>
+  bool operator()(const T* z, T* out) const {
+    const T sddd = end == 0 ? (2.0 * z[3] + 2.0 * z[4] - z[5]) * (1.0 / 3.0)
+                            : (-z[3] + 2.0 * z[4] + 2.0 * z[5]) * (1.0 / 3.0);
+    const T y[5] = {z[0], z[1], z[2], sddd, z[0]};  // the time argument is unused
+    T all[4 * 16];
+    const int n = terms.cache->model().dof();
+    if (n > 16 || !terms(y, all)) return false;
+    for (int i = 0; i < n; ++i) out[i] = all[3 * n + i];
+    return true;
   }
 };
 
@@ -337,11 +372,13 @@ struct ReducedTermsBetween {
 // coefficients of each half, [0, 1/2] and [1/2, 1]; each half lies in the convex hull of its
 // four coefficients, whose outer two are the collocation points' own sd.
 struct ArcSpeedHull {
-  double h;  // normalized interval width
+  double h;          // normalized interval width
+  double sdd_scale;  // sdd = sdd_scale * its input
   template <typename T>
   bool operator()(const T* z, T* out) const {
     const T ht = (z[10] - z[9]) * h;
-    const T &sdk = z[1], &uk = z[2], &um = z[5], &u1 = z[8];
+    const T& sdk = z[1];
+    const T uk = z[2] * sdd_scale, um = z[5] * sdd_scale, u1 = z[8] * sdd_scale;
     const T c1 = ht * uk, c2 = ht * (-3.0 * uk + 4.0 * um - u1) * 0.5;
     const T c3 = ht * (2.0 * uk - 4.0 * um + 2.0 * u1) * (1.0 / 3.0);
     for (int half = 0; half < 2; ++half) {
@@ -359,8 +396,8 @@ struct ArcSpeedHull {
 
 }  // namespace
 
-std::shared_ptr<NlpFunction> MakeArcSpeedHull(double h) {
-  return std::make_shared<AutoDiffFunction<ArcSpeedHull, 11>>(ArcSpeedHull{h}, 11, 4);
+std::shared_ptr<NlpFunction> MakeArcSpeedHull(double h, double sdd_scale) {
+  return std::make_shared<AutoDiffFunction<ArcSpeedHull, 11>>(ArcSpeedHull{h, sdd_scale}, 11, 4);
 }
 
 FullPointLayout FullPointLayout::Make(int n) {
@@ -406,20 +443,38 @@ std::shared_ptr<NlpFunction> MakeFinalTime(int nx, int np) {
 }
 
 ReducedFunctions MakeReducedFunctions(std::shared_ptr<const models::RobotModel> model,
-                                      const PpCubic& cubic, double energy_weight) {
+                                      const PpCubic& cubic, double energy_weight, bool jerk,
+                                      const ArcScale& scale) {
   const int n = model->dof();
   // One cache for both, so each point's A, B, g are computed once per NLP point.
   auto cache = std::make_shared<ArcTermsCache>(std::move(model), cubic);
   ReducedFunctions f;
-  f.joint_terms = std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk>>(
-      ReducedTerms{cache, false, 1.0}, 4, 3 * n);
-  if (energy_weight > 0) {
-    f.energy = std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk>>(
-        ReducedTerms{cache, true, energy_weight}, 4, 1);
+  const ReducedTerms joint{cache, false, 1.0, jerk, scale};
+  const ReducedTerms energy{cache, true, energy_weight, jerk, scale};
+  if (jerk) {
+    f.joint_terms =
+        std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk + 1>>(joint, 5, 4 * n);
+    if (energy_weight > 0) {
+      f.energy = std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk + 1>>(energy, 5, 1);
+    }
+    const std::array<double, 3> rate = {1.0, scale.sdd, scale.sddd / scale.sdd};
+    f.between = [joint, n, rate](double a, double h) -> std::shared_ptr<NlpFunction> {
+      return std::make_shared<AutoDiffFunction<ReducedTermsBetween<3>, 14>>(
+          ReducedTermsBetween<3>{joint, a, h, rate}, 14, 4 * n);
+    };
+    for (int end = 0; end < 2; ++end) {
+      f.jerk_at_end[end] = std::make_shared<AutoDiffFunction<ReducedJerkAtEnd, 6>>(
+          ReducedJerkAtEnd{joint, end}, 6, n);
+    }
+    return f;
   }
-  f.between = [cache, n](double a, double h) -> std::shared_ptr<NlpFunction> {
-    return std::make_shared<AutoDiffFunction<ReducedTermsBetween, 11>>(
-        ReducedTermsBetween{ReducedTerms{cache, false, 1.0}, a, h}, 11, 3 * n);
+  f.joint_terms = std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk>>(joint, 4, 3 * n);
+  if (energy_weight > 0) {
+    f.energy = std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk>>(energy, 4, 1);
+  }
+  f.between = [joint, n](double a, double h) -> std::shared_ptr<NlpFunction> {
+    return std::make_shared<AutoDiffFunction<ReducedTermsBetween<2>, 11>>(
+        ReducedTermsBetween<2>{joint, a, h, {1.0, 1.0}}, 11, 3 * n);
   };
   return f;
 }

@@ -5,8 +5,10 @@
 // u = [tau, qdd, sdd] (FullPointLayout):
 //   MakeStateRate:          [qd, qdd, sd, sdd]            (linear; exact zero Hessian)
 //   MakeDynamicsResidual:   ID(q, qd, qdd) - tau          (implicit dynamics, = 0)
-// Reduced formulation, point inputs z = [s, sd, sdd, t] on one key-node interval:
-//   MakeReducedFunctions:   [tau, qd, qdd] along q~(s) (bounded by the limits) and w |tau|^2
+// Reduced formulation, point inputs z = [s, sd, sdd, t] on one key-node interval (with a jerk
+// limit z = [s, sd, sdd, sddd, t]: sdd is a state, the jerk sddd the control):
+//   MakeReducedFunctions:   [tau, qd, qdd (, qddd)] along q~(s) (bounded by the limits) and
+//                           w |tau|^2
 
 #include <functional>
 #include <memory>
@@ -40,18 +42,35 @@ std::shared_ptr<NlpFunction> MakeFinalTime(int nx, int np);
 /// z = [s, sd, sdd] at node k, the midpoint and node k+1, then t0, tf (11 inputs): the inner
 /// Bernstein coefficients of its two halves (4 outputs). With them and the points' own sd
 /// within a bound, sd stays within it on the whole interval.
-std::shared_ptr<NlpFunction> MakeArcSpeedHull(double h);
+/// `sdd_scale` multiplies the sdd inputs (the jerk form's scaled state, see ArcScale).
+std::shared_ptr<NlpFunction> MakeArcSpeedHull(double h, double sdd_scale = 1.0);
+
+/// The jerk form's variable scaling: its states are (s, sd, sdd / A) and its control
+/// sddd / J (A = `sdd` in mm/s^2, J = `sddd` in mm/s^3), so the NLP sees variables of like
+/// magnitude (unscaled, the arc jerk of order 1e5-1e6 mm/s^3 next to s of order 1e2 mm took Ipopt
+/// 460-980 iterations on the 98 mm line). Its dynamics are then [sd, A x2, (J / A) u].
+struct ArcScale {
+  double sdd = 1.0, sddd = 1.0;
+};
 
 struct ReducedFunctions {
-  std::shared_ptr<NlpFunction> joint_terms;  ///< [tau, qd, qdd] (3n)
+  std::shared_ptr<NlpFunction> joint_terms;  ///< [tau, qd, qdd] (3n; with jerk + qddd, 4n)
   std::shared_ptr<NlpFunction> energy;       ///< w |tau|^2, null if energy_weight == 0
-  /// [tau, qd, qdd] at fraction `a` of a Hermite–Simpson interval of normalized width `h`,
-  /// from the interval's NLP variables z = [x_k, u_k, x_m, u_m, x_k+1, u_k+1, t0, tf]
-  /// (x = [s, sd], u = [sdd]) through the method's own interpolants: lets the limits hold
-  /// between the collocation points too.
+  /// joint_terms at fraction `a` of a Hermite–Simpson interval of normalized width `h`, from
+  /// the interval's NLP variables z = [x_k, u_k, x_m, u_m, x_k+1, u_k+1, t0, tf] (x = [s, sd],
+  /// u = [sdd]; with jerk x = [s, sd, sdd], u = [sddd]) through the method's own
+  /// interpolants: lets the limits hold between the collocation points too.
   std::function<std::shared_ptr<NlpFunction>(double a, double h)> between;
+  /// With jerk: qddd (n) at the start [0] and end [1] of a Hermite–Simpson interval as its
+  /// sampled motion has it (the slope of the arc speed's interpolant, not the control), from
+  /// [s, sd, sdd] of that end point and the interval's three controls u_k, u_m, u_1.
+  std::shared_ptr<NlpFunction> jerk_at_end[2];
 };
+/// With `jerk`, the time law has states (s, sd, sdd / scale.sdd) and control
+/// sddd / scale.sddd, and the joint terms carry the jerk qddd (the cubic must then be a piece
+/// of a C2 path for qdd to be continuous).
 ReducedFunctions MakeReducedFunctions(std::shared_ptr<const models::RobotModel> model,
-                                      const PpCubic& cubic, double energy_weight);
+                                      const PpCubic& cubic, double energy_weight, bool jerk = false,
+                                      const ArcScale& scale = {});
 
 }  // namespace sotp::recipes::internal

@@ -24,7 +24,8 @@ namespace sotp::recipes::internal {
 /// The plan's limit ratios between the collocation points: the trajectory sampled every
 /// `period` with the method's interpolants, |tau|/tau_max and |qd|/qd_max at the samples and the
 /// mean acceleration over each step, |Δqd|/Δt/qdd_max (which bounds the mean over any coarser
-/// servo period), per phase, mesh interval and row [tau, qd, qdd].
+/// servo period), per phase, mesh interval and row of TpContext::Limits() ([tau, qd, qdd], and
+/// the jerk by ForEachJerkRatio with a jerk limit).
 struct LimitCheck {
   double period = 0.0;
   std::vector<Eigen::MatrixXd> ratio;  ///< per phase: intervals x 3n
@@ -97,8 +98,13 @@ struct TpContext {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   /// `o` with max_wall_time_s cut to what is left of options.time_budget_s.
   SolverOptions Budgeted(const SolverOptions& o) const;
-  /// The limits [tau, qd, qdd] (3n), unscaled.
+  /// The limit rows of the reduced and full forms, unscaled: [tau, qd, qdd] (3n), then the jerk
+  /// qddd (n more) when `jerk` is set and the form is not convex (JerkRows()).
   Eigen::VectorXd Limits() const;
+  /// The reduced and full forms carry the jerk rows [3n, 4n) of Limits().
+  bool JerkRows() const { return jerk && options.formulation != TpFormulation::kConvex; }
+  /// "tau3", "qd1", "qdd6", "qddd2": the name of row `row` of Limits().
+  std::string RowName(int row) const;
   /// limit_scale at point `pt` of phase j (1 when empty).
   double LimitScale(int j, int pt, int row) const {
     return limit_scale.empty() ? 1.0 : limit_scale[j](pt, row);
@@ -143,6 +149,32 @@ void ForEachLimitRatio(const PlannedTrajectory& d, const Eigen::VectorXd& limits
       if (!std::isfinite(limits[2 * n + i])) continue;
       f(2 * n + i, ratio(2 * n + i, (d.qd(k, i) - d.qd(k - 1, i)) / dt), k, true);
     }
+  }
+}
+
+/// The jerk ratios of a sampled plan, the execution check's definition (MeasureJerk): the change
+/// of the mean acceleration |Δqd|/Δt between consecutive steps over the distance of their
+/// midpoints, over jerk[i]; calls f(joint, ratio, k) for the step pair ending at sample k.
+/// Steps shorter than 1e-5 s (phase boundaries) are skipped; unlimited joints too.
+template <typename F>
+void ForEachJerkRatio(const PlannedTrajectory& d, const Eigen::VectorXd& jerk, F f) {
+  const int n = static_cast<int>(d.q.cols());
+  Eigen::VectorXd prev_mean;
+  double prev_mid = 0;
+  for (int k = 1; k < d.samples(); ++k) {
+    const double dt = d.t[k] - d.t[k - 1];
+    if (!(dt > 1e-5)) continue;
+    const Eigen::VectorXd mean = (d.qd.row(k) - d.qd.row(k - 1)).transpose() / dt;
+    const double mid = 0.5 * (d.t[k] + d.t[k - 1]);
+    if (prev_mean.size() > 0) {
+      for (int i = 0; i < n; ++i) {
+        if (std::isfinite(jerk[i])) {
+          f(i, std::abs(mean[i] - prev_mean[i]) / (mid - prev_mid) / jerk[i], k);
+        }
+      }
+    }
+    prev_mean = mean;
+    prev_mid = mid;
   }
 }
 
@@ -226,7 +258,7 @@ std::vector<double> ArcSpeedCaps(const TpContext& c);
 /// NLP index of s (which 0), sd (1) or sdd (2) at point pt of phase j. Phases whose sd is fixed
 /// (a fixed cruise) or uncapped get none.
 void AddArcSpeedHullRows(const TpContext& c, const CollocationProblem& cp, Nlp& nlp,
-                         const std::function<int(int, int, int)>& sd_index);
+                         const std::function<int(int, int, int)>& sd_index, double sdd_scale = 1.0);
 
 /// With a jerk limit: replaces c's PP cubics, key nodes and key q by a C2 spline through the PP
 /// path (FitC2JointPath) whose own path errors (MeasurePathErrors on the PP's key-node

@@ -179,14 +179,15 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
   constexpr double kSlack = kLimitRatioSlack;  // the ratio a check passes with
   constexpr double kMargin = 1e-5;             // extra tightening, so one round usually suffices
   const int N = c.options.intervals_per_phase;
-  c.limit_scale.assign(phases, Eigen::MatrixXd::Ones(2 * N + 1, 3 * n));
+  const int R = static_cast<int>(c.Limits().size());  // limit rows: [tau, qd, qdd (, qddd)]
+  c.limit_scale.assign(phases, Eigen::MatrixXd::Ones(2 * N + 1, R));
   // The full form's controls (tau, qdd) can carry a limit on the whole interval
   // (TpContext::whole_interval): start with it wherever the reduced plan it was warm-started
   // from comes within kPredictFraction of a limit, and add it where the check finds an excess
   // (with limit_rounds 0, the check only reports: the plain formulation is solved).
   const bool whole = c.options.formulation == TpFormulation::kFull;
   constexpr double kPredictFraction = 0.97;
-  c.whole_interval.assign(phases, Eigen::MatrixXi::Zero(N, 3 * n));
+  c.whole_interval.assign(phases, Eigen::MatrixXi::Zero(N, R));
   if (whole && c.reduced_guess && c.options.limit_rounds > 0) {
     c.whole_interval = PredictWholeIntervalLimits(c, *c.reduced_guess, kPredictFraction);
   }
@@ -240,11 +241,11 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
     kept_whole = c.whole_interval;
     int tightened = 0;
     // The largest excess per row among the intervals whose point bounds get scaled.
-    Eigen::VectorXd scaled_excess = Eigen::VectorXd::Zero(3 * n);
-    std::vector<Eigen::MatrixXi> done(phases, Eigen::MatrixXi::Zero(N, 3 * n));
+    Eigen::VectorXd scaled_excess = Eigen::VectorXd::Zero(R);
+    std::vector<Eigen::MatrixXi> done(phases, Eigen::MatrixXi::Zero(N, R));
     for (int j = 0; j < phases; ++j) {
       for (int k = 0; k < N; ++k) {
-        for (int row = 0; row < 3 * n; ++row) {
+        for (int row = 0; row < R; ++row) {
           const double ratio = check.ratio[j](k, row);
           if (!(ratio > 1 + kSlack)) continue;
           done[j](k, row) = 1;
@@ -272,7 +273,7 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
     constexpr double kNear = 1e-3;
     for (int j = 0; j < phases; ++j) {
       for (int k = 0; k < N; ++k) {
-        for (int row = 0; row < 3 * n; ++row) {
+        for (int row = 0; row < R; ++row) {
           if (!whole || scaled_excess[row] == 0 || done[j](k, row) ||
               check.ratio[j](k, row) < 1 - kNear) {
             continue;
@@ -291,7 +292,7 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                     "interval %d, between the collocation points; tightening the bounds of %d "
                     "interval limits and re-solving from this solution\n",
                     ToString(c.options.formulation).c_str(), check.period,
-                    LimitRowName(check.max_row, n).c_str(), check.max_ratio, check.max_phase,
+                    c.RowName(check.max_row).c_str(), check.max_ratio, check.max_phase,
                     check.max_interval, tightened);
       *c.progress << line << std::flush;
     }
@@ -327,7 +328,7 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
   r.eval_time_s = eval_s;
   r.check_period_s = check.period;
   r.max_limit_ratio = check.max_ratio;
-  r.max_limit_label = phases > 0 ? LimitRowName(check.max_row, n) + " in phase " +
+  r.max_limit_label = phases > 0 ? c.RowName(check.max_row) + " in phase " +
                                        std::to_string(check.max_phase) + ", interval " +
                                        std::to_string(check.max_interval)
                                  : "";

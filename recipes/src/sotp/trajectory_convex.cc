@@ -312,7 +312,7 @@ void InitSetup(const TpContext& c, PathPointEvaluator* ev, ConvexSetup* cs) {
   if (c.options.cruise_speed_mm_s > 0) cs->arc_row = cs->R++;
   if (c.jerk) cs->jerk_row = cs->R, cs->R += cs->n;
   cs->limits = Eigen::VectorXd::Constant(cs->R, lim.tool_acceleration_mm_s2);
-  cs->limits.head(3 * cs->n) = c.Limits();
+  cs->limits.head(3 * cs->n) = c.Limits().head(3 * cs->n);
   if (c.jerk) cs->limits.segment(cs->jerk_row, cs->n) = lim.jerk;
   if (tool) cs->limits[cs->tool_row] = lim.tool_speed_mm_s;
   if (cs->arc_row >= 0) cs->limits[cs->arc_row] = c.options.cruise_speed_mm_s;

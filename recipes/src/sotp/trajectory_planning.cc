@@ -109,10 +109,9 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
                std::to_string(limits.jerk[i]);
       }
     }
-    if (limits.jerk.array().isFinite().any() && !convex) {
-      return "tp.limits.jerk is supported by tp.formulation: convex only (the reduced and full "
-             "forms have no jerk variable), got " +
-             ToString(formulation);
+    if (limits.jerk.array().isFinite().any() && formulation == TpFormulation::kFull) {
+      return "tp.limits.jerk is supported by tp.formulation: convex and reduced only (the full "
+             "form has no jerk variable), got full";
     }
   }
   if (!(check_period_s > 0)) return "tp.check_period_s must be > 0";
@@ -241,9 +240,17 @@ void FillTrajectory(const std::vector<double>& t, const std::vector<double>& s,
 
 Eigen::VectorXd TpContext::Limits() const {
   const JointLimits& lim = options.limits;
-  Eigen::VectorXd l(3 * lim.torque.size());
-  l << lim.torque, lim.velocity, lim.acceleration;
+  const Eigen::Index n = lim.torque.size();
+  Eigen::VectorXd l(JerkRows() ? 4 * n : 3 * n);
+  l.head(3 * n) << lim.torque, lim.velocity, lim.acceleration;
+  if (JerkRows()) l.tail(n) = lim.jerk;
   return l;
+}
+
+std::string TpContext::RowName(int row) const {
+  const int n = model->dof();
+  if (JerkRows() && row >= 3 * n) return "qddd" + std::to_string(row - 3 * n + 1);
+  return LimitRowName(row, n);
 }
 
 std::vector<double> ArcSpeedCaps(const TpContext& c) {
@@ -267,7 +274,7 @@ std::vector<double> ArcSpeedCaps(const TpContext& c) {
 }
 
 void AddArcSpeedHullRows(const TpContext& c, const CollocationProblem& cp, Nlp& nlp,
-                         const std::function<int(int, int, int)>& sd_index) {
+                         const std::function<int(int, int, int)>& sd_index, double sdd_scale) {
   const int phases = static_cast<int>(c.key_s.size()) - 1;
   for (int j = 0; j < phases && j < static_cast<int>(c.sd_upper.size()); ++j) {
     const bool fixed =
@@ -283,7 +290,7 @@ void AddArcSpeedHullRows(const TpContext& c, const CollocationProblem& cp, Nlp& 
       in.push_back(cp.tf_index(j));
       const std::string where =
           "phase " + std::to_string(j) + " / interval " + std::to_string(k) + " / arc speed cap";
-      const int fid = nlp.AddFunction(MakeArcSpeedHull(mesh.width(k)), in, where);
+      const int fid = nlp.AddFunction(MakeArcSpeedHull(mesh.width(k), sdd_scale), in, where);
       for (int r = 0; r < 4; ++r) {
         const int row = nlp.AddConstraint(-INFINITY, c.sd_upper[j],
                                           where + (r < 2 ? " (first half)" : " (second half)"));
@@ -300,7 +307,7 @@ LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
   const int N = c.options.intervals_per_phase;
   LimitCheck check;
   check.period = c.options.check_period_s;
-  check.ratio.assign(phases, Eigen::MatrixXd::Zero(N, 3 * n));
+  check.ratio.assign(phases, Eigen::MatrixXd::Zero(N, lim.size()));
   // Global interval index (phase * N + interval) of time t.
   auto interval_of = [&](double t) {
     const auto it = std::upper_bound(key_times.begin() + 1, key_times.end() - 1, t);
@@ -309,7 +316,7 @@ LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
     const int k = D > 0 ? static_cast<int>(std::floor((t - key_times[j]) / D * N)) : 0;
     return j * N + std::clamp(k, 0, N - 1);
   };
-  ForEachLimitRatio(dense, lim, [&](int row, double ratio, int k, bool step) {
+  const auto record = [&](int row, double ratio, int k, bool step) {
     // A step's mean acceleration belongs to every interval the step overlaps.
     const int ga = step ? interval_of(dense.t[k - 1] + 1e-12) : interval_of(dense.t[k]);
     const int gb = step ? interval_of(dense.t[k] - 1e-12) : ga;
@@ -317,7 +324,12 @@ LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
       double& r = check.ratio[g / N](g % N, row);
       r = std::max(r, ratio);
     }
-  });
+  };
+  ForEachLimitRatio(dense, lim.head(3 * n), record);
+  if (c.JerkRows()) {
+    ForEachJerkRatio(dense, lim.tail(n),
+                     [&](int i, double ratio, int k) { record(3 * n + i, ratio, k, true); });
+  }
   for (int j = 0; j < phases; ++j) {
     Eigen::Index k = 0, row = 0;
     const double m = check.ratio[j].maxCoeff(&k, &row);

@@ -22,31 +22,91 @@ struct ArcDynamics {  // [s, sd]' = [sd, sdd]
     return true;
   }
 };
+struct ArcJerkDynamics {  // [s, sd, sdd]' = [sd, sdd, sddd], scaled (ArcScale)
+  ArcScale scale;
+  template <typename T>
+  bool operator()(const T* x, const T* u, const T* /*p*/, const T& /*t*/, T* xdot) const {
+    xdot[0] = x[1];
+    xdot[1] = x[2] * scale.sdd;
+    xdot[2] = u[0] * (scale.sddd / scale.sdd);
+    return true;
+  }
+};
+
+// The jerk form's sampled jerk at both ends of every interval (ReducedFunctions::jerk_at_end):
+// the bounds on qddd at the points hold the control, these the slope of the arc speed's
+// interpolant that the samples follow (without them the one-joint double-S reached 1.4-1.6x
+// its jerk limit between the points).
+void AddJerkEndRows(const TpContext& c, const CollocationProblem& cp, const Problem& problem,
+                    const std::vector<ReducedFunctions>& functions, Nlp& nlp) {
+  const int n = c.model->dof();
+  const Eigen::VectorXd limits = c.Limits();
+  for (int j = 0; j < static_cast<int>(functions.size()); ++j) {
+    const Mesh& mesh = cp.meshes()[j];
+    for (int k = 0; k < mesh.intervals(); ++k) {
+      for (int end = 0; end < 2; ++end) {
+        const int pt = 2 * k + 2 * end;
+        std::vector<int> in;
+        for (int i = 0; i < 3; ++i) in.push_back(cp.state_index(j, pt) + i);
+        for (int p = 2 * k; p <= 2 * k + 2; ++p) in.push_back(cp.control_index(j, p));
+        const std::string where = "phase '" + problem.phases[j].name + "' / interval " +
+                                  std::to_string(k) + (end == 0 ? " start" : " end") +
+                                  " / sampled jerk / ";
+        const int fid = nlp.AddFunction(functions[j].jerk_at_end[end], in, where);
+        for (int i = 0; i < n; ++i) {
+          const int r = 3 * n + i;
+          if (!std::isfinite(limits[r])) continue;
+          const double bound = limits[r] * c.LimitScale(j, pt, r);
+          const int row = nlp.AddConstraint(-bound, bound, where + c.RowName(r));
+          nlp.AddTerm(row, fid, i, 1.0);
+        }
+      }
+    }
+  }
+}
 
 }  // namespace
 
 TrajectoryPlanningResult PlanReduced(const TpContext& c) {
-  const int n = c.model->dof();
   const int phases = static_cast<int>(c.key_s.size()) - 1;
+  // With a jerk limit the arc acceleration sdd is a state (continuous, 0 at rest at both ends)
+  // and the arc jerk sddd the control; the joint path is then C2 (UseC2JointPath), so qdd is
+  // continuous everywhere.
+  const bool jerk = c.JerkRows();
+  const int nx = jerk ? 3 : 2;
+  // The guess's ramp acceleration and the jerk that reaches it in v / a make the scales.
+  ArcScale scale;
+  if (jerk) {
+    const double ramp = std::max(1e-9, std::min(c.law.ramp_a, c.law.ramp_d));
+    const double v = std::max(c.law.v, 1e-9);
+    scale.sdd = std::max(v * v / (2 * ramp), 1e-9);
+    scale.sddd = scale.sdd * scale.sdd / v;
+  }
   Problem problem;
-  problem.name = "trajectory-planning (reduced)";
+  problem.name = jerk ? "trajectory-planning (reduced, jerk)" : "trajectory-planning (reduced)";
   std::vector<ReducedFunctions> functions;
   for (int j = 0; j < phases; ++j) {
     const double s0 = c.key_s[j], s1 = c.key_s[j + 1];
-    Phase ph("phase " + std::to_string(j), 2, 1, 0);
+    Phase ph("phase " + std::to_string(j), nx, 1, 0);
     ph.state_names = {"s", "sd"};
-    ph.control_names = {"sdd"};
+    if (jerk) ph.state_names.push_back("sdd");
+    ph.control_names = {jerk ? "sddd" : "sdd"};
     ph.t0 = j == 0 ? EndpointBounds::Fixed(0.0) : EndpointBounds::Free(0.0, kInf);
     ph.tf = EndpointBounds::Free(0.0, kInf);
     ph.min_duration = 1e-5;
-    ph.x_lower = Eigen::Vector2d(s0, 0.0);
-    ph.x_upper = Eigen::Vector2d(s1, kInf);
+    ph.x_lower = Eigen::VectorXd::Constant(nx, -kInf);
+    ph.x_upper = Eigen::VectorXd::Constant(nx, kInf);
+    ph.x_lower.head(2) = Eigen::Vector2d(s0, 0.0);
+    ph.x_upper[0] = s1;
     ph.x0_lower[0] = ph.x0_upper[0] = s0;
     ph.xf_lower[0] = ph.xf_upper[0] = s1;
-    if (j == 0) ph.x0_lower[1] = ph.x0_upper[1] = 0.0;
-    if (j == phases - 1) ph.xf_lower[1] = ph.xf_upper[1] = 0.0;
+    for (int i = 1; i < nx; ++i) {  // rest: sd (and sdd) 0 at both ends
+      if (j == 0) ph.x0_lower[i] = ph.x0_upper[i] = 0.0;
+      if (j == phases - 1) ph.xf_lower[i] = ph.xf_upper[i] = 0.0;
+    }
     if (c.constant_speed && !c.ramps.IsRamp(j, phases)) {
       ph.u_lower[0] = ph.u_upper[0] = 0.0;
+      if (jerk) ph.x_lower[2] = ph.x_upper[2] = 0.0;
       // A fixed process speed: the cruise runs at exactly it (vetted by CheckFixedCruiseSpeed).
       if (c.options.cruise_speed_mm_s > 0) {
         ph.x_lower[1] = ph.x_upper[1] = c.options.cruise_speed_mm_s;
@@ -56,34 +116,37 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
         ph.x_lower[1] < ph.x_upper[1]) {
       ph.x_upper[1] = c.sd_upper[j];  // the fixed speed on the ramps, the tool-speed limit
     }
-    ph.dynamics = MakePointFunction<2, 1, 0>(ArcDynamics{}, 2);
+    ph.dynamics = jerk ? MakePointFunction<3, 1, 0>(ArcJerkDynamics{scale}, 3)
+                       : MakePointFunction<2, 1, 0>(ArcDynamics{}, 2);
     BoundedFunction terms;
     terms.name = "joint";
-    const ReducedFunctions rf = MakeReducedFunctions(c.model, c.cubics[j], c.energy_weight);
+    const ReducedFunctions rf =
+        MakeReducedFunctions(c.model, c.cubics[j], c.energy_weight, jerk, scale);
     functions.push_back(rf);
     terms.function = rf.joint_terms;
     terms.upper = c.Limits();
     terms.lower = -terms.upper;
-    for (const char* kind : {"tau", "qd", "qdd"}) {
-      for (int i = 0; i < n; ++i) terms.component_names.push_back(kind + std::to_string(i + 1));
-    }
+    for (int r = 0; r < terms.upper.size(); ++r) terms.component_names.push_back(c.RowName(r));
     ph.path.push_back(terms);
     ph.lagrange = rf.energy;
-    if (c.minimize_time && j == phases - 1) ph.mayer = MakeFinalTime(2, 0);
+    if (c.minimize_time && j == phases - 1) ph.mayer = MakeFinalTime(nx, 0);
 
     const double ta = c.law.Time(s0), tb = c.law.Time(s1);
     ph.t0_guess = ta;
     ph.tf_guess = tb;
     const int samples = 4 * c.options.intervals_per_phase + 1;
     ph.guess.t.resize(samples);
-    ph.guess.x.resize(2, samples);
+    ph.guess.x.resize(nx, samples);
     ph.guess.u.resize(1, samples);
     for (int k = 0; k < samples; ++k) {
       const double t = ta + (tb - ta) * k / (samples - 1);
       const double s = std::clamp(c.law.ArcLength(t), s0, s1);
+      const double sdd = (c.constant_speed && !c.ramps.IsRamp(j, phases)) ? 0.0 : c.law.Accel(s);
       ph.guess.t[k] = t;
-      ph.guess.x.col(k) = Eigen::Vector2d(s, c.law.Speed(s));
-      ph.guess.u(0, k) = (c.constant_speed && !c.ramps.IsRamp(j, phases)) ? 0.0 : c.law.Accel(s);
+      ph.guess.x(0, k) = s;
+      ph.guess.x(1, k) = c.law.Speed(s);
+      if (jerk) ph.guess.x(2, k) = sdd / scale.sdd;
+      ph.guess.u(0, k) = jerk ? 0.0 : sdd;
     }
     problem.phases.push_back(std::move(ph));
   }
@@ -98,16 +161,20 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
       const int row0 = cp.path_row(j, pt, 0);  // the "joint" terms [tau, qd, qdd]
       if (row0 >= 0) nlp.SetConstraintBounds(row0 + r, -b, b);
     });
-    AddArcSpeedHullRows(c, cp, nlp, [&](int j, int pt, int which) {
-      return which < 2 ? cp.state_index(j, pt) + which : cp.control_index(j, pt);
-    });
+    AddArcSpeedHullRows(
+        c, cp, nlp,
+        [&](int j, int pt, int which) {
+          return which < nx ? cp.state_index(j, pt) + which : cp.control_index(j, pt);
+        },
+        scale.sdd);
+    if (jerk) AddJerkEndRows(c, cp, problem, functions, nlp);
     if (between <= 0) return;
     for (int j = 0; j < phases; ++j) {
       const Mesh& mesh = cp.meshes()[j];
       for (int k = 0; k < mesh.intervals(); ++k) {
         std::vector<int> in;
         for (int pt : {2 * k, 2 * k + 1, 2 * k + 2}) {
-          for (int i = 0; i < 2; ++i) in.push_back(cp.state_index(j, pt) + i);
+          for (int i = 0; i < nx; ++i) in.push_back(cp.state_index(j, pt) + i);
           in.push_back(cp.control_index(j, pt));
         }
         in.push_back(cp.t0_index(j));
@@ -119,7 +186,7 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
                                       std::to_string(k) + " at " + std::to_string(a) +
                                       " / joint / ";
             const int fid = nlp.AddFunction(functions[j].between(a, mesh.width(k)), in, where);
-            for (int r = 0; r < 3 * n; ++r) {
+            for (int r = 0; r < limits.size(); ++r) {
               if (!std::isfinite(limits[r])) continue;
               const double bound = limits[r] * c.LimitScale(j, 2 * k + half, r);
               const std::string& name = problem.phases[j].path[0].component_names[r];
@@ -142,7 +209,8 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
               const Eigen::VectorXd x = ps.State(t), u = ps.Control(t);
               TrajectorySample k{x[0], {}, {}, {}};
               Eigen::VectorXd qdd;
-              JointMotion(c.cubics[j], x[0], x[1], u[0], &k.q, &k.qd, &qdd);
+              JointMotion(c.cubics[j], x[0], x[1], jerk ? x[2] * scale.sdd : u[0], &k.q, &k.qd,
+                          &qdd);
               k.tau = models::inverse_dynamics<double>(*c.model, k.q, k.qd, qdd);
               return k;
             },
