@@ -142,7 +142,8 @@ PlanRun RunPlan(const PlanSetup& setup, std::ostream& log, Clock::time_point sta
   log << FormatRefinementTable(setup, run.pp) << std::flush;
 
   if (stopped()) {
-    log << "TP skipped: stopped by the caller\n";
+    run.tp_skipped = "stopped by the caller";  // the summary's status says why
+    log << "TP skipped: " << run.tp_skipped << "\n";
   } else if (!run.pp.solved || run.pp.key_s.size() < 2) {
     log << "TP skipped: path planning failed\n";
   } else if (!run.pp.converged) {

@@ -34,6 +34,7 @@ TEST(PlanRun, StopHookSkipsTheLaterStages) {
   EXPECT_FALSE(run.baseline.has_value()) << log.str();
   EXPECT_FALSE(run.execution.has_value()) << log.str();
   EXPECT_NE(log.str().find("TP skipped: stopped by the caller"), std::string::npos) << log.str();
+  EXPECT_EQ(run.tp_skipped, "stopped by the caller");  // not "trajectory planning did not run"
   EXPECT_GE(polls, 1);
 }
 

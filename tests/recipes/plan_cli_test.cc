@@ -56,6 +56,27 @@ class PlanCli : public sotp::testing::CliTest {
                                                         << r.output;
     EXPECT_FALSE(fs::exists(Out())) << "bad input must not write anything";
   }
+  // summary.json of the 98 mm example line planned with tp.formulation `formulation` and the
+  // `--set` overrides `sets` (no simulation), into a fresh --out.
+  nlohmann::json PlanLine(const std::string& formulation, std::vector<std::string> sets) {
+    fs::remove_all(Out());
+    std::vector<std::string> a = {"plan",
+                                  Example("rocr6_line.yaml"),
+                                  "--out",
+                                  Out(),
+                                  "--no-plots",
+                                  "--set",
+                                  "execution.simulate=false",
+                                  "--set",
+                                  "tp.formulation=" + formulation};
+    for (const std::string& kv : sets) {
+      a.push_back("--set");
+      a.push_back(kv);
+    }
+    const RunResult r = RunSotp(a);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return Summary();
+  }
 };
 
 TEST_F(PlanCli, PaperCircleWritesEveryFile) {
@@ -422,12 +443,7 @@ pp: {intervals: 10, tol_joint_rad: 7.25e-4, tol_cartesian_mm: 2.0e-3}
 // 0.54 % apart; the convex tool-speed plan cruises 0.2 % below the limit after its back-off).
 TEST_F(PlanCli, ReducedHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
   auto run = [&](const char* formulation, const char* key_value) {
-    fs::remove_all(Out());
-    const RunResult r = RunSotp({"plan", Example("rocr6_line.yaml"), "--out", Out(), "--no-plots",
-                                 "--set", "execution.simulate=false", "--set",
-                                 std::string("tp.formulation=") + formulation, "--set", key_value});
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return Summary();
+    return PlanLine(formulation, {key_value});
   };
   const auto reduced_cruise = run("reduced", "tp.cruise_speed_mm_s=100");
   const auto convex_cruise = run("convex", "tp.cruise_speed_mm_s=100");
@@ -456,13 +472,7 @@ TEST_F(PlanCli, ReducedHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
 // discretizations of each other.
 TEST_F(PlanCli, ReducedHoldsTheJerkLimit) {
   auto run = [&](const char* formulation, const char* extra) {
-    fs::remove_all(Out());
-    const RunResult r =
-        RunSotp({"plan", Example("rocr6_line.yaml"), "--out", Out(), "--no-plots", "--set",
-                 "execution.simulate=false", "--set", std::string("tp.formulation=") + formulation,
-                 "--set", "tp.limits.jerk=500", "--set", extra});
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return Summary();
+    return PlanLine(formulation, {"tp.limits.jerk=500", extra});
   };
   const auto reduced = run("reduced", "tp.speed_profile=constant");
   const auto convex = run("convex", "tp.speed_profile=constant");
@@ -485,9 +495,34 @@ TEST_F(PlanCli, ReducedHoldsTheJerkLimit) {
   EXPECT_NEAR(tr, tc, 1e-2 * tc);
 }
 
+// The full formulation: a fixed process speed (sd fixed on the cruise, capped on the ramps) and
+// the tool-speed limit as the path constraint |J_p(q) qd| <= limit with the limit check's
+// re-solves, on the 98 mm example line: the fixed-speed durations of the full and reduced forms
+// 0.26 % apart, the tool speed within its limit at every servo sample (the full plan 0.75 %
+// slower than the reduced one, whose sd caps are conservative by |p'| - 1 only).
+TEST_F(PlanCli, FullHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
+  auto run = [&](const char* formulation, const char* key_value) {
+    return PlanLine(formulation, {key_value});
+  };
+  const auto full_cruise = run("full", "tp.cruise_speed_mm_s=100");
+  const auto reduced_cruise = run("reduced", "tp.cruise_speed_mm_s=100");
+  EXPECT_EQ(full_cruise["status"], "ok");
+  EXPECT_EQ(full_cruise["tp"]["formulation"], "full");
+  EXPECT_NEAR(full_cruise["tp"]["cruise_speed_mm_s"].get<double>(), 100.0, 1e-9);
+  const double tf = full_cruise["tp"]["duration_s"].get<double>();
+  const double tr = reduced_cruise["tp"]["duration_s"].get<double>();
+  EXPECT_NEAR(tf, tr, 5e-3 * tr);
+
+  const auto full_tool = run("full", "tp.limits.tool_speed_mm_s=150");
+  EXPECT_EQ(full_tool["status"], "ok");
+  EXPECT_LE(full_tool["execution"]["max_tool_speed_ratio"].get<double>(), 1 + 1e-6);
+  EXPECT_GE(full_tool["execution"]["max_tool_speed_ratio"].get<double>(), 0.99);  // binds
+  EXPECT_LE(full_tool["tp"]["limit_check"]["max_ratio"].get<double>(), 1 + 1e-6)
+      << full_tool["tp"]["limit_check"]["where"];
+  EXPECT_GT(full_tool["tp"]["duration_s"].get<double>(), 98.4 / 150.0);
+}
+
 TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
-  ExpectBadInput(kCircle, "convex and reduced only",
-                 {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=full"});
   ExpectBadInput(kCircle, "tp.limits.jerk[0]", {"--set", "tp.limits.jerk=-1"});
   ExpectBadInput(kCircle, "tp.limits.jerk[2]",
                  {"--set", "tp.limits.jerk=[500, 500, 0, 500, 500, 500]"});
@@ -508,18 +543,16 @@ TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
                  {"--set", "tp.cruise_speed_mm_s=360", "--set", "tp.ramp_length_mm=3"});
   ExpectBadInput(kCircle, "tp.speed_profile: constant",
                  {"--set", "tp.cruise_speed_mm_s=100", "--set", "tp.speed_profile=free"});
-  // The full form: neither the fixed speed nor the tool limits; the reduced one: no tool
-  // acceleration; both vet a fixed speed on the cruise as the convex form does.
   ExpectBadInput(kCircle, "convex and reduced only",
-                 {"--set", "tp.limits.tool_speed_mm_s=100", "--set", "tp.formulation=full"});
-  ExpectBadInput(kCircle, "convex and reduced only",
-                 {"--set", "tp.cruise_speed_mm_s=100", "--set", "tp.formulation=full"});
-  ExpectBadInput(
-      kCircle, "convex only",
-      {"--set", "tp.limits.tool_acceleration_mm_s2=1000", "--set", "tp.formulation=reduced"});
-  for (const char* needle : {"tp.cruise_speed_mm_s", "joint 3", "at s = "}) {
-    ExpectBadInput(kCircle, needle,
-                   {"--set", "tp.cruise_speed_mm_s=400", "--set", "tp.formulation=reduced"});
+                 {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=full"});
+  // The reduced and full forms: no tool acceleration; both vet a fixed speed on the cruise as
+  // the convex form does.
+  for (const char* formulation : {"tp.formulation=reduced", "tp.formulation=full"}) {
+    ExpectBadInput(kCircle, "convex only",
+                   {"--set", "tp.limits.tool_acceleration_mm_s2=1000", "--set", formulation});
+    for (const char* needle : {"tp.cruise_speed_mm_s", "joint 3", "at s = "}) {
+      ExpectBadInput(kCircle, needle, {"--set", "tp.cruise_speed_mm_s=400", "--set", formulation});
+    }
   }
 }
 

@@ -190,4 +190,14 @@ TimeLawGuess MakeTimeLawGuess(const std::vector<PpCubic>& cubics, const JointLim
   return g;
 }
 
+ArcScale JerkArcScale(const TimeLawGuess& law) {
+  // The guess's ramp acceleration and the jerk that reaches it in v / a.
+  const double ramp = std::max(1e-9, std::min(law.ramp_a, law.ramp_d));
+  const double v = std::max(law.v, 1e-9);
+  ArcScale a;
+  a.sdd = std::max(v * v / (2 * ramp), 1e-9);
+  a.sddd = a.sdd * a.sdd / v;
+  return a;
+}
+
 }  // namespace sotp::recipes::internal

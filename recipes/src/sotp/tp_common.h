@@ -77,6 +77,16 @@ struct TimeLawGuess {
   double Duration() const { return Time(length); }
   double ArcLength(double t) const;  // inverse of Time
 };
+/// The jerk form's variable scaling: its states are (s, sd, sdd / A) and its control
+/// sddd / J (A = `sdd` in mm/s^2, J = `sddd` in mm/s^3), so the NLP sees variables of like
+/// magnitude (unscaled, the arc jerk of order 1e5-1e6 mm/s^3 next to s of order 1e2 mm took Ipopt
+/// 460-980 iterations on the 98 mm line). Its dynamics are then [sd, A x2, (J / A) u].
+struct ArcScale {
+  double sdd = 1.0, sddd = 1.0;
+};
+/// A = v^2 / (2 ramp) and J = A^2 / v from the guess's speed v and shorter ramp length.
+ArcScale JerkArcScale(const TimeLawGuess& law);
+
 /// Speed from half the velocity and acceleration limits along the PP path.
 TimeLawGuess MakeTimeLawGuess(const std::vector<PpCubic>& cubics, const JointLimits& limits,
                               double length, double ramp_start_mm, double ramp_end_mm);

@@ -10,6 +10,7 @@
 #include "rnea_hessian.h"
 #include "sotp/core/point_function.h"
 #include "sotp/models/dynamics.h"
+#include "sotp/models/kinematics.h"
 
 namespace sotp::recipes::internal {
 namespace {
@@ -152,6 +153,92 @@ class DynamicsResidual final : public NlpFunction {
   FullPointLayout l_;
   AutoDiffFunction<RneaFunctor<kChunk>, kChunk> rnea_;
   std::unique_ptr<InverseDynamicsDerivatives> derivs_;  // null: fall back to rnea_
+  mutable std::vector<double> y_, jac_, hess_;
+};
+
+// |J_p(q) qd|^2 (mm/s)^2 from y = [q, qd] (2n inputs), in the workspaces of its scalar type.
+struct ToolSpeedSquared {
+  static constexpr bool kFixedJetWidth = true;  // workspaces for the 6-wide Jets only
+  std::shared_ptr<const models::RobotModel> model;
+  std::shared_ptr<ModelWorkspaces<6>> ws;
+  template <typename T>
+  bool operator()(const T* y, T* out) const {
+    const int n = model->dof();
+    models::Vec<T>& q = ws->template vectors<T>()[0];
+    for (int i = 0; i < n; ++i) q(i) = y[i];
+    Eigen::Matrix<T, 6, Eigen::Dynamic> J;
+    models::tool_jacobian(*model, ws->template data<T>(), q, J);
+    T sum = T(0.0);
+    for (int r = 0; r < 3; ++r) {
+      T v = T(0.0);
+      for (int i = 0; i < n; ++i) v += J(r, i) * y[n + i];
+      v = v * 1000.0;  // m/s -> mm/s
+      sum += v * v;
+    }
+    out[0] = sum;
+    return true;
+  }
+};
+
+// f(y) on the point inputs z with y = z[index]: its derivatives scattered into z's.
+class GatheredFunction final : public NlpFunction {
+ public:
+  GatheredFunction(std::shared_ptr<NlpFunction> f, std::vector<int> index, int num_inputs)
+      : f_(std::move(f)), index_(std::move(index)), ni_(num_inputs), y_(index_.size()),
+        jac_(index_.size() * f_->num_outputs()), hess_(index_.size() * index_.size()) {}
+  int num_inputs() const override { return ni_; }
+  int num_outputs() const override { return f_->num_outputs(); }
+  bool HasHessian() const override { return f_->HasHessian(); }
+  bool Evaluate(const double* z, double* out) const override {
+    Gather(z);
+    return f_->Evaluate(y_.data(), out);
+  }
+  bool EvaluateJacobian(const double* z, double* out, double* jac) const override {
+    Gather(z);
+    if (!f_->EvaluateJacobian(y_.data(), out, jac_.data())) return false;
+    const int m = num_outputs(), ny = static_cast<int>(index_.size());
+    std::fill(jac, jac + m * ni_, 0.0);
+    for (int r = 0; r < m; ++r) {
+      for (int a = 0; a < ny; ++a) jac[r * ni_ + index_[a]] = jac_[r * ny + a];
+    }
+    return true;
+  }
+  bool EvaluateHessian(const double* z, const double* w, double* hess) const override {
+    Gather(z);
+    if (!f_->EvaluateHessian(y_.data(), w, hess_.data())) return false;
+    const int ny = static_cast<int>(index_.size());
+    std::fill(hess, hess + ni_ * ni_, 0.0);
+    for (int a = 0; a < ny; ++a) {
+      for (int b = 0; b < ny; ++b) hess[index_[a] * ni_ + index_[b]] = hess_[a * ny + b];
+    }
+    return true;
+  }
+  std::vector<bool> JacobianStructure() const override {
+    const std::vector<bool> r = f_->JacobianStructure();
+    const int m = num_outputs(), ny = static_cast<int>(index_.size());
+    std::vector<bool> s(static_cast<size_t>(m) * ni_, false);
+    for (int o = 0; o < m; ++o) {
+      for (int a = 0; a < ny; ++a) s[o * ni_ + index_[a]] = r[o * ny + a];
+    }
+    return s;
+  }
+  std::vector<bool> HessianStructure() const override {
+    const std::vector<bool> r = f_->HessianStructure();
+    const int ny = static_cast<int>(index_.size());
+    std::vector<bool> s(static_cast<size_t>(ni_) * ni_, false);
+    for (int a = 0; a < ny; ++a) {
+      for (int b = 0; b < ny; ++b) s[index_[a] * ni_ + index_[b]] = r[a * ny + b];
+    }
+    return s;
+  }
+
+ private:
+  void Gather(const double* z) const {
+    for (size_t a = 0; a < index_.size(); ++a) y_[a] = z[index_[a]];
+  }
+  std::shared_ptr<NlpFunction> f_;
+  std::vector<int> index_;
+  int ni_;
   mutable std::vector<double> y_, jac_, hess_;
 };
 
@@ -400,7 +487,7 @@ std::shared_ptr<NlpFunction> MakeArcSpeedHull(double h, double sdd_scale) {
   return std::make_shared<AutoDiffFunction<ArcSpeedHull, 11>>(ArcSpeedHull{h, sdd_scale}, 11, 4);
 }
 
-FullPointLayout FullPointLayout::Make(int n) {
+FullPointLayout FullPointLayout::Make(int n) {  // [q, qd, s, sd | tau, qdd, sdd | t]
   FullPointLayout l;
   l.n = n;
   l.q = 0;
@@ -410,7 +497,9 @@ FullPointLayout FullPointLayout::Make(int n) {
   l.tau = 2 * n + 2;
   l.qdd = 3 * n + 2;
   l.sdd = 4 * n + 2;
-  l.num_inputs = 4 * n + 4;  // + t
+  l.nx = 2 * n + 2;
+  l.nu = 2 * n + 1;
+  l.num_inputs = l.nx + l.nu + 1;
   return l;
 }
 
@@ -422,6 +511,18 @@ std::shared_ptr<NlpFunction> MakeDynamicsResidual(std::shared_ptr<const models::
                                                   const FullPointLayout& layout) {
   if (model->dof() == 6) return std::make_shared<DynamicsResidual<6>>(std::move(model), layout);
   return std::make_shared<DynamicsResidual<8>>(std::move(model), layout);
+}
+
+std::shared_ptr<NlpFunction> MakeToolSpeedSquared(std::shared_ptr<const models::RobotModel> model,
+                                                  const FullPointLayout& layout) {
+  const int n = model->dof();
+  std::vector<int> index;
+  for (int i = 0; i < n; ++i) index.push_back(layout.q + i);
+  for (int i = 0; i < n; ++i) index.push_back(layout.qd + i);
+  auto ws = std::make_shared<ModelWorkspaces<6>>(*model);
+  auto f = std::make_shared<AutoDiffFunction<ToolSpeedSquared, 6>>(
+      ToolSpeedSquared{std::move(model), std::move(ws)}, 2 * n, 1);
+  return std::make_shared<GatheredFunction>(std::move(f), std::move(index), layout.num_inputs);
 }
 
 std::shared_ptr<NlpFunction> MakeControlEnergy(int nx, int nu, int np, int count, double weight) {

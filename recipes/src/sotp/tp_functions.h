@@ -24,14 +24,17 @@ struct FullPointLayout {
   int n = 0;
   int q = 0, qd = 0, s = 0, sd = 0;  // states
   int tau = 0, qdd = 0, sdd = 0;     // controls
-  int num_inputs = 0;                // 2n + 2 states, 2n + 1 controls, t
-  static constexpr int kStates(int n) { return 2 * n + 2; }
-  static constexpr int kControls(int n) { return 2 * n + 1; }
+  int nx = 0, nu = 0;                // 2n + 2 states, 2n + 1 controls
+  int num_inputs = 0;                // nx + nu + 1 (t)
   static FullPointLayout Make(int n);
 };
 
 std::shared_ptr<NlpFunction> MakeStateRate(const FullPointLayout& layout);
 std::shared_ptr<NlpFunction> MakeDynamicsResidual(std::shared_ptr<const models::RobotModel> model,
+                                                  const FullPointLayout& layout);
+/// The tool-point speed squared |J_p(q) qd|^2 in (mm/s)^2 on the full point inputs (the
+/// execution check's tool speed, ToolVelocitiesMmS): the full form's tp.limits.tool_speed_mm_s.
+std::shared_ptr<NlpFunction> MakeToolSpeedSquared(std::shared_ptr<const models::RobotModel> model,
                                                   const FullPointLayout& layout);
 /// Point function w * sum_{i < count} u_i^2 (a Lagrange integrand), any phase shape.
 std::shared_ptr<NlpFunction> MakeControlEnergy(int nx, int nu, int np, int count, double weight);
@@ -42,16 +45,9 @@ std::shared_ptr<NlpFunction> MakeFinalTime(int nx, int np);
 /// z = [s, sd, sdd] at node k, the midpoint and node k+1, then t0, tf (11 inputs): the inner
 /// Bernstein coefficients of its two halves (4 outputs). With them and the points' own sd
 /// within a bound, sd stays within it on the whole interval.
-/// `sdd_scale` multiplies the sdd inputs (the jerk form's scaled state, see ArcScale).
+/// `sdd_scale` multiplies the sdd inputs (the jerk form's scaled state, see ArcScale in
+/// tp_common.h).
 std::shared_ptr<NlpFunction> MakeArcSpeedHull(double h, double sdd_scale = 1.0);
-
-/// The jerk form's variable scaling: its states are (s, sd, sdd / A) and its control
-/// sddd / J (A = `sdd` in mm/s^2, J = `sddd` in mm/s^3), so the NLP sees variables of like
-/// magnitude (unscaled, the arc jerk of order 1e5-1e6 mm/s^3 next to s of order 1e2 mm took Ipopt
-/// 460-980 iterations on the 98 mm line). Its dynamics are then [sd, A x2, (J / A) u].
-struct ArcScale {
-  double sdd = 1.0, sddd = 1.0;
-};
 
 struct ReducedFunctions {
   std::shared_ptr<NlpFunction> joint_terms;  ///< [tau, qd, qdd] (3n; with jerk + qddd, 4n)

@@ -99,12 +99,23 @@ struct TpContext {
   /// `o` with max_wall_time_s cut to what is left of options.time_budget_s.
   SolverOptions Budgeted(const SolverOptions& o) const;
   /// The limit rows of the reduced and full forms, unscaled: [tau, qd, qdd] (3n), then the jerk
-  /// qddd (n more) when `jerk` is set and the form is not convex (JerkRows()).
+  /// qddd (n more) when `jerk` is set and the form is not convex (JerkRows()), then the full
+  /// form's tool speed (one row, mm/s; ToolRow()).
   Eigen::VectorXd Limits() const;
   /// The reduced and full forms carry the jerk rows [3n, 4n) of Limits().
   bool JerkRows() const { return jerk && options.formulation != TpFormulation::kConvex; }
+  /// The full form's tool-speed row of Limits() (tp.limits.tool_speed_mm_s as the path
+  /// constraint |J_p(q) qd| <= limit: its joint velocities are states of their own, so a bound
+  /// on sd alone does not hold the tool; the reduced form bounds sd, ArcSpeedCaps), or -1.
+  int ToolRow() const;
   /// "tau3", "qd1", "qdd6", "qddd2": the name of row `row` of Limits().
   std::string RowName(int row) const;
+  /// Row `row` of Limits() bounds a control of the full form (tau, and qdd without a jerk
+  /// limit or qddd with one), which can carry a whole-interval limit (whole_interval).
+  bool FullControlRow(int row) const {
+    const int block = row / model->dof();
+    return block == 0 || block == (JerkRows() ? 3 : 2);
+  }
   /// limit_scale at point `pt` of phase j (1 when empty).
   double LimitScale(int j, int pt, int row) const {
     return limit_scale.empty() ? 1.0 : limit_scale[j](pt, row);

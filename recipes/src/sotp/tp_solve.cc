@@ -175,7 +175,7 @@ std::string LimitRowName(int row, int n) {
 
 TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                                              TrajectoryPlanningResult (*plan)(const TpContext&)) {
-  const int n = c.model->dof(), phases = static_cast<int>(c.key_s.size()) - 1;
+  const int phases = static_cast<int>(c.key_s.size()) - 1;
   constexpr double kSlack = kLimitRatioSlack;  // the ratio a check passes with
   constexpr double kMargin = 1e-5;             // extra tightening, so one round usually suffices
   const int N = c.options.intervals_per_phase;
@@ -252,7 +252,7 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
           // A control limit not yet on the whole interval gets it (exact, no margin to guess);
           // otherwise (a state limit, or an excess within the solver's tolerances) the bounds
           // at the interval's points are scaled down.
-          if (whole && row / n != 1 && !c.whole_interval[j](k, row)) {
+          if (whole && c.FullControlRow(row) && !c.whole_interval[j](k, row)) {
             c.whole_interval[j](k, row) = 1;
             ++tightened;
             continue;

@@ -23,7 +23,7 @@ std::vector<Eigen::MatrixXi> PredictWholeIntervalLimits(const TpContext& c, cons
                                                         double fraction) {
   const int n = c.model->dof(), phases = static_cast<int>(c.key_s.size()) - 1;
   const int N = c.options.intervals_per_phase;
-  std::vector<Eigen::MatrixXi> flags(phases, Eigen::MatrixXi::Zero(N, 3 * n));
+  std::vector<Eigen::MatrixXi> flags(phases, Eigen::MatrixXi::Zero(N, c.Limits().size()));
   if (static_cast<int>(reduced.phases.size()) != phases) return flags;
   const Eigen::VectorXd limits = c.Limits();
   for (int j = 0; j < phases; ++j) {
@@ -62,7 +62,7 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
   const int phases = static_cast<int>(c.key_s.size()) - 1;
   const JointLimits& lim = c.options.limits;
   const FullPointLayout lay = FullPointLayout::Make(n);
-  const int nx = FullPointLayout::kStates(n), nu = FullPointLayout::kControls(n);
+  const int nx = lay.nx, nu = lay.nu;
   Problem problem;
   problem.name = "trajectory-planning (full)";
   for (int j = 0; j < phases; ++j) {
@@ -85,6 +85,13 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
     ph.x_upper << lim.position_upper, lim.velocity, s1, kInf;
     ph.u_lower << -lim.torque, -lim.acceleration, cruise ? 0.0 : -kInf;
     ph.u_upper << lim.torque, lim.acceleration, cruise ? 0.0 : kInf;
+    // A fixed process speed on the cruise; the arc-speed caps elsewhere (ArcSpeedCaps: the fixed
+    // speed on the ramps, the tool-speed limit).
+    if (cruise && c.options.cruise_speed_mm_s > 0) {
+      ph.x_lower[lay.sd] = ph.x_upper[lay.sd] = c.options.cruise_speed_mm_s;
+    } else if (j < static_cast<int>(c.sd_upper.size())) {
+      ph.x_upper[lay.sd] = std::min(ph.x_upper[lay.sd], c.sd_upper[j]);
+    }
     const Eigen::VectorXd qa = c.key_q.row(j).transpose(), qb = c.key_q.row(j + 1).transpose();
     ph.x0_lower.head(n) = ph.x0_upper.head(n) = qa;
     ph.xf_lower.head(n) = ph.xf_upper.head(n) = qb;
@@ -122,6 +129,15 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
     pose.component_names = PoseComponentNames(*pose.function);
     pose.skip_first_point = pose.skip_last_point = true;  // q is fixed there by the key nodes
     ph.path.push_back(pose);
+    if (c.ToolRow() >= 0) {  // path constraint 2: |J_p(q) qd|^2 <= v_max^2
+      BoundedFunction tool;
+      tool.name = "tool";
+      tool.function = MakeToolSpeedSquared(c.model, lay);
+      tool.lower = Eigen::VectorXd::Constant(1, -kInf);
+      tool.upper = Eigen::VectorXd::Constant(1, lim.tool_speed_mm_s * lim.tool_speed_mm_s);
+      tool.component_names = {"tool_speed"};
+      ph.path.push_back(tool);
+    }
     if (c.energy_weight > 0) ph.lagrange = MakeControlEnergy(nx, nu, 0, n, c.energy_weight);
     if (c.minimize_time && j == phases - 1) ph.mayer = MakeFinalTime(nx, 0);
 
@@ -177,9 +193,15 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
   // longer on the 200 mm one; with them it matches to 2e-5. So the full form keeps them.
   for (Linkage& l : problem.linkages) l.skip_fixed_rows = false;
 
-  // Limits tightened by the a-posteriori check: bounds on tau and qdd (controls) and qd (states).
+  // Limits tightened by the a-posteriori check: bounds on tau and qdd (controls) and qd (states),
+  // and the tool-speed path constraint.
   const Transcription::Extension extend = [&](CollocationProblem& cp, Nlp& nlp) {
     ForEachTightenedLimit(c, cp, [&](int j, int pt, int r, double b) {
+      if (r == c.ToolRow()) {
+        const int row = cp.path_row(j, pt, 2);
+        if (row >= 0) nlp.SetConstraintBounds(row, -kInf, b * b);
+        return;
+      }
       // A point's variables are [x, u], in the order of the point layout.
       const int block = r / n, i = r % n;
       const int offset = block == 0 ? lay.tau : block == 1 ? lay.qd : lay.qdd;
@@ -198,7 +220,7 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
       for (int k = 0; k < w.rows(); ++k) {
         for (int r = 0; r < w.cols(); ++r) {
           const int block = r / n, i = r % n;
-          if (!w(k, r) || block == 1 || !std::isfinite(limits[r])) continue;  // qd: a state
+          if (!w(k, r) || !c.FullControlRow(r) || !std::isfinite(limits[r])) continue;
           const int offset = (block == 0 ? lay.tau : lay.qdd) + i;
           const int v0 = cp.state_index(j, 2 * k) + offset;
           const int vm = cp.state_index(j, 2 * k + 1) + offset;
@@ -209,7 +231,7 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
             b = std::min(b, limits[r] * c.LimitScale(j, pt, r));
           }
           const std::string where = "phase " + std::to_string(j) + " / interval " +
-                                    std::to_string(k) + " / whole-interval " + LimitRowName(r, n);
+                                    std::to_string(k) + " / whole-interval " + c.RowName(r);
           for (int half = 0; half < 2; ++half) {
             const int row =
                 nlp.AddConstraint(-b, b, where + (half ? " (second half)" : " (first half)"));
@@ -220,6 +242,9 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
         }
       }
     }
+    AddArcSpeedHullRows(c, cp, nlp, [&](int j, int pt, int which) {
+      return cp.state_index(j, pt) + (which == 0 ? lay.s : which == 1 ? lay.sd : lay.sdd);
+    });
   };
 
   return SolveTp(

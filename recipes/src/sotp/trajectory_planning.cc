@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <ostream>
 
+#include "execution_internal.h"
 #include "path_point.h"
 #include "sotp/core/errors.h"
 #include "sotp/models/dynamics.h"
@@ -77,19 +78,10 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
              std::to_string(v);
     }
   }
-  // tp.cruise_speed_mm_s and tp.limits.tool_speed_mm_s: convex and reduced (as bounds on sd on
-  // the whole of every interval); not full, whose joint velocity states are not tied to
-  // q~'(s) sd between its points (measured: the tool 2.3 % above a fixed 100 mm/s on the
-  // circle's last ramp with sd within it). The tool acceleration and the jerk: convex only.
-  const bool full = formulation == TpFormulation::kFull;
-  if (cruise_speed_mm_s > 0 && full) {
-    return "tp.cruise_speed_mm_s is supported by tp.formulation: convex and reduced only, got "
-           "full";
-  }
-  if (std::isfinite(limits.tool_speed_mm_s) && full) {
-    return "tp.limits.tool_speed_mm_s is supported by tp.formulation: convex and reduced only, "
-           "got full";
-  }
+  // tp.cruise_speed_mm_s, tp.limits.tool_speed_mm_s and tp.limits.jerk: every form (the reduced
+  // and full ones bound sd on the whole of every interval; the full form also bounds the tool
+  // speed |J_p(q) qd| itself, its joint velocities being states of their own). The tool
+  // acceleration: convex only.
   if (std::isfinite(limits.tool_acceleration_mm_s2) && !convex) {
     return "tp.limits.tool_acceleration_mm_s2 is supported by tp.formulation: convex only, got " +
            ToString(formulation);
@@ -100,6 +92,13 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
            " mm/s)";
   }
   if (limits.jerk.size() > 0) {
+    if (limits.jerk.array().isFinite().any() && formulation == TpFormulation::kFull) {
+      // Built and tried (qdd a state, the jerk a control, the sampled-jerk rows of the reduced
+      // form): the one-joint double-S came within 0.23 %, but the 98 mm ROCR6 line stopped at
+      // Ipopt's 3000 iterations after 386 s; docs/sotp.md.
+      return "tp.limits.jerk is supported by tp.formulation: convex and reduced only (the full "
+             "form has no jerk variable), got full";
+    }
     if (limits.jerk.size() != dof) {
       return "tp.limits.jerk must have " + std::to_string(dof) + " values";
     }
@@ -108,10 +107,6 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
         return "tp.limits.jerk[" + std::to_string(i) + "] must be positive (or none), got " +
                std::to_string(limits.jerk[i]);
       }
-    }
-    if (limits.jerk.array().isFinite().any() && formulation == TpFormulation::kFull) {
-      return "tp.limits.jerk is supported by tp.formulation: convex and reduced only (the full "
-             "form has no jerk variable), got full";
     }
   }
   if (!(check_period_s > 0)) return "tp.check_period_s must be > 0";
@@ -241,14 +236,24 @@ void FillTrajectory(const std::vector<double>& t, const std::vector<double>& s,
 Eigen::VectorXd TpContext::Limits() const {
   const JointLimits& lim = options.limits;
   const Eigen::Index n = lim.torque.size();
-  Eigen::VectorXd l(JerkRows() ? 4 * n : 3 * n);
+  const Eigen::Index rows = (JerkRows() ? 4 * n : 3 * n) + (ToolRow() >= 0 ? 1 : 0);
+  Eigen::VectorXd l(rows);
   l.head(3 * n) << lim.torque, lim.velocity, lim.acceleration;
-  if (JerkRows()) l.tail(n) = lim.jerk;
+  if (JerkRows()) l.segment(3 * n, n) = lim.jerk;
+  if (ToolRow() >= 0) l[ToolRow()] = lim.tool_speed_mm_s;
   return l;
+}
+
+int TpContext::ToolRow() const {
+  if (options.formulation != TpFormulation::kFull) return -1;
+  if (!std::isfinite(options.limits.tool_speed_mm_s)) return -1;
+  const int n = static_cast<int>(options.limits.torque.size());
+  return JerkRows() ? 4 * n : 3 * n;
 }
 
 std::string TpContext::RowName(int row) const {
   const int n = model->dof();
+  if (row == ToolRow()) return "tool_speed";
   if (JerkRows() && row >= 3 * n) return "qddd" + std::to_string(row - 3 * n + 1);
   return LimitRowName(row, n);
 }
@@ -327,8 +332,14 @@ LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
   };
   ForEachLimitRatio(dense, lim.head(3 * n), record);
   if (c.JerkRows()) {
-    ForEachJerkRatio(dense, lim.tail(n),
+    ForEachJerkRatio(dense, lim.segment(3 * n, n),
                      [&](int i, double ratio, int k) { record(3 * n + i, ratio, k, true); });
+  }
+  if (c.ToolRow() >= 0) {
+    const Eigen::MatrixXd v = ToolVelocitiesMmS(*c.model, dense.q, dense.qd);
+    for (int k = 0; k < dense.samples(); ++k) {
+      record(c.ToolRow(), v.row(k).norm() / lim[c.ToolRow()], k, false);
+    }
   }
   for (int j = 0; j < phases; ++j) {
     Eigen::Index k = 0, row = 0;
@@ -439,6 +450,7 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
     if (options.cruise_speed_mm_s > 0) internal::CheckFixedCruiseSpeed(c);
     r = internal::SolveWithLimitCheck(c, internal::PlanReduced);
   } else {
+    if (options.cruise_speed_mm_s > 0) internal::CheckFixedCruiseSpeed(c);
     double warm_s = 0.0;
     Solution reduced;
     if (options.warm_start_full) {

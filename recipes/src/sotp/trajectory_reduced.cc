@@ -74,14 +74,7 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
   // continuous everywhere.
   const bool jerk = c.JerkRows();
   const int nx = jerk ? 3 : 2;
-  // The guess's ramp acceleration and the jerk that reaches it in v / a make the scales.
-  ArcScale scale;
-  if (jerk) {
-    const double ramp = std::max(1e-9, std::min(c.law.ramp_a, c.law.ramp_d));
-    const double v = std::max(c.law.v, 1e-9);
-    scale.sdd = std::max(v * v / (2 * ramp), 1e-9);
-    scale.sddd = scale.sdd * scale.sdd / v;
-  }
+  const ArcScale scale = jerk ? JerkArcScale(c.law) : ArcScale{};
   Problem problem;
   problem.name = jerk ? "trajectory-planning (reduced, jerk)" : "trajectory-planning (reduced)";
   std::vector<ReducedFunctions> functions;
