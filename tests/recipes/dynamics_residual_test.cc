@@ -14,6 +14,7 @@
 #include "model_workspaces.h"
 #include "sotp/core/autodiff.h"
 #include "sotp/models/dynamics.h"
+#include "sotp/models/kinematics.h"
 #include "sotp/models/registry.h"
 #include "sotp/models/robot_model.h"
 #include "tp_functions.h"
@@ -287,6 +288,107 @@ TEST(ArcSpeedHull, BernsteinCoefficientsOfBothHalvesBoundTheCubic) {
   double b[4];
   ASSERT_TRUE(MakeArcSpeedHull(0.1)->Evaluate(z.data(), b));
   for (double v : b) EXPECT_DOUBLE_EQ(v, 80.0);
+}
+
+// The full form's tool-speed row (MakeToolSpeedSquared): |1000 J_p(q) qd|^2 against the model's
+// double-precision tool Jacobian, its Jacobian against central differences of the value, its
+// Hessian against central differences of the Jacobian, and no dependence outside [q, qd].
+TEST(ToolSpeedSquared, MatchesTheToolJacobianAndCentralDifferences) {
+  std::mt19937 rng(5);
+  for (const Case& c : Cases()) {
+    const int n = c.model->dof();
+    const FullPointLayout l = FullPointLayout::Make(n);
+    const auto f = MakeToolSpeedSquared(c.model, l);
+    const int ni = l.num_inputs;
+    double worst_v = 0, worst_j = 0, worst_h = 0;
+    for (int k = 0; k < 10; ++k) {
+      const std::vector<double> z = RandomPoint(l, rng, k);
+      Eigen::VectorXd q(n), qd(n);
+      for (int i = 0; i < n; ++i) q[i] = z[l.q + i], qd[i] = z[l.qd + i];
+      const double ref =
+          (1000.0 * models::tool_jacobian(*c.model, q).topRows(3) * qd).squaredNorm();
+      double v = 0;
+      std::vector<double> jac(ni), jp(ni), jm(ni), hess(ni * ni);
+      ASSERT_TRUE(f->EvaluateJacobian(z.data(), &v, jac.data()));
+      worst_v = std::max(worst_v, std::abs(v - ref) / std::max(1.0, ref));
+      const double w = 0.7;
+      ASSERT_TRUE(f->EvaluateHessian(z.data(), &w, hess.data()));
+      std::vector<double> zp = z;
+      for (int j = 0; j < ni; ++j) {
+        const double h = 1e-6 * (1.0 + std::abs(z[j]));
+        double vp = 0, vm = 0;
+        zp[j] = z[j] + h;
+        ASSERT_TRUE(f->EvaluateJacobian(zp.data(), &vp, jp.data()));
+        zp[j] = z[j] - h;
+        ASSERT_TRUE(f->EvaluateJacobian(zp.data(), &vm, jm.data()));
+        zp[j] = z[j];
+        const bool used = (j >= l.q && j < l.q + n) || (j >= l.qd && j < l.qd + n);
+        if (!used) {
+          EXPECT_EQ(jac[j], 0.0) << c.name << " input " << j;
+        }
+        worst_j = std::max(worst_j, std::abs(jac[j] - (vp - vm) / (2 * h)) / std::max(1.0, ref));
+        for (int r = 0; r < ni; ++r) {
+          const double fd = w * (jp[r] - jm[r]) / (2 * h);
+          worst_h = std::max(worst_h, std::abs(hess[r * ni + j] - fd) / std::max(1.0, ref));
+        }
+      }
+    }
+    EXPECT_LE(worst_v, 1e-12) << c.name;
+    EXPECT_LE(worst_j, 1e-6) << c.name;
+    EXPECT_LE(worst_h, 1e-6) << c.name;
+    std::cout << c.name << ": tool speed^2 value " << worst_v << ", Jacobian " << worst_j
+              << ", Hessian " << worst_h << " (relative to max(1, |v|^2))\n";
+  }
+}
+
+// The reduced jerk form's joint jerk output qddd = q~''' sd^3 + 3 q~'' sd sdd + q~' sddd against
+// central differences in time of its qdd output along a smooth time law s(t) (a cubic in t),
+// with the scaled inputs (ArcScale) the NLP uses.
+TEST(ReducedJerkTerms, JerkIsTheTimeDerivativeOfTheAcceleration) {
+  const ModelPtr model = models::MakeModel("rocr6");
+  const int n = model->dof();
+  PpCubic cu;
+  cu.s0 = 10.0;
+  cu.s1 = 30.0;
+  cu.c.resize(n, 4);
+  for (int i = 0; i < n; ++i) {
+    cu.c(i, 0) = 0.1 * i - 0.3;
+    cu.c(i, 1) = 0.01 * (i + 1);
+    cu.c(i, 2) = -2e-4 * (i - 2);
+    cu.c(i, 3) = 3e-6 * (i + 1);
+  }
+  const ArcScale scale{5000.0, 2e5};
+  const ReducedFunctions rf = MakeReducedFunctions(model, cu, 0.0, true, scale);
+  ASSERT_EQ(rf.joint_terms->num_inputs(), 5);
+  ASSERT_EQ(rf.joint_terms->num_outputs(), 4 * n);
+  // s(t) = 12 + 80 t + 900 t^2 - 4000 t^3 (mm), around t = 0.05 s.
+  auto law = [](double t, double* z) {
+    z[0] = 12 + 80 * t + 900 * t * t - 4000 * t * t * t;
+    z[1] = 80 + 1800 * t - 12000 * t * t;
+    z[2] = 1800 - 24000 * t;
+    z[3] = -24000;
+  };
+  auto terms = [&](double t, std::vector<double>* out) {
+    double z[5];
+    law(t, z);
+    z[2] /= scale.sdd;
+    z[3] /= scale.sddd;
+    z[4] = t;
+    out->resize(4 * n);
+    ASSERT_TRUE(rf.joint_terms->Evaluate(z, out->data()));
+  };
+  const double t = 0.05, h = 1e-5;
+  std::vector<double> y, yp, ym;
+  terms(t, &y);
+  terms(t + h, &yp);
+  terms(t - h, &ym);
+  for (int i = 0; i < n; ++i) {
+    const double fd = (yp[2 * n + i] - ym[2 * n + i]) / (2 * h);
+    EXPECT_NEAR(y[3 * n + i], fd, 1e-6 * (1 + std::abs(fd))) << "joint " << i + 1;
+    // and qdd is the time derivative of qd
+    const double fd2 = (yp[n + i] - ym[n + i]) / (2 * h);
+    EXPECT_NEAR(y[2 * n + i], fd2, 1e-6 * (1 + std::abs(fd2))) << "joint " << i + 1;
+  }
 }
 
 }  // namespace
