@@ -522,6 +522,24 @@ TEST_F(PlanCli, FullHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
   EXPECT_GT(full_tool["tp"]["duration_s"].get<double>(), 98.4 / 150.0);
 }
 
+// The reduced form's limit check on the circle at a fixed 100 mm/s: the last interval, coming
+// to rest, exceeds the qdd3 limit between its points by 2.9 %, and scaling its point bounds
+// shrank that by only a third per round (1.0032 after 6 solves, `limits-violated`); the rows
+// between the points that a persisting excess gets bring it within the limit.
+TEST_F(PlanCli, ReducedLimitCheckCuresAPersistingExcess) {
+  const RunResult r = RunSotp({"plan", Example("rocr6_circle.yaml"), "--out", Out(), "--no-plots",
+                               "--set", "execution.simulate=false", "--set",
+                               "tp.formulation=reduced", "--set", "tp.cruise_speed_mm_s=100"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = Summary();
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_LE(j["tp"]["limit_check"]["max_ratio"].get<double>(), 1 + 1e-6)
+      << j["tp"]["limit_check"]["where"];
+  EXPECT_LE(j["execution"]["max_mean_acceleration_ratio"].get<double>(), 1 + 1e-6);
+  EXPECT_NE(r.output.find("persist and get rows between the points"), std::string::npos)
+      << "the case must need the rows";
+}
+
 TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
   ExpectBadInput(kCircle, "tp.limits.jerk[0]", {"--set", "tp.limits.jerk=-1"});
   ExpectBadInput(kCircle, "tp.limits.jerk[2]",

@@ -67,15 +67,17 @@ struct TpContext {
   double energy_weight = 0.0;  // weight of ∫|tau|^2 in the objective (0: none)
   bool minimize_time = true;
   std::ostream* progress = nullptr;
-  /// Factors on the limits at each collocation point, per phase (points x 3n, columns [tau, qd,
-  /// qdd]): 1 unless the a-posteriori limit check has tightened them. Empty: all 1.
+  /// Factors on the limits at each collocation point, per phase (points x rows of Limits()):
+  /// 1 unless the a-posteriori limit check has tightened them. Empty: all 1.
   std::vector<Eigen::MatrixXd> limit_scale;
-  /// Limits imposed on the whole of a mesh interval rather than at its collocation points, per
-  /// phase (intervals x 3n, columns [tau, qd, qdd]; nonzero: on the whole interval). Only the
-  /// full form's controls (tau, qdd) can: their interpolant is the quadratic through the
-  /// interval's three points, and it stays within +-bound on the interval when, besides the
-  /// three values, the inner Bernstein coefficients of its two halves do (two linear rows per
-  /// interval and limit). Empty: none.
+  /// Limits imposed on more of a mesh interval than its collocation points, per phase
+  /// (intervals x rows of Limits(); nonzero: imposed). The full form's controls (tau, qdd): on
+  /// the whole interval, exactly: their interpolant is the quadratic through the interval's
+  /// three points, and it stays within +-bound on the interval when, besides the three values,
+  /// the inner Bernstein coefficients of its two halves do (two linear rows per interval and
+  /// limit). The reduced form, every row: at the interval's fractions
+  /// kReducedBetweenFractions too, on the method's interpolants (ReducedFunctions::between).
+  /// Empty: none.
   std::vector<Eigen::MatrixXi> whole_interval;
   /// Solution to start from (the same phases and meshes), or null for the built-in guess.
   const Solution* warm = nullptr;
@@ -121,6 +123,10 @@ struct TpContext {
     return limit_scale.empty() ? 1.0 : limit_scale[j](pt, row);
   }
 };
+
+/// The fractions of a reduced-form interval at which a limit flagged in
+/// TpContext::whole_interval is imposed besides the points (0, 1/2, 1).
+inline constexpr double kReducedBetweenFractions[] = {0.125, 0.25, 0.375, 0.625, 0.75, 0.875};
 
 /// Calls f(phase, point, row, bound) for every limit (row of [tau, qd, qdd]) at a collocation
 /// point that the limit check has tightened below its value; `bound` is the tightened value.

@@ -186,6 +186,7 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
   // from comes within kPredictFraction of a limit, and add it where the check finds an excess
   // (with limit_rounds 0, the check only reports: the plain formulation is solved).
   const bool whole = c.options.formulation == TpFormulation::kFull;
+  const bool reduced = c.options.formulation == TpFormulation::kReduced;
   constexpr double kPredictFraction = 0.97;
   c.whole_interval.assign(phases, Eigen::MatrixXi::Zero(N, R));
   if (whole && c.reduced_guess && c.options.limit_rounds > 0) {
@@ -212,6 +213,13 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
   LimitCheck kept_check;
   std::vector<Eigen::MatrixXd> kept_scale;
   std::vector<Eigen::MatrixXi> kept_whole;
+  // Per interval and row: exceeded after an earlier solve already (the reduced form then adds
+  // the rows between the points).
+  std::vector<Eigen::MatrixXi> exceeded(phases, Eigen::MatrixXi::Zero(N, R));
+  // An excess above this after a scaling is one the scaling does not cure (the reduced form's
+  // rows between the points are for it); below, a bulge of the solver's tolerance (the one-joint
+  // cruise at its velocity limit, 1e-5) is left to the scaling.
+  constexpr double kPersistent = 1e-3;
   double solve_s = 0, eval_s = 0;
   int iterations = 0, round = 0;
   for (;; ++round) {
@@ -239,7 +247,7 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
     kept_check = check;
     kept_scale = c.limit_scale;
     kept_whole = c.whole_interval;
-    int tightened = 0;
+    int tightened = 0, between_rows = 0;
     // The largest excess per row among the intervals whose point bounds get scaled.
     Eigen::VectorXd scaled_excess = Eigen::VectorXd::Zero(R);
     std::vector<Eigen::MatrixXi> done(phases, Eigen::MatrixXi::Zero(N, R));
@@ -249,11 +257,22 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
           const double ratio = check.ratio[j](k, row);
           if (!(ratio > 1 + kSlack)) continue;
           done[j](k, row) = 1;
-          // A control limit not yet on the whole interval gets it (exact, no margin to guess);
-          // otherwise (a state limit, or an excess within the solver's tolerances) the bounds
-          // at the interval's points are scaled down.
-          if (whole && c.FullControlRow(row) && !c.whole_interval[j](k, row)) {
+          // A control limit of the full form not yet on the whole interval gets it (exact, no
+          // margin to guess), a reduced-form limit that a scaling of its point bounds did not
+          // cure (kPersistent) its rows between the points (kReducedBetweenFractions: the circle at
+          // a fixed 100 mm/s shrank its excess by a third per scaling, 1.029 ... 1.0032 after 5,
+          // while flagging at the first excess doubled the default circle's TP time); otherwise (a
+          // state limit of the full form, a first excess) the point bounds are scaled down.
+          const bool between = whole ? c.FullControlRow(row)
+                                     : reduced && c.options.limit_points_between <= 0 &&
+                                           exceeded[j](k, row) > 0 && ratio > 1 + kPersistent;
+          exceeded[j](k, row) = 1;
+          if (between && !c.whole_interval[j](k, row)) {
             c.whole_interval[j](k, row) = 1;
+            if (reduced) ++between_rows;
+            // (The reduced form keeps the point scaling it has: starting the interval's points
+            // and new rows from the limit again let the excess come back, the circle with a jerk
+            // limit ended at 1.0011 after 6 solves.)
             ++tightened;
             continue;
           }
@@ -294,7 +313,12 @@ TrajectoryPlanningResult SolveWithLimitCheck(TpContext c,
                     ToString(c.options.formulation).c_str(), check.period,
                     c.RowName(check.max_row).c_str(), check.max_ratio, check.max_phase,
                     check.max_interval, tightened);
-      *c.progress << line << std::flush;
+      *c.progress << line;
+      if (between_rows > 0) {
+        *c.progress << "TP limit check (reduced): " << between_rows
+                    << " of them persist and get rows between the points\n";
+      }
+      *c.progress << std::flush;
     }
     warm = last;
     c.warm = &warm;

@@ -65,6 +65,43 @@ void AddJerkEndRows(const TpContext& c, const CollocationProblem& cp, const Prob
   }
 }
 
+// The limits the check flagged in TpContext::whole_interval, at kReducedBetweenFractions of
+// their interval (with tp.limit_points_between every interval has rows between its points
+// already).
+void AddFlaggedBetweenRows(const TpContext& c, const CollocationProblem& cp, const Problem& problem,
+                           const std::vector<ReducedFunctions>& functions, Nlp& nlp, int nx) {
+  const Eigen::VectorXd limits = c.Limits();
+  for (int j = 0;
+       j < static_cast<int>(c.whole_interval.size()) && j < static_cast<int>(functions.size());
+       ++j) {
+    const Eigen::MatrixXi& w = c.whole_interval[j];
+    const Mesh& mesh = cp.meshes()[j];
+    for (int k = 0; k < w.rows() && k < mesh.intervals(); ++k) {
+      if (w.row(k).sum() == 0) continue;
+      std::vector<int> in;
+      for (int pt : {2 * k, 2 * k + 1, 2 * k + 2}) {
+        for (int i = 0; i < nx; ++i) in.push_back(cp.state_index(j, pt) + i);
+        in.push_back(cp.control_index(j, pt));
+      }
+      in.push_back(cp.t0_index(j));
+      in.push_back(cp.tf_index(j));
+      for (const double a : kReducedBetweenFractions) {
+        const std::string where = "phase '" + problem.phases[j].name + "' / interval " +
+                                  std::to_string(k) + " at " + std::to_string(a) +
+                                  " (flagged) / joint / ";
+        const int fid = nlp.AddFunction(functions[j].between(a, mesh.width(k)), in, where);
+        const int half = a < 0.5 ? 0 : 1;
+        for (int r = 0; r < w.cols() && r < limits.size(); ++r) {
+          if (!w(k, r) || !std::isfinite(limits[r])) continue;
+          const double bound = limits[r] * c.LimitScale(j, 2 * k + half, r);
+          const int row = nlp.AddConstraint(-bound, bound, where + c.RowName(r));
+          nlp.AddTerm(row, fid, r, 1.0);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 TrajectoryPlanningResult PlanReduced(const TpContext& c) {
@@ -161,6 +198,7 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
         },
         scale.sdd);
     if (jerk) AddJerkEndRows(c, cp, problem, functions, nlp);
+    if (between <= 0) AddFlaggedBetweenRows(c, cp, problem, functions, nlp, nx);
     if (between <= 0) return;
     for (int j = 0; j < phases; ++j) {
       const Mesh& mesh = cp.meshes()[j];
