@@ -65,6 +65,19 @@ void AddJerkEndRows(const TpContext& c, const CollocationProblem& cp, const Prob
   }
 }
 
+// The NLP variables of interval k of phase j that ReducedFunctions::between takes: [x, u] at
+// its three points (nx states, one control), then t0, tf.
+std::vector<int> IntervalInputs(const CollocationProblem& cp, int j, int k, int nx) {
+  std::vector<int> in;
+  for (int pt : {2 * k, 2 * k + 1, 2 * k + 2}) {
+    for (int i = 0; i < nx; ++i) in.push_back(cp.state_index(j, pt) + i);
+    in.push_back(cp.control_index(j, pt));
+  }
+  in.push_back(cp.t0_index(j));
+  in.push_back(cp.tf_index(j));
+  return in;
+}
+
 // The limits the check flagged in TpContext::whole_interval, at kReducedBetweenFractions of
 // their interval (with tp.limit_points_between every interval has rows between its points
 // already).
@@ -78,13 +91,7 @@ void AddFlaggedBetweenRows(const TpContext& c, const CollocationProblem& cp, con
     const Mesh& mesh = cp.meshes()[j];
     for (int k = 0; k < w.rows() && k < mesh.intervals(); ++k) {
       if (w.row(k).sum() == 0) continue;
-      std::vector<int> in;
-      for (int pt : {2 * k, 2 * k + 1, 2 * k + 2}) {
-        for (int i = 0; i < nx; ++i) in.push_back(cp.state_index(j, pt) + i);
-        in.push_back(cp.control_index(j, pt));
-      }
-      in.push_back(cp.t0_index(j));
-      in.push_back(cp.tf_index(j));
+      const std::vector<int> in = IntervalInputs(cp, j, k, nx);
       for (const double a : kReducedBetweenFractions) {
         const std::string where = "phase '" + problem.phases[j].name + "' / interval " +
                                   std::to_string(k) + " at " + std::to_string(a) +
@@ -203,13 +210,7 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
     for (int j = 0; j < phases; ++j) {
       const Mesh& mesh = cp.meshes()[j];
       for (int k = 0; k < mesh.intervals(); ++k) {
-        std::vector<int> in;
-        for (int pt : {2 * k, 2 * k + 1, 2 * k + 2}) {
-          for (int i = 0; i < nx; ++i) in.push_back(cp.state_index(j, pt) + i);
-          in.push_back(cp.control_index(j, pt));
-        }
-        in.push_back(cp.t0_index(j));
-        in.push_back(cp.tf_index(j));
+        const std::vector<int> in = IntervalInputs(cp, j, k, nx);
         for (int half = 0; half < 2; ++half) {
           for (int b = 1; b <= between; ++b) {
             const double a = 0.5 * (half + static_cast<double>(b) / (between + 1));
