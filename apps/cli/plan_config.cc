@@ -459,14 +459,15 @@ PlanSetup LoadPlanSetup(const Config& cfg, const std::string& config_file) {
   s.pp.sparsity = s.tp.sparsity = ParseSparsityMode(cfg.GetString("sparsity", "block"));
   s.baseline = cfg.GetBool("baseline", false);
   s.compare_formulations = cfg.GetBool("compare_formulations", false);
-  if (s.compare_formulations &&
-      (s.tp.cruise_speed_mm_s > 0 || std::isfinite(s.tp.limits.tool_speed_mm_s) ||
-       std::isfinite(s.tp.limits.tool_acceleration_mm_s2) ||
-       s.tp.limits.jerk.array().isFinite().any())) {
-    throw InputError(
-        "compare_formulations: the other TP formulations do not support tp.cruise_speed_mm_s, "
-        "tp.limits.jerk and the tool limits set here (the full one supports none of them); turn "
-        "one of them off");
+  if (s.compare_formulations) {
+    // The comparison's formulation must support the process limits set here.
+    recipes::TrajectoryPlanningOptions other = s.tp;
+    other.formulation = ComparisonFormulation(s);
+    if (const std::string e = other.Validate(s.model->dof()); !e.empty()) {
+      throw InputError("compare_formulations: the comparison's tp.formulation " +
+                       recipes::ToString(other.formulation) + " cannot plan this: " + e +
+                       "; turn one of them off");
+    }
   }
   // TP on the initial mesh must fit, in the plan's formulation and in the one the comparison
   // solves (a finer PP mesh is checked again before each TP runs).

@@ -76,7 +76,9 @@ std::string TpBudgetMessage(const PlanSetup& s, const recipes::PathPlanningResul
                             recipes::TpFormulation formulation) {
   const int phases = static_cast<int>(pp.key_s.size()) - 1;
   try {
-    CheckNlpBudget("pp key nodes", phases + 1, TpVariables(s, formulation, phases),
+    // The PP's tolerances and node cap set the key-node count; name them, not a key of that name.
+    CheckNlpBudget("the PP's key nodes (pp.tol_joint_rad, pp.tol_cartesian_mm, pp.max_nodes)",
+                   phases + 1, TpVariables(s, formulation, phases),
                    "the " + recipes::ToString(formulation) + " trajectory-planning NLP on the " +
                        std::to_string(phases) + " PP phases");
   } catch (const InputError& e) {

@@ -563,6 +563,12 @@ TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
                  {"--set", "tp.cruise_speed_mm_s=100", "--set", "tp.speed_profile=free"});
   ExpectBadInput(kCircle, "convex and reduced only",
                  {"--set", "tp.limits.jerk=500", "--set", "tp.formulation=full"});
+  // The comparison's formulation (full, against the default convex plan) cannot take a jerk
+  // limit: refused before any solve, naming both keys.
+  for (const char* needle : {"compare_formulations", "tp.limits.jerk"}) {
+    ExpectBadInput(kCircle, needle,
+                   {"--set", "tp.limits.jerk=500", "--set", "compare_formulations=on"});
+  }
   // The reduced and full forms: no tool acceleration; both vet a fixed speed on the cruise as
   // the convex form does.
   for (const char* formulation : {"tp.formulation=reduced", "tp.formulation=full"}) {
