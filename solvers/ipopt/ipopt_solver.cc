@@ -245,8 +245,13 @@ SolveResult IpoptSolver::DoSolve(Nlp& nlp, const SolverOptions& options) const {
     result.message += IpoptSays(*journal, options);
   }
   if (tnlp->time_limit_hit()) {
-    result.message +=
-        " [wall-time limit of " + std::to_string(options.max_wall_time_s) + " s reached]";
+    // A limit at the 1 ms floor of WithDeadline is usually a spent run budget, not the limit the
+    // user set (review R3).
+    result.message += " [wall-time limit of " + std::to_string(options.max_wall_time_s) +
+                      " s reached" +
+                      (options.max_wall_time_s <= 1e-3
+                           ? "; the 1 ms minimum a solve gets once the run's time budget is spent]"
+                           : "]");
   }
   if (tnlp->caller_stopped()) result.message += " [stopped by the caller]";
   if (!tnlp->callback_exception().empty()) {
