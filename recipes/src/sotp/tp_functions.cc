@@ -522,6 +522,11 @@ std::shared_ptr<NlpFunction> MakeToolSpeedSquared(std::shared_ptr<const models::
   auto ws = std::make_shared<ModelWorkspaces<6>>(*model);
   auto f = std::make_shared<AutoDiffFunction<ToolSpeedSquared, 6>>(
       ToolSpeedSquared{std::move(model), std::move(ws)}, 2 * n, 1);
+  // Dense on [q, qd]: the speed does not depend on the base rotation about a vertical axis
+  // (ROCR6's q1), so the detection finds a structural zero there that rounding breaks
+  // (-2.6e-16 at other points: a failed evaluation in builds that check the structure, found by
+  // the sanitized build).
+  f->SetStructure(std::vector<bool>(2 * n, true), std::vector<bool>(4 * n * n, true));
   return std::make_shared<GatheredFunction>(std::move(f), std::move(index), layout.num_inputs);
 }
 
