@@ -442,11 +442,8 @@ pp: {intervals: 10, tol_joint_rad: 7.25e-4, tol_cartesian_mm: 2.0e-3}
 // servo sample, the durations of the two forms within their discretization (measured 0.11 % and
 // 0.54 % apart; the convex tool-speed plan cruises 0.2 % below the limit after its back-off).
 TEST_F(PlanCli, ReducedHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
-  auto run = [&](const char* formulation, const char* key_value) {
-    return PlanLine(formulation, {key_value});
-  };
-  const auto reduced_cruise = run("reduced", "tp.cruise_speed_mm_s=100");
-  const auto convex_cruise = run("convex", "tp.cruise_speed_mm_s=100");
+  const auto reduced_cruise = PlanLine("reduced", {"tp.cruise_speed_mm_s=100"});
+  const auto convex_cruise = PlanLine("convex", {"tp.cruise_speed_mm_s=100"});
   EXPECT_EQ(reduced_cruise["status"], "ok");
   EXPECT_NEAR(reduced_cruise["tp"]["cruise_speed_mm_s"].get<double>(), 100.0, 1e-9);
   // The tool speed is |p'| sd, |p'| = 1 within the PP's path-error slope.
@@ -455,8 +452,8 @@ TEST_F(PlanCli, ReducedHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
   const double tc = convex_cruise["tp"]["duration_s"].get<double>();
   EXPECT_NEAR(tr, tc, 5e-3 * tc);
 
-  const auto reduced_tool = run("reduced", "tp.limits.tool_speed_mm_s=150");
-  const auto convex_tool = run("convex", "tp.limits.tool_speed_mm_s=150");
+  const auto reduced_tool = PlanLine("reduced", {"tp.limits.tool_speed_mm_s=150"});
+  const auto convex_tool = PlanLine("convex", {"tp.limits.tool_speed_mm_s=150"});
   EXPECT_EQ(reduced_tool["status"], "ok");
   EXPECT_LE(reduced_tool["execution"]["max_tool_speed_ratio"].get<double>(), 1 + 1e-6);
   EXPECT_GE(reduced_tool["execution"]["max_tool_speed_ratio"].get<double>(), 0.99);  // binds
@@ -501,11 +498,8 @@ TEST_F(PlanCli, ReducedHoldsTheJerkLimit) {
 // 0.26 % apart, the tool speed within its limit at every servo sample (the full plan 0.75 %
 // slower than the reduced one, whose sd caps are conservative by |p'| - 1 only).
 TEST_F(PlanCli, FullHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
-  auto run = [&](const char* formulation, const char* key_value) {
-    return PlanLine(formulation, {key_value});
-  };
-  const auto full_cruise = run("full", "tp.cruise_speed_mm_s=100");
-  const auto reduced_cruise = run("reduced", "tp.cruise_speed_mm_s=100");
+  const auto full_cruise = PlanLine("full", {"tp.cruise_speed_mm_s=100"});
+  const auto reduced_cruise = PlanLine("reduced", {"tp.cruise_speed_mm_s=100"});
   EXPECT_EQ(full_cruise["status"], "ok");
   EXPECT_EQ(full_cruise["tp"]["formulation"], "full");
   EXPECT_NEAR(full_cruise["tp"]["cruise_speed_mm_s"].get<double>(), 100.0, 1e-9);
@@ -513,7 +507,7 @@ TEST_F(PlanCli, FullHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
   const double tr = reduced_cruise["tp"]["duration_s"].get<double>();
   EXPECT_NEAR(tf, tr, 5e-3 * tr);
 
-  const auto full_tool = run("full", "tp.limits.tool_speed_mm_s=150");
+  const auto full_tool = PlanLine("full", {"tp.limits.tool_speed_mm_s=150"});
   EXPECT_EQ(full_tool["status"], "ok");
   EXPECT_LE(full_tool["execution"]["max_tool_speed_ratio"].get<double>(), 1 + 1e-6);
   EXPECT_GE(full_tool["execution"]["max_tool_speed_ratio"].get<double>(), 0.99);  // binds

@@ -1,6 +1,7 @@
 // The reduced trajectory-planning problem: the time law s(t) along the PP joint path, with
 // states (s, ds/dt) and control d2s/dt2; see trajectory_planning.h.
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "sotp/core/point_function.h"
@@ -78,32 +79,41 @@ std::vector<int> IntervalInputs(const CollocationProblem& cp, int j, int k, int 
   return in;
 }
 
+// The limit rows `take(r)` of Limits() at fraction a of interval k of phase j, on the method's
+// interpolants (ReducedFunctions::between); `tag` marks the rows' labels. The bounds are those of
+// the half's first point, as the limit check scaled them.
+void AddRowsBetween(const TpContext& c, const CollocationProblem& cp, const Problem& problem,
+                    const std::vector<ReducedFunctions>& functions, Nlp& nlp,
+                    const std::vector<int>& in, int j, int k, double a, const char* tag,
+                    const std::function<bool(int)>& take) {
+  const Eigen::VectorXd limits = c.Limits();
+  const std::string where = "phase '" + problem.phases[j].name + "' / interval " +
+                            std::to_string(k) + " at " + std::to_string(a) + tag + " / joint / ";
+  const int fid = nlp.AddFunction(functions[j].between(a, cp.meshes()[j].width(k)), in, where);
+  const int half = a < 0.5 ? 0 : 1;
+  for (int r = 0; r < limits.size(); ++r) {
+    if (!take(r) || !std::isfinite(limits[r])) continue;
+    const double bound = limits[r] * c.LimitScale(j, 2 * k + half, r);
+    const int row = nlp.AddConstraint(-bound, bound, where + c.RowName(r));
+    nlp.AddTerm(row, fid, r, 1.0);
+  }
+}
+
 // The limits the check flagged in TpContext::whole_interval, at kReducedBetweenFractions of
 // their interval (with tp.limit_points_between every interval has rows between its points
 // already).
 void AddFlaggedBetweenRows(const TpContext& c, const CollocationProblem& cp, const Problem& problem,
                            const std::vector<ReducedFunctions>& functions, Nlp& nlp, int nx) {
-  const Eigen::VectorXd limits = c.Limits();
   for (int j = 0;
        j < static_cast<int>(c.whole_interval.size()) && j < static_cast<int>(functions.size());
        ++j) {
     const Eigen::MatrixXi& w = c.whole_interval[j];
-    const Mesh& mesh = cp.meshes()[j];
-    for (int k = 0; k < w.rows() && k < mesh.intervals(); ++k) {
+    for (int k = 0; k < w.rows() && k < cp.meshes()[j].intervals(); ++k) {
       if (w.row(k).sum() == 0) continue;
       const std::vector<int> in = IntervalInputs(cp, j, k, nx);
       for (const double a : kReducedBetweenFractions) {
-        const std::string where = "phase '" + problem.phases[j].name + "' / interval " +
-                                  std::to_string(k) + " at " + std::to_string(a) +
-                                  " (flagged) / joint / ";
-        const int fid = nlp.AddFunction(functions[j].between(a, mesh.width(k)), in, where);
-        const int half = a < 0.5 ? 0 : 1;
-        for (int r = 0; r < w.cols() && r < limits.size(); ++r) {
-          if (!w(k, r) || !std::isfinite(limits[r])) continue;
-          const double bound = limits[r] * c.LimitScale(j, 2 * k + half, r);
-          const int row = nlp.AddConstraint(-bound, bound, where + c.RowName(r));
-          nlp.AddTerm(row, fid, r, 1.0);
-        }
+        AddRowsBetween(c, cp, problem, functions, nlp, in, j, k, a, " (flagged)",
+                       [&](int r) { return r < w.cols() && w(k, r) != 0; });
       }
     }
   }
@@ -192,7 +202,6 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
   // Limits tightened by the a-posteriori check, and the limits between the collocation points
   // on the interpolated (s, sd, sdd).
   const int between = c.options.limit_points_between;
-  const Eigen::VectorXd limits = c.Limits();
   const Transcription::Extension extend = [&](CollocationProblem& cp, Nlp& nlp) {
     ForEachTightenedLimit(c, cp, [&](int j, int pt, int r, double b) {
       const int row0 = cp.path_row(j, pt, 0);  // the "joint" terms [tau, qd, qdd]
@@ -205,8 +214,10 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
         },
         scale.sdd);
     if (jerk) AddJerkEndRows(c, cp, problem, functions, nlp);
-    if (between <= 0) AddFlaggedBetweenRows(c, cp, problem, functions, nlp, nx);
-    if (between <= 0) return;
+    if (between <= 0) {
+      AddFlaggedBetweenRows(c, cp, problem, functions, nlp, nx);
+      return;
+    }
     for (int j = 0; j < phases; ++j) {
       const Mesh& mesh = cp.meshes()[j];
       for (int k = 0; k < mesh.intervals(); ++k) {
@@ -214,17 +225,8 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
         for (int half = 0; half < 2; ++half) {
           for (int b = 1; b <= between; ++b) {
             const double a = 0.5 * (half + static_cast<double>(b) / (between + 1));
-            const std::string where = "phase '" + problem.phases[j].name + "' / interval " +
-                                      std::to_string(k) + " at " + std::to_string(a) +
-                                      " / joint / ";
-            const int fid = nlp.AddFunction(functions[j].between(a, mesh.width(k)), in, where);
-            for (int r = 0; r < limits.size(); ++r) {
-              if (!std::isfinite(limits[r])) continue;
-              const double bound = limits[r] * c.LimitScale(j, 2 * k + half, r);
-              const std::string& name = problem.phases[j].path[0].component_names[r];
-              const int row = nlp.AddConstraint(-bound, bound, where + name);
-              nlp.AddTerm(row, fid, r, 1.0);
-            }
+            AddRowsBetween(c, cp, problem, functions, nlp, in, j, k, a, "",
+                           [](int) { return true; });
           }
         }
       }
