@@ -139,6 +139,28 @@ TEST_P(Autodiff, DynamicsIdentitiesHold) {
   }
 }
 
+// The tool acceleration is the time derivative of the tool velocity J_p(q) qd along the motion
+// q(t) = q + qd t + qdd t^2 / 2, qd(t) = qd + qdd t (central differences in t).
+TEST_P(Autodiff, ToolAccelerationIsTheTimeDerivativeOfTheToolVelocity) {
+  const RobotModel model = *MakeModel(GetParam());
+  testing::RandomState rs(11);
+  const int n = model.dof();
+  auto velocity = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                      const Eigen::VectorXd& qdd, double t) -> Eigen::Vector3d {
+    const Eigen::VectorXd qt = q + qd * t + 0.5 * qdd * t * t, qdt = qd + qdd * t;
+    return tool_jacobian(model, qt).topRows(3) * qdt;
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = rs.Q(model), qd = rs.Uniform(n, 2.0), qdd = rs.Uniform(n, 5.0);
+    const double h = 1e-5;
+    const Eigen::Vector3d fd = (velocity(q, qd, qdd, h) - velocity(q, qd, qdd, -h)) / (2 * h);
+    EXPECT_TRUE(NearRel(tool_acceleration(model, q, qd, qdd), fd, 1e-7, 1e-9));
+  }
+  EXPECT_THROW(tool_acceleration(model, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
+                                 Eigen::VectorXd::Zero(n + 1)),
+               InputError);
+}
+
 TEST(Autodiff, WrongSizeThrowsInputError) {
   const RobotModel model = *MakeModel("rocr6");
   EXPECT_THROW(tool_pose<double>(model, Eigen::VectorXd::Zero(5)), InputError);

@@ -4,6 +4,7 @@
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
 #include "sotp/models/dynamics.h"
@@ -59,6 +60,7 @@ TEST_P(KdlCompare, RandomStatesAgreeTo1e9) {
   const Eigen::Vector3d& g = model.gravity();
   KDL::ChainFkSolverPos_recursive fk(chain);
   KDL::ChainJntToJacSolver jac(chain);
+  KDL::ChainJntToJacDotSolver jac_dot(chain);  // hybrid: base frame, tool point (as tool_jacobian)
   KDL::ChainIdSolver_RNE id(chain, KDL::Vector(g.x(), g.y(), g.z()));
   KDL::ChainDynParam dyn(chain, KDL::Vector(g.x(), g.y(), g.z()));
   testing::RandomState rs(42);
@@ -80,6 +82,13 @@ TEST_P(KdlCompare, RandomStatesAgreeTo1e9) {
     KDL::Jacobian kj(n);
     ASSERT_GE(jac.JntToJac(ToKdl(q), kj), 0);
     EXPECT_TRUE(NearRel(tool_jacobian(model, q), kj.data, 1e-9));
+
+    // Tool acceleration J_p qdd + (dJ_p/dt) qd.
+    KDL::Twist jdot_qd;
+    ASSERT_GE(jac_dot.JntToJacDot(KDL::JntArrayVel(ToKdl(q), ToKdl(qd)), jdot_qd), 0);
+    const Eigen::Vector3d ka = kj.data.topRows<3>() * qdd +
+                               Eigen::Vector3d(jdot_qd.vel.x(), jdot_qd.vel.y(), jdot_qd.vel.z());
+    EXPECT_TRUE(NearRel(tool_acceleration(model, q, qd, qdd), ka, 1e-9));
 
     KDL::JntArray tau(n);
     KDL::Wrenches ext(chain.getNrOfSegments(), KDL::Wrench::Zero());

@@ -39,30 +39,8 @@ void rnea(const RobotModel& model, RobotData<T>& d, const Vec<T>& q, const Vec<T
   CheckSize(model, qdd.size(), "qdd");
   update_kinematics(model, d, q);
   const int n = d.dof;
-  V3 w_prev = V3::Zero(), dw_prev = V3::Zero();
   // Gravity enters as an upward acceleration of the base (Luh-Walker-Paul).
-  V3 a_prev = terms.gravity ? -d.gravity : V3::Zero();
-  const T two = Const<T>(2.0);
-  for (int i = 0; i < n; ++i) {
-    const V3& p = d.rel_p[i];
-    const V3 a_at_p = a_prev + Cross(dw_prev, p) + Cross(w_prev, Cross(w_prev, p));
-    V3 w = internal::TransposeTimes(d.rel_R[i], w_prev);
-    V3 dw = internal::TransposeTimes(d.rel_R[i], dw_prev);
-    V3 a = internal::TransposeTimes(d.rel_R[i], a_at_p);
-    const V3 s_qd = qd(i) * d.axis[i];
-    if (d.revolute[i]) {
-      dw += Cross(w, s_qd) + qdd(i) * d.axis[i];
-      w += s_qd;
-    } else {
-      a += two * Cross(w, s_qd) + qdd(i) * d.axis[i];
-    }
-    d.w[i] = w;
-    d.dw[i] = dw;
-    d.acc[i] = a;
-    w_prev = w;
-    dw_prev = dw;
-    a_prev = a;
-  }
+  internal::propagate_motion(d, qd, qdd, terms.gravity ? V3(-d.gravity) : V3::Zero());
   tau.resize(n);
   for (int i = n - 1; i >= 0; --i) {
     const V3& w = d.w[i];

@@ -106,10 +106,65 @@ void tool_jacobian(const RobotModel& model, RobotData<T>& d, const Vec<T>& q,
   }
 }
 
+namespace internal {
+/// The forward pass of the recursive Newton-Euler algorithm after update_kinematics(d, q): the
+/// angular velocity d.w, angular acceleration d.dw and linear acceleration d.acc of the origin of
+/// every link frame M_i, in M_i, for joint velocities qd and accelerations qdd, with the base
+/// accelerating linearly by `a_base` (rnea passes gravity as an upward acceleration).
+template <typename T>
+void propagate_motion(RobotData<T>& d, const Vec<T>& qd, const Vec<T>& qdd, const V3<T>& a_base) {
+  V3<T> w_prev = V3<T>::Zero(), dw_prev = V3<T>::Zero(), a_prev = a_base;
+  const T two = Const<T>(2.0);
+  for (int i = 0; i < d.dof; ++i) {
+    const V3<T>& p = d.rel_p[i];
+    const V3<T> a_at_p = a_prev + Cross(dw_prev, p) + Cross(w_prev, Cross(w_prev, p));
+    V3<T> w = TransposeTimes(d.rel_R[i], w_prev);
+    V3<T> dw = TransposeTimes(d.rel_R[i], dw_prev);
+    V3<T> a = TransposeTimes(d.rel_R[i], a_at_p);
+    const V3<T> s_qd = qd(i) * d.axis[i];
+    if (d.revolute[i]) {
+      dw += Cross(w, s_qd) + qdd(i) * d.axis[i];
+      w += s_qd;
+    } else {
+      a += two * Cross(w, s_qd) + qdd(i) * d.axis[i];
+    }
+    d.w[i] = w;
+    d.dw[i] = dw;
+    d.acc[i] = a;
+    w_prev = w;
+    dw_prev = dw;
+    a_prev = a;
+  }
+}
+}  // namespace internal
+
+/// Linear acceleration of the tool origin (m/s^2, base frame) for joint positions q, velocities
+/// qd and accelerations qdd (n each): J_p(q) qdd + (dJ_p/dt) qd, by the forward pass of
+/// Newton-Euler without gravity. Uses and updates the kinematics and motion buffers in `d`.
+/// @throws sotp::InputError if a vector has the wrong size.
+template <typename T>
+void tool_acceleration(const RobotModel& model, RobotData<T>& d, const Vec<T>& q, const Vec<T>& qd,
+                       const Vec<T>& qdd, Eigen::Matrix<T, 3, 1>& a) {
+  using internal::Cross;
+  CheckSize(model, qd.size(), "qd");
+  CheckSize(model, qdd.size(), "qdd");
+  update_kinematics(model, d, q);
+  internal::propagate_motion(d, qd, qdd, internal::V3<T>::Zero());
+  const int e = d.dof - 1;
+  const internal::V3<T> a_tool =
+      d.acc[e] + Cross(d.dw[e], d.tool_p) + Cross(d.w[e], Cross(d.w[e], d.tool_p));
+  internal::ToEigen(d.world_R[e] * a_tool, a);
+}
+
 /// Geometric tool Jacobian (6 x n, linear rows first, base frame) at q (n) in double.
 /// @throws sotp::InputError if q has the wrong size.
 Eigen::Matrix<double, 6, Eigen::Dynamic> tool_jacobian(const RobotModel& model,
                                                        const Eigen::VectorXd& q);
+
+/// Tool-origin acceleration (m/s^2, base frame) for (q, qd, qdd) in double.
+/// @throws sotp::InputError if a vector has the wrong size.
+Eigen::Vector3d tool_acceleration(const RobotModel& model, const Eigen::VectorXd& q,
+                                  const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
 
 /// Tool position in millimetres (for printing and the paper's mm-based paths).
 Eigen::Vector3d tool_position_mm(const RobotModel& model, const Eigen::VectorXd& q);
