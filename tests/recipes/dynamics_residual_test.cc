@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
@@ -290,63 +291,78 @@ TEST(ArcSpeedHull, BernsteinCoefficientsOfBothHalvesBoundTheCubic) {
   for (double v : b) EXPECT_DOUBLE_EQ(v, 80.0);
 }
 
+// A single-output point function f against `ref` (its value from the point inputs), its
+// Jacobian against central differences of the value, its Hessian against central differences
+// of the Jacobian, and no dependence on inputs where `used` is false; worst errors relative to
+// max(1, |ref|).
+struct PointCheck {
+  double value = 0, jacobian = 0, hessian = 0;
+};
+PointCheck CheckPointFunction(const NlpFunction& f, const std::vector<double>& z, double ref,
+                              const std::function<bool(int)>& used, const std::string& name) {
+  const int ni = f.num_inputs();
+  PointCheck worst;
+  double v = 0;
+  std::vector<double> jac(ni), jp(ni), jm(ni), hess(ni * ni);
+  EXPECT_TRUE(f.EvaluateJacobian(z.data(), &v, jac.data()));
+  const double scale = std::max(1.0, std::abs(ref));
+  worst.value = std::abs(v - ref) / scale;
+  const double w = 0.7;
+  EXPECT_TRUE(f.EvaluateHessian(z.data(), &w, hess.data()));
+  std::vector<double> zp = z;
+  for (int j = 0; j < ni; ++j) {
+    const double h = 1e-6 * (1.0 + std::abs(z[j]));
+    double vp = 0, vm = 0;
+    zp[j] = z[j] + h;
+    EXPECT_TRUE(f.EvaluateJacobian(zp.data(), &vp, jp.data()));
+    zp[j] = z[j] - h;
+    EXPECT_TRUE(f.EvaluateJacobian(zp.data(), &vm, jm.data()));
+    zp[j] = z[j];
+    if (!used(j)) {
+      EXPECT_EQ(jac[j], 0.0) << name << " input " << j;
+    }
+    worst.jacobian = std::max(worst.jacobian, std::abs(jac[j] - (vp - vm) / (2 * h)) / scale);
+    for (int r = 0; r < ni; ++r) {
+      const double fd = w * (jp[r] - jm[r]) / (2 * h);
+      worst.hessian = std::max(worst.hessian, std::abs(hess[r * ni + j] - fd) / scale);
+    }
+  }
+  return worst;
+}
+
 // The full form's tool-speed row (MakeToolSpeedSquared): |1000 J_p(q) qd|^2 against the model's
-// double-precision tool Jacobian, its Jacobian against central differences of the value, its
-// Hessian against central differences of the Jacobian, and no dependence outside [q, qd].
+// double-precision tool Jacobian, its derivatives against central differences, and no
+// dependence outside [q, qd] (CheckPointFunction).
 TEST(ToolSpeedSquared, MatchesTheToolJacobianAndCentralDifferences) {
   std::mt19937 rng(5);
   for (const Case& c : Cases()) {
     const int n = c.model->dof();
     const FullPointLayout l = FullPointLayout::Make(n);
     const auto f = MakeToolSpeedSquared(c.model, l);
-    const int ni = l.num_inputs;
-    double worst_v = 0, worst_j = 0, worst_h = 0;
+    auto in = [&](int j, int first) { return j >= first && j < first + n; };
+    PointCheck worst;
     for (int k = 0; k < 10; ++k) {
       const std::vector<double> z = RandomPoint(l, rng, k);
       Eigen::VectorXd q(n), qd(n);
       for (int i = 0; i < n; ++i) q[i] = z[l.q + i], qd[i] = z[l.qd + i];
       const double ref =
           (1000.0 * models::tool_jacobian(*c.model, q).topRows(3) * qd).squaredNorm();
-      double v = 0;
-      std::vector<double> jac(ni), jp(ni), jm(ni), hess(ni * ni);
-      ASSERT_TRUE(f->EvaluateJacobian(z.data(), &v, jac.data()));
-      worst_v = std::max(worst_v, std::abs(v - ref) / std::max(1.0, ref));
-      const double w = 0.7;
-      ASSERT_TRUE(f->EvaluateHessian(z.data(), &w, hess.data()));
-      std::vector<double> zp = z;
-      for (int j = 0; j < ni; ++j) {
-        const double h = 1e-6 * (1.0 + std::abs(z[j]));
-        double vp = 0, vm = 0;
-        zp[j] = z[j] + h;
-        ASSERT_TRUE(f->EvaluateJacobian(zp.data(), &vp, jp.data()));
-        zp[j] = z[j] - h;
-        ASSERT_TRUE(f->EvaluateJacobian(zp.data(), &vm, jm.data()));
-        zp[j] = z[j];
-        const bool used = (j >= l.q && j < l.q + n) || (j >= l.qd && j < l.qd + n);
-        if (!used) {
-          EXPECT_EQ(jac[j], 0.0) << c.name << " input " << j;
-        }
-        worst_j = std::max(worst_j, std::abs(jac[j] - (vp - vm) / (2 * h)) / std::max(1.0, ref));
-        for (int r = 0; r < ni; ++r) {
-          const double fd = w * (jp[r] - jm[r]) / (2 * h);
-          worst_h = std::max(worst_h, std::abs(hess[r * ni + j] - fd) / std::max(1.0, ref));
-        }
-      }
+      const PointCheck e = CheckPointFunction(
+          *f, z, ref, [&](int j) { return in(j, l.q) || in(j, l.qd); }, c.name);
+      worst.value = std::max(worst.value, e.value);
+      worst.jacobian = std::max(worst.jacobian, e.jacobian);
+      worst.hessian = std::max(worst.hessian, e.hessian);
     }
-    EXPECT_LE(worst_v, 1e-12) << c.name;
-    EXPECT_LE(worst_j, 1e-6) << c.name;
-    EXPECT_LE(worst_h, 1e-6) << c.name;
-    std::cout << c.name << ": tool speed^2 value " << worst_v << ", Jacobian " << worst_j
-              << ", Hessian " << worst_h << " (relative to max(1, |v|^2))\n";
+    EXPECT_LE(worst.value, 1e-12) << c.name;
+    EXPECT_LE(worst.jacobian, 1e-6) << c.name;
+    EXPECT_LE(worst.hessian, 1e-6) << c.name;
+    std::cout << c.name << ": tool speed^2 value " << worst.value << ", Jacobian " << worst.jacobian
+              << ", Hessian " << worst.hessian << " (relative to max(1, |v|^2))\n";
   }
 }
 
-// The reduced jerk form's joint jerk output qddd = q~''' sd^3 + 3 q~'' sd sdd + q~' sddd against
-// central differences in time of its qdd output along a smooth time law s(t) (a cubic in t),
-// with the scaled inputs (ArcScale) the NLP uses.
-TEST(ReducedJerkTerms, JerkIsTheTimeDerivativeOfTheAcceleration) {
-  const ModelPtr model = models::MakeModel("rocr6");
-  const int n = model->dof();
+// A cubic joint path of n joints on [10, 30] mm, smooth and nonzero in every derivative.
+PpCubic TestCubic(int n) {
   PpCubic cu;
   cu.s0 = 10.0;
   cu.s1 = 30.0;
@@ -357,6 +373,90 @@ TEST(ReducedJerkTerms, JerkIsTheTimeDerivativeOfTheAcceleration) {
     cu.c(i, 2) = -2e-4 * (i - 2);
     cu.c(i, 3) = 3e-6 * (i + 1);
   }
+  return cu;
+}
+
+// The reduced form's tool-acceleration output |p'(s) sdd + p''(s) sd^2|^2 (cached Taylor terms in
+// s) against central differences in time of the tool velocity 1000 J_p(q~(s)) q~'(s) sd along a
+// time law s(t), with and without a jerk limit (the output follows qddd then), and its
+// derivatives in (s, sd, sdd) against central differences (CheckPointFunction).
+TEST(ReducedToolAcceleration, IsTheTimeDerivativeOfTheToolVelocity) {
+  const ModelPtr model = models::MakeModel("rocr6");
+  const int n = model->dof();
+  const PpCubic cu = TestCubic(n);
+  // s(t) = 12 + 80 t + 900 t^2 - 4000 t^3 (mm).
+  auto law = [](double t, double* z) {
+    z[0] = 12 + 80 * t + 900 * t * t - 4000 * t * t * t;
+    z[1] = 80 + 1800 * t - 12000 * t * t;
+    z[2] = 1800 - 24000 * t;
+  };
+  auto velocity = [&](double t) -> Eigen::Vector3d {
+    double z[3];
+    law(t, z);
+    Eigen::VectorXd q, qd, qdd;
+    JointMotion(cu, z[0], z[1], z[2], &q, &qd, &qdd);
+    return 1000.0 * models::tool_jacobian(*model, q).topRows(3) * qd;
+  };
+  for (const bool jerk : {false, true}) {
+    const ArcScale scale{5000.0, 2e5};
+    const ReducedFunctions rf = MakeReducedFunctions(model, cu, 0.0, jerk, scale, true);
+    const int ni = jerk ? 5 : 4, out = (jerk ? 4 : 3) * n;
+    ASSERT_EQ(rf.joint_terms->num_outputs(), out + 1);
+    for (const double t : {0.0, 0.05, 0.11}) {
+      std::vector<double> z(ni, 0.0);
+      law(t, z.data());
+      if (jerk) z[2] /= scale.sdd, z[3] = -24000 / scale.sddd;
+      z[ni - 1] = t;
+      const double h = 1e-5;
+      const double ref = ((velocity(t + h) - velocity(t - h)) / (2 * h)).squaredNorm();
+      std::vector<double> y(out + 1);
+      ASSERT_TRUE(rf.joint_terms->Evaluate(z.data(), y.data()));
+      EXPECT_NEAR(y[out], ref, 1e-7 * ref) << "jerk " << jerk << " t " << t;
+      // The last output alone, for the derivative check.
+      struct Last final : NlpFunction {
+        std::shared_ptr<NlpFunction> f;
+        int m;
+        mutable std::vector<double> buf, jbuf, w;
+        int num_inputs() const override { return f->num_inputs(); }
+        int num_outputs() const override { return 1; }
+        bool HasHessian() const override { return true; }
+        bool Evaluate(const double* z, double* o) const override {
+          buf.resize(m);
+          if (!f->Evaluate(z, buf.data())) return false;
+          o[0] = buf[m - 1];
+          return true;
+        }
+        bool EvaluateJacobian(const double* z, double* o, double* jac) const override {
+          buf.resize(m);
+          jbuf.resize(m * num_inputs());
+          if (!f->EvaluateJacobian(z, buf.data(), jbuf.data())) return false;
+          o[0] = buf[m - 1];
+          std::copy(jbuf.end() - num_inputs(), jbuf.end(), jac);
+          return true;
+        }
+        bool EvaluateHessian(const double* z, const double* wt, double* hess) const override {
+          w.assign(m, 0.0);
+          w[m - 1] = wt[0];
+          return f->EvaluateHessian(z, w.data(), hess);
+        }
+      } last;
+      last.f = rf.joint_terms;
+      last.m = out + 1;
+      const PointCheck e = CheckPointFunction(
+          last, z, ref, [&](int j) { return j < ni - 1; }, "reduced");
+      EXPECT_LE(e.jacobian, 1e-6) << "jerk " << jerk << " t " << t;
+      EXPECT_LE(e.hessian, 1e-6) << "jerk " << jerk << " t " << t;
+    }
+  }
+}
+
+// The reduced jerk form's joint jerk output qddd = q~''' sd^3 + 3 q~'' sd sdd + q~' sddd against
+// central differences in time of its qdd output along a smooth time law s(t) (a cubic in t),
+// with the scaled inputs (ArcScale) the NLP uses.
+TEST(ReducedJerkTerms, JerkIsTheTimeDerivativeOfTheAcceleration) {
+  const ModelPtr model = models::MakeModel("rocr6");
+  const int n = model->dof();
+  const PpCubic cu = TestCubic(n);
   const ArcScale scale{5000.0, 2e5};
   const ReducedFunctions rf = MakeReducedFunctions(model, cu, 0.0, true, scale);
   ASSERT_EQ(rf.joint_terms->num_inputs(), 5);

@@ -59,9 +59,14 @@ class PlanCli : public sotp::testing::CliTest {
   // summary.json of the 98 mm example line planned with tp.formulation `formulation` and the
   // `--set` overrides `sets` (no simulation), into a fresh --out.
   nlohmann::json PlanLine(const std::string& formulation, std::vector<std::string> sets) {
+    return PlanExample("rocr6_line.yaml", formulation, std::move(sets));
+  }
+  // `example` with `formulation` and the `sets`, without simulation: its summary.json.
+  nlohmann::json PlanExample(const std::string& example, const std::string& formulation,
+                             std::vector<std::string> sets) {
     fs::remove_all(Out());
     std::vector<std::string> a = {"plan",
-                                  Example("rocr6_line.yaml"),
+                                  Example(example),
                                   "--out",
                                   Out(),
                                   "--no-plots",
@@ -516,6 +521,32 @@ TEST_F(PlanCli, FullHoldsTheToolSpeedAndTheFixedCruiseSpeed) {
   EXPECT_GT(full_tool["tp"]["duration_s"].get<double>(), 98.4 / 150.0);
 }
 
+// tp.limits.tool_acceleration_mm_s2 in the reduced form (|p'(s) sdd + p''(s) sd^2| bounded at the
+// collocation points, the limit check's rows between them): on the circle, where 1000 mm/s^2
+// binds on the ramps and as the centripetal v^2 / r on the cruise, within the limit at every
+// servo period and within 0.5 % of the convex plan's duration; on the line with a jerk limit too
+// (the tool row then follows the jerk rows).
+TEST_F(PlanCli, ReducedHoldsTheToolAcceleration) {
+  const std::string limit = "tp.limits.tool_acceleration_mm_s2=1000";
+  const auto reduced = PlanExample("rocr6_circle.yaml", "reduced", {limit});
+  const auto convex = PlanExample("rocr6_circle.yaml", "convex", {limit});
+  const auto jerk = PlanLine("reduced", {limit, "tp.limits.jerk=500"});
+  for (const auto* j : {&reduced, &convex, &jerk}) {
+    const auto& e = (*j)["execution"];
+    EXPECT_EQ((*j)["status"], "ok");
+    EXPECT_LE(e["max_tool_acceleration_ratio"].get<double>(), 1 + 1e-6);
+    EXPECT_GE(e["max_tool_acceleration_ratio"].get<double>(), 0.99);  // the limit binds
+  }
+  EXPECT_LE(reduced["tp"]["limit_check"]["max_ratio"].get<double>(), 1 + 1e-6)
+      << reduced["tp"]["limit_check"]["where"];
+  EXPECT_LE(jerk["execution"]["max_jerk_ratio"].get<double>(), 1 + 1e-3);
+  const double tr = reduced["tp"]["duration_s"].get<double>();
+  const double tc = convex["tp"]["duration_s"].get<double>();
+  std::cout << "circle, tool acceleration 1000 mm/s^2: reduced " << tr << " s, convex " << tc
+            << " s\n";
+  EXPECT_NEAR(tr, tc, 5e-3 * tc);
+}
+
 // The reduced form's limit check on the circle at a fixed 100 mm/s: the last interval, coming
 // to rest, exceeds the qdd3 limit between its points by 2.9 %, and scaling its point bounds
 // shrank that by only a third per round (1.0032 after 6 solves, `limits-violated`); the rows
@@ -563,15 +594,23 @@ TEST_F(PlanCli, BadProcessLimitsNameTheKey) {
     ExpectBadInput(kCircle, needle,
                    {"--set", "tp.limits.jerk=500", "--set", "compare_formulations=on"});
   }
-  // The reduced and full forms: no tool acceleration; both vet a fixed speed on the cruise as
-  // the convex form does.
+  // The reduced and full forms vet a fixed speed on the cruise as the convex form does.
   for (const char* formulation : {"tp.formulation=reduced", "tp.formulation=full"}) {
-    ExpectBadInput(kCircle, "convex only",
-                   {"--set", "tp.limits.tool_acceleration_mm_s2=1000", "--set", formulation});
     for (const char* needle : {"tp.cruise_speed_mm_s", "joint 3", "at s = "}) {
       ExpectBadInput(kCircle, needle, {"--set", "tp.cruise_speed_mm_s=400", "--set", formulation});
     }
   }
+  // The tool acceleration with a fixed speed beyond it on the circle's cruise (the centripetal
+  // v^2 / r = 100 mm/s^2 at 100 mm/s): refused before the solve, as in the convex form.
+  for (const char* needle : {"tp.cruise_speed_mm_s", "tp.limits.tool_acceleration_mm_s2"}) {
+    ExpectBadInput(kCircle, needle,
+                   {"--set", "tp.cruise_speed_mm_s=100", "--set",
+                    "tp.limits.tool_acceleration_mm_s2=50", "--set", "tp.formulation=reduced"});
+  }
+  // The full form refuses the tool acceleration (its two constructions tried: docs/sotp.md).
+  ExpectBadInput(
+      kCircle, "convex and reduced only",
+      {"--set", "tp.limits.tool_acceleration_mm_s2=1000", "--set", "tp.formulation=full"});
 }
 
 // One Ipopt iteration is too few for the PP's first solve (it needs 2 from the IK guess).

@@ -296,20 +296,30 @@ using J11 = ceres::Jet<ceres::Jet<double, 1>, 1>;
 
 class ArcTermsCache {
  public:
-  ArcTermsCache(std::shared_ptr<const models::RobotModel> model, PpCubic cubic)
-      : model_(std::move(model)), cubic_(std::move(cubic)), n_(model_->dof()), drive_(*model_),
-        data_(*model_), q_(n_), dq_(n_), ddq_(n_), zero_(n_), A_(n_), B_(n_), g_(n_) {
+  /// With `tool`, also the tool point's p'(s) and p''(s) (mm) and their s-derivatives.
+  ArcTermsCache(std::shared_ptr<const models::RobotModel> model, PpCubic cubic, bool tool)
+      : model_(std::move(model)), cubic_(std::move(cubic)), n_(model_->dof()), tool_(tool),
+        drive_(*model_), data_(*model_), q_(n_), dq_(n_), ddq_(n_), zero_(n_), A_(n_), B_(n_),
+        g_(n_) {
     for (auto& e : entries_) e.terms.resize(n_, 9);
     for (int i = 0; i < n_; ++i) zero_(i) = J11(ceres::Jet<double, 1>(0.0));
   }
   bool friction() const { return drive_.friction; }
+  bool tool() const { return tool_; }
   const PpCubic& cubic() const { return cubic_; }
   const models::RobotModel& model() const { return *model_; }
 
-  /// n x 9 matrix [A, A', A'', B, B', B'', g, g', g''] at s.
-  const Eigen::MatrixXd& Terms(double s) {
+  struct Entry {
+    double s = std::numeric_limits<double>::quiet_NaN();
+    Eigen::MatrixXd terms;                // n x 9: [A, A', A'', B, B', B'', g, g', g'']
+    Eigen::Matrix<double, 3, 6> tool_pp;  // with tool(): see At
+  };
+  /// The terms at s: `terms`, and with tool() `tool_pp`, the tool point's p' and p'' (mm) with
+  /// their first two s-derivatives each, p(s) = fKine(q~(s)): p' = J_p q~' and p'' = the tool
+  /// acceleration along q~ at unit arc speed (models::tool_acceleration).
+  const Entry& At(double s) {
     for (const auto& e : entries_) {
-      if (e.s == s) return e.terms;
+      if (e.s == s) return e;
     }
     Entry& e = entries_[next_];
     next_ = (next_ + 1) % kEntries;
@@ -330,21 +340,31 @@ class ArcTermsCache {
     store(0, A_);
     store(3, B_);
     store(6, g_);
-    return e.terms;
+    if (tool_) {
+      for (int which = 0; which < 2; ++which) {
+        // p' is the tool acceleration of (q~, 0, q~'), p'' that of (q~, q~', q~'').
+        models::tool_acceleration(*model_, data_, q_, which == 0 ? zero_ : dq_,
+                                  which == 0 ? dq_ : ddq_, tool_a_);
+        for (int r = 0; r < 3; ++r) {
+          e.tool_pp(r, 3 * which) = 1000.0 * tool_a_(r).a.a;
+          e.tool_pp(r, 3 * which + 1) = 1000.0 * tool_a_(r).a.v[0];
+          e.tool_pp(r, 3 * which + 2) = 1000.0 * tool_a_(r).v[0].v[0];
+        }
+      }
+    }
+    return e;
   }
 
  private:
   static constexpr int kEntries = 16;
-  struct Entry {
-    double s = std::numeric_limits<double>::quiet_NaN();
-    Eigen::MatrixXd terms;
-  };
   std::shared_ptr<const models::RobotModel> model_;
   PpCubic cubic_;
   int n_;
+  bool tool_;
   DriveTerms drive_;
   models::RobotData<J11> data_;
   models::Vec<J11> q_, dq_, ddq_, zero_, A_, B_, g_;
+  Eigen::Matrix<J11, 3, 1> tool_a_;
   std::array<Entry, kEntries> entries_;
   int next_ = 0;
 };
@@ -362,7 +382,8 @@ struct ReducedTerms {
     const models::RobotModel& model = cache->model();
     const int n = model.dof();
     const double s0 = models::ValueOf(z[0]);
-    const Eigen::MatrixXd& c = cache->Terms(s0);
+    const ArcTermsCache::Entry& entry = cache->At(s0);
+    const Eigen::MatrixXd& c = entry.terms;
     const T ds = z[0] - s0, sd = z[1], sdd = jerk ? z[2] * scale.sdd : z[2];
     const T sd2 = sd * sd;
     T q[16] = {}, dq[16] = {}, ddq[16] = {}, tau[16] = {};
@@ -398,13 +419,33 @@ struct ReducedTerms {
         out[3 * n + i] = dddq * sd2 * sd + 3.0 * ddq[i] * sd * sdd + dq[i] * sddd;
       }
     }
+    if (cache->tool()) out[(jerk ? 4 : 3) * n] = ToolAccelerationSquared(entry, ds, sd, sdd);
     return true;
+  }
+  // |p'(s) sdd + p''(s) sd^2|^2, (mm/s^2)^2, at s = entry.s + ds.
+  template <typename T>
+  static T ToolAccelerationSquared(const ArcTermsCache::Entry& entry, const T& ds, const T& sd,
+                                   const T& sdd) {
+    const Eigen::Matrix<double, 3, 6>& p = entry.tool_pp;
+    T sum = T(0.0);
+    for (int r = 0; r < 3; ++r) {
+      const T dp = p(r, 0) + ds * (p(r, 1) + 0.5 * p(r, 2) * ds);
+      const T ddp = p(r, 3) + ds * (p(r, 4) + 0.5 * p(r, 5) * ds);
+      const T a = dp * sdd + ddp * (sd * sd);
+      sum += a * a;
+    }
+    return sum;
   }
 };
 
 // ReducedTerms at fraction a of a Hermite–Simpson interval (see ReducedFunctions::between).
 // NX states per point, a chain: x_i' = rate[i] x_{i+1}, the last one's rate is the control's,
 // so each point's NLP variables [x, u] hold every state's rate right after it.
+// The terms take s and sd from their state interpolants, and the arc acceleration (and with
+// NX = 3 the arc jerk) as the sampled motion has them: the slope of sd's interpolant, the
+// quadratic through sd's rates at the three points (NX = 2: the controls; NX = 3: the sdd
+// states, whose own cubic interpolant is another curve), and that quadratic's slope. The limit
+// check measures the joint and tool accelerations and the jerk on that sampled motion.
 template <int NX>
 struct ReducedTermsBetween {
   ReducedTerms terms;
@@ -412,19 +453,25 @@ struct ReducedTermsBetween {
   std::array<double, NX> rate;
   template <typename T>
   bool operator()(const T* z, T* out) const {
+    static_assert(NX == 2 || NX == 3, "states (s, sd) or (s, sd, sdd)");
     constexpr int w = NX + 1;  // variables per point
     const T* pk = z;
     const T* pm = z + w;
     const T* p1 = z + 2 * w;
     const T ht = (z[3 * w + 1] - z[3 * w]) * h;  // interval duration
     T y[NX + 2];
-    for (int i = 0; i < NX; ++i) {
+    for (int i = 0; i < 2; ++i) {
       const T fk = pk[i + 1] * rate[i], fm = pm[i + 1] * rate[i], f1 = p1[i + 1] * rate[i];
       y[i] = pk[i] + ht * (fk * a + (-3.0 * fk + 4.0 * fm - f1) * (0.5 * a * a) +
                            (2.0 * fk - 4.0 * fm + 2.0 * f1) * (a * a * a / 3.0));
     }
-    y[NX] = pk[NX] * (2.0 * (a - 0.5) * (a - 1.0)) - pm[NX] * (4.0 * a * (a - 1.0)) +
-            p1[NX] * (2.0 * a * (a - 0.5));
+    // The quadratic through sd's rate inputs (index 2 of every point) and its slope in a.
+    y[2] = pk[2] * (2.0 * (a - 0.5) * (a - 1.0)) - pm[2] * (4.0 * a * (a - 1.0)) +
+           p1[2] * (2.0 * a * (a - 0.5));
+    if constexpr (NX == 3) {
+      const T slope = pk[2] * (4.0 * a - 3.0) - pm[2] * (8.0 * a - 4.0) + p1[2] * (4.0 * a - 1.0);
+      y[3] = slope / (ht * rate[2]);  // d/dt of rate[1] y[2], in the control's scaling
+    }
     y[NX + 1] = y[0];  // the time argument is unused
     return terms(y, out);
   }
@@ -445,7 +492,7 @@ struct ReducedJerkAtEnd {
     const T sddd = end == 0 ? (2.0 * z[3] + 2.0 * z[4] - z[5]) * (1.0 / 3.0)
                             : (-z[3] + 2.0 * z[4] + 2.0 * z[5]) * (1.0 / 3.0);
     const T y[5] = {z[0], z[1], z[2], sddd, z[0]};  // the time argument is unused
-    T all[4 * 16];
+    T all[4 * 16 + 1];                              // [tau, qd, qdd, qddd (, |a_tool|^2)]
     const int n = terms.cache->model().dof();
     if (n > 16 || !terms(y, all)) return false;
     for (int i = 0; i < n; ++i) out[i] = all[3 * n + i];
@@ -513,21 +560,29 @@ std::shared_ptr<NlpFunction> MakeDynamicsResidual(std::shared_ptr<const models::
   return std::make_shared<DynamicsResidual<8>>(std::move(model), layout);
 }
 
+namespace {
+// A tool functor F on the point inputs `index` (its y), AD in the model's workspaces. Declared
+// dense: the tool speed does not depend on a base rotation about a vertical axis
+// (ROCR6's q1), so the detection finds a structural zero there that rounding breaks (-2.6e-16
+// at other points: a failed evaluation in builds that check the structure, found by the
+// sanitized build).
+template <typename F>
+std::shared_ptr<NlpFunction> MakeToolFunction(std::shared_ptr<const models::RobotModel> model,
+                                              std::vector<int> index, int num_inputs) {
+  const int ny = static_cast<int>(index.size());
+  auto ws = std::make_shared<ModelWorkspaces<6>>(*model);
+  auto f = std::make_shared<AutoDiffFunction<F, 6>>(F{std::move(model), std::move(ws)}, ny, 1);
+  f->SetStructure(std::vector<bool>(ny, true), std::vector<bool>(ny * ny, true));
+  return std::make_shared<GatheredFunction>(std::move(f), std::move(index), num_inputs);
+}
+}  // namespace
+
 std::shared_ptr<NlpFunction> MakeToolSpeedSquared(std::shared_ptr<const models::RobotModel> model,
                                                   const FullPointLayout& layout) {
-  const int n = model->dof();
   std::vector<int> index;
-  for (int i = 0; i < n; ++i) index.push_back(layout.q + i);
-  for (int i = 0; i < n; ++i) index.push_back(layout.qd + i);
-  auto ws = std::make_shared<ModelWorkspaces<6>>(*model);
-  auto f = std::make_shared<AutoDiffFunction<ToolSpeedSquared, 6>>(
-      ToolSpeedSquared{std::move(model), std::move(ws)}, 2 * n, 1);
-  // Dense on [q, qd]: the speed does not depend on the base rotation about a vertical axis
-  // (ROCR6's q1), so the detection finds a structural zero there that rounding breaks
-  // (-2.6e-16 at other points: a failed evaluation in builds that check the structure, found by
-  // the sanitized build).
-  f->SetStructure(std::vector<bool>(2 * n, true), std::vector<bool>(4 * n * n, true));
-  return std::make_shared<GatheredFunction>(std::move(f), std::move(index), layout.num_inputs);
+  for (int i = 0; i < layout.n; ++i) index.push_back(layout.q + i);
+  for (int i = 0; i < layout.n; ++i) index.push_back(layout.qd + i);
+  return MakeToolFunction<ToolSpeedSquared>(std::move(model), std::move(index), layout.num_inputs);
 }
 
 std::shared_ptr<NlpFunction> MakeControlEnergy(int nx, int nu, int np, int count, double weight) {
@@ -550,23 +605,25 @@ std::shared_ptr<NlpFunction> MakeFinalTime(int nx, int np) {
 
 ReducedFunctions MakeReducedFunctions(std::shared_ptr<const models::RobotModel> model,
                                       const PpCubic& cubic, double energy_weight, bool jerk,
-                                      const ArcScale& scale) {
+                                      const ArcScale& scale, bool tool_acceleration) {
   const int n = model->dof();
   // One cache for both, so each point's A, B, g are computed once per NLP point.
-  auto cache = std::make_shared<ArcTermsCache>(std::move(model), cubic);
+  auto cache = std::make_shared<ArcTermsCache>(std::move(model), cubic, tool_acceleration);
   ReducedFunctions f;
   const ReducedTerms joint{cache, false, 1.0, jerk, scale};
   const ReducedTerms energy{cache, true, energy_weight, jerk, scale};
+  // Outputs [tau, qd, qdd (, qddd) (, |a_tool|^2)].
+  const int outputs = (jerk ? 4 : 3) * n + (tool_acceleration ? 1 : 0);
   if (jerk) {
     f.joint_terms =
-        std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk + 1>>(joint, 5, 4 * n);
+        std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk + 1>>(joint, 5, outputs);
     if (energy_weight > 0) {
       f.energy = std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk + 1>>(energy, 5, 1);
     }
     const std::array<double, 3> rate = {1.0, scale.sdd, scale.sddd / scale.sdd};
-    f.between = [joint, n, rate](double a, double h) -> std::shared_ptr<NlpFunction> {
+    f.between = [joint, outputs, rate](double a, double h) -> std::shared_ptr<NlpFunction> {
       return std::make_shared<AutoDiffFunction<ReducedTermsBetween<3>, 14>>(
-          ReducedTermsBetween<3>{joint, a, h, rate}, 14, 4 * n);
+          ReducedTermsBetween<3>{joint, a, h, rate}, 14, outputs);
     };
     for (int end = 0; end < 2; ++end) {
       f.jerk_at_end[end] = std::make_shared<AutoDiffFunction<ReducedJerkAtEnd, 6>>(
@@ -574,13 +631,14 @@ ReducedFunctions MakeReducedFunctions(std::shared_ptr<const models::RobotModel> 
     }
     return f;
   }
-  f.joint_terms = std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk>>(joint, 4, 3 * n);
+  f.joint_terms =
+      std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk>>(joint, 4, outputs);
   if (energy_weight > 0) {
     f.energy = std::make_shared<AutoDiffFunction<ReducedTerms, kReducedChunk>>(energy, 4, 1);
   }
-  f.between = [joint, n](double a, double h) -> std::shared_ptr<NlpFunction> {
+  f.between = [joint, outputs](double a, double h) -> std::shared_ptr<NlpFunction> {
     return std::make_shared<AutoDiffFunction<ReducedTermsBetween<2>, 11>>(
-        ReducedTermsBetween<2>{joint, a, h, {1.0, 1.0}}, 11, 3 * n);
+        ReducedTermsBetween<2>{joint, a, h, {1.0, 1.0}}, 11, outputs);
   };
   return f;
 }

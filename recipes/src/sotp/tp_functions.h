@@ -5,10 +5,11 @@
 // u = [tau, qdd, sdd] (FullPointLayout):
 //   MakeStateRate:          [qd, qdd, sd, sdd]            (linear; exact zero Hessian)
 //   MakeDynamicsResidual:   ID(q, qd, qdd) - tau          (implicit dynamics, = 0)
+//   MakeToolSpeedSquared:   |J_p(q) qd|^2                 (tp.limits.tool_speed_mm_s)
 // Reduced formulation, point inputs z = [s, sd, sdd, t] on one key-node interval (with a jerk
 // limit z = [s, sd, sdd, sddd, t]: sdd is a state, the jerk sddd the control):
-//   MakeReducedFunctions:   [tau, qd, qdd (, qddd)] along q~(s) (bounded by the limits) and
-//                           w |tau|^2
+//   MakeReducedFunctions:   [tau, qd, qdd (, qddd) (, |a_tool|^2)] along q~(s) (bounded by
+//                           the limits) and w |tau|^2
 
 #include <functional>
 #include <memory>
@@ -50,8 +51,9 @@ std::shared_ptr<NlpFunction> MakeFinalTime(int nx, int np);
 std::shared_ptr<NlpFunction> MakeArcSpeedHull(double h, double sdd_scale = 1.0);
 
 struct ReducedFunctions {
-  std::shared_ptr<NlpFunction> joint_terms;  ///< [tau, qd, qdd] (3n; with jerk + qddd, 4n)
-  std::shared_ptr<NlpFunction> energy;       ///< w |tau|^2, null if energy_weight == 0
+  /// [tau, qd, qdd] (3n; with jerk + qddd, 4n; with the tool acceleration + |a_tool|^2)
+  std::shared_ptr<NlpFunction> joint_terms;
+  std::shared_ptr<NlpFunction> energy;  ///< w |tau|^2, null if energy_weight == 0
   /// joint_terms at fraction `a` of a Hermite–Simpson interval of normalized width `h`, from
   /// the interval's NLP variables z = [x_k, u_k, x_m, u_m, x_k+1, u_k+1, t0, tf] (x = [s, sd],
   /// u = [sdd]; with jerk x = [s, sd, sdd], u = [sddd]) through the method's own
@@ -64,9 +66,11 @@ struct ReducedFunctions {
 };
 /// With `jerk`, the time law has states (s, sd, sdd / scale.sdd) and control
 /// sddd / scale.sddd, and the joint terms carry the jerk qddd (the cubic must then be a piece
-/// of a C2 path for qdd to be continuous).
+/// of a C2 path for qdd to be continuous). With `tool_acceleration` the joint terms end with
+/// the squared tool-point acceleration |p'(s) sdd + p''(s) sd^2|^2, (mm/s^2)^2, p(s) =
+/// fKine(q~(s)) (exact first and second derivatives, as tau's).
 ReducedFunctions MakeReducedFunctions(std::shared_ptr<const models::RobotModel> model,
                                       const PpCubic& cubic, double energy_weight, bool jerk = false,
-                                      const ArcScale& scale = {});
+                                      const ArcScale& scale = {}, bool tool_acceleration = false);
 
 }  // namespace sotp::recipes::internal

@@ -6,6 +6,7 @@
 #include <functional>
 #include <initializer_list>
 #include <iosfwd>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -102,7 +103,8 @@ struct TpContext {
   SolverOptions Budgeted(const SolverOptions& o) const;
   /// The limit rows of the reduced and full forms, unscaled: [tau, qd, qdd] (3n), then the jerk
   /// qddd (n more) when `jerk` is set and the form is not convex (JerkRows()), then the full
-  /// form's tool speed (one row, mm/s; ToolRow()).
+  /// form's tool speed (one row, mm/s; ToolRow()), then the tool acceleration (one row, mm/s^2;
+  /// ToolAccelerationRow()).
   Eigen::VectorXd Limits() const;
   /// The reduced and full forms carry the jerk rows [3n, 4n) of Limits().
   bool JerkRows() const { return jerk && options.formulation != TpFormulation::kConvex; }
@@ -110,7 +112,23 @@ struct TpContext {
   /// constraint |J_p(q) qd| <= limit: its joint velocities are states of their own, so a bound
   /// on sd alone does not hold the tool; the reduced form bounds sd, ArcSpeedCaps), or -1.
   int ToolRow() const;
-  /// "tau3", "qd1", "qdd6", "qddd2": the name of row `row` of Limits().
+  /// The reduced form's tool-acceleration row of Limits() (tp.limits.tool_acceleration_mm_s2,
+  /// mm/s^2: |p'(s) sdd + p''(s) sd^2| along its PP path, p(s) = fKine(q~(s)), by
+  /// models::tool_acceleration), or -1 (none; the convex form has rows of its own, the full
+  /// form refuses the key).
+  int ToolAccelerationRow() const;
+  /// Rows whose point functions output the square of the limited quantity (the tool rows: a
+  /// norm is not differentiable at 0).
+  bool SquaredRow(int row) const {
+    return row >= 0 && (row == ToolRow() || row == ToolAccelerationRow());
+  }
+  /// Bounds on row `row`'s point-function output for the limit `b`: [-b, b], or [-inf, b^2] for
+  /// a SquaredRow.
+  std::pair<double, double> RowBounds(int row, double b) const {
+    if (SquaredRow(row)) return {-std::numeric_limits<double>::infinity(), b * b};
+    return {-b, b};
+  }
+  /// "tau3", "qd1", "qdd6", "qddd2", "tool_speed": the name of row `row` of Limits().
   std::string RowName(int row) const;
   /// Row `row` of Limits() bounds a control of the full form (tau, and qdd without a jerk
   /// limit or qddd with one), which can carry a whole-interval limit (whole_interval).

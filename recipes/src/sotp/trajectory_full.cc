@@ -61,6 +61,7 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
   const int n = c.model->dof();
   const int phases = static_cast<int>(c.key_s.size()) - 1;
   const JointLimits& lim = c.options.limits;
+  const Eigen::VectorXd limits = c.Limits();
   const FullPointLayout lay = FullPointLayout::Make(n);
   const int nx = lay.nx, nu = lay.nu;
   Problem problem;
@@ -130,12 +131,13 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
     pose.skip_first_point = pose.skip_last_point = true;  // q is fixed there by the key nodes
     ph.path.push_back(pose);
     if (c.ToolRow() >= 0) {  // path constraint 2: |J_p(q) qd|^2 <= v_max^2
+      const int r = c.ToolRow();
       BoundedFunction tool;
       tool.name = "tool";
       tool.function = MakeToolSpeedSquared(c.model, lay);
-      tool.lower = Eigen::VectorXd::Constant(1, -kInf);
-      tool.upper = Eigen::VectorXd::Constant(1, lim.tool_speed_mm_s * lim.tool_speed_mm_s);
-      tool.component_names = {"tool_speed"};
+      tool.lower = Eigen::VectorXd::Constant(1, c.RowBounds(r, limits[r]).first);
+      tool.upper = Eigen::VectorXd::Constant(1, c.RowBounds(r, limits[r]).second);
+      tool.component_names = {c.RowName(r)};
       ph.path.push_back(tool);
     }
     if (c.energy_weight > 0) ph.lagrange = MakeControlEnergy(nx, nu, 0, n, c.energy_weight);
@@ -197,9 +199,10 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
   // and the tool-speed path constraint.
   const Transcription::Extension extend = [&](CollocationProblem& cp, Nlp& nlp) {
     ForEachTightenedLimit(c, cp, [&](int j, int pt, int r, double b) {
-      if (r == c.ToolRow()) {
+      if (r == c.ToolRow()) {  // path constraint 2
         const int row = cp.path_row(j, pt, 2);
-        if (row >= 0) nlp.SetConstraintBounds(row, -kInf, b * b);
+        const auto [lo, hi] = c.RowBounds(r, b);
+        if (row >= 0) nlp.SetConstraintBounds(row, lo, hi);
         return;
       }
       // A point's variables are [x, u], in the order of the point layout.
@@ -214,7 +217,6 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
     // Bernstein coefficients (u0, u0/4 + um - u1/4, um) and (um, -u0/4 + um + u1/4, u1), and
     // each half lies in the convex hull of its coefficients. With the three values bounded
     // (the variable bounds above), two linear rows per interval and limit bound all of p.
-    const Eigen::VectorXd limits = c.Limits();
     for (int j = 0; j < static_cast<int>(c.whole_interval.size()) && j < phases; ++j) {
       const Eigen::MatrixXi& w = c.whole_interval[j];
       for (int k = 0; k < w.rows(); ++k) {

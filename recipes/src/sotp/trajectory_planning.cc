@@ -65,7 +65,6 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
     return "tp.cruise_speed_mm_s must be a finite speed > 0 (or 0: optimized), got " +
            std::to_string(cruise_speed_mm_s);
   }
-  const bool convex = formulation == TpFormulation::kConvex;
   if (cruise_speed_mm_s > 0 && speed_profile != SpeedProfile::kConstant) {
     return "tp.cruise_speed_mm_s needs tp.speed_profile: constant (the fixed speed is that of "
            "the constant-speed phases)";
@@ -80,11 +79,17 @@ std::string TrajectoryPlanningOptions::Validate(int dof) const {
   }
   // tp.cruise_speed_mm_s, tp.limits.tool_speed_mm_s and tp.limits.jerk: every form (the reduced
   // and full ones bound sd on the whole of every interval; the full form also bounds the tool
-  // speed |J_p(q) qd| itself, its joint velocities being states of their own). The tool
-  // acceleration: convex only.
-  if (std::isfinite(limits.tool_acceleration_mm_s2) && !convex) {
-    return "tp.limits.tool_acceleration_mm_s2 is supported by tp.formulation: convex only, got " +
-           ToString(formulation);
+  // speed |J_p(q) qd| itself, its joint velocities being states of their own).
+  // tp.limits.tool_acceleration_mm_s2: convex and reduced (TpContext::ToolAccelerationRow). Two
+  // full-form rows were built and tried: |J_p qdd + (dJ_p/dt) qd| itself stopped the 98 mm line
+  // at Ipopt's 3000 iterations (291 s); |p'(s) sdd + p''(s) sd^2| on its arc variables solves
+  // fast, but its own qdd wiggles between the points put the sampled tool acceleration 12-17 %
+  // above it, and the limit check's tightening ended the circle 9.4 % slower than the reduced
+  // plan and still 2.7 % over the limit (docs/sotp.md).
+  if (std::isfinite(limits.tool_acceleration_mm_s2) && formulation == TpFormulation::kFull) {
+    return "tp.limits.tool_acceleration_mm_s2 is supported by tp.formulation: convex and reduced "
+           "only (the full form's joint accelerations meet the path only through the "
+           "collocation of q), got full";
   }
   if (cruise_speed_mm_s > 0 && cruise_speed_mm_s > limits.tool_speed_mm_s) {
     return "tp.limits.tool_speed_mm_s (" + std::to_string(limits.tool_speed_mm_s) +
@@ -236,11 +241,13 @@ void FillTrajectory(const std::vector<double>& t, const std::vector<double>& s,
 Eigen::VectorXd TpContext::Limits() const {
   const JointLimits& lim = options.limits;
   const Eigen::Index n = lim.torque.size();
-  const Eigen::Index rows = (JerkRows() ? 4 * n : 3 * n) + (ToolRow() >= 0 ? 1 : 0);
+  const Eigen::Index rows = (JerkRows() ? 4 * n : 3 * n) + (ToolRow() >= 0 ? 1 : 0) +
+                            (ToolAccelerationRow() >= 0 ? 1 : 0);
   Eigen::VectorXd l(rows);
   l.head(3 * n) << lim.torque, lim.velocity, lim.acceleration;
   if (JerkRows()) l.segment(3 * n, n) = lim.jerk;
   if (ToolRow() >= 0) l[ToolRow()] = lim.tool_speed_mm_s;
+  if (ToolAccelerationRow() >= 0) l[ToolAccelerationRow()] = lim.tool_acceleration_mm_s2;
   return l;
 }
 
@@ -251,9 +258,17 @@ int TpContext::ToolRow() const {
   return JerkRows() ? 4 * n : 3 * n;
 }
 
+int TpContext::ToolAccelerationRow() const {
+  if (options.formulation != TpFormulation::kReduced) return -1;
+  if (!std::isfinite(options.limits.tool_acceleration_mm_s2)) return -1;
+  const int n = static_cast<int>(options.limits.torque.size());
+  return (JerkRows() ? 4 * n : 3 * n) + (ToolRow() >= 0 ? 1 : 0);
+}
+
 std::string TpContext::RowName(int row) const {
   const int n = model->dof();
   if (row == ToolRow()) return "tool_speed";
+  if (row == ToolAccelerationRow()) return "tool_acceleration";
   if (JerkRows() && row >= 3 * n) return "qddd" + std::to_string(row - 3 * n + 1);
   return LimitRowName(row, n);
 }
@@ -335,10 +350,17 @@ LimitCheck CheckLimitsDense(const TpContext& c, const PlannedTrajectory& dense,
     ForEachJerkRatio(dense, lim.segment(3 * n, n),
                      [&](int i, double ratio, int k) { record(3 * n + i, ratio, k, true); });
   }
-  if (c.ToolRow() >= 0) {
+  // The tool speed at the samples and its mean acceleration over each step (the execution
+  // check's definitions, MeasureTool).
+  const int tv = c.ToolRow(), ta = c.ToolAccelerationRow();
+  if (tv >= 0 || ta >= 0) {
     const Eigen::MatrixXd v = ToolVelocitiesMmS(*c.model, dense.q, dense.qd);
     for (int k = 0; k < dense.samples(); ++k) {
-      record(c.ToolRow(), v.row(k).norm() / lim[c.ToolRow()], k, false);
+      if (tv >= 0) record(tv, v.row(k).norm() / lim[tv], k, false);
+      const double dt = k > 0 ? dense.t[k] - dense.t[k - 1] : 0.0;
+      if (ta >= 0 && dt > 1e-12) {
+        record(ta, (v.row(k) - v.row(k - 1)).norm() / dt / lim[ta], k, true);
+      }
     }
   }
   for (int j = 0; j < phases; ++j) {

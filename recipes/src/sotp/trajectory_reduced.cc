@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <tuple>
 
 #include "sotp/core/point_function.h"
 #include "sotp/models/dynamics.h"
@@ -93,8 +94,8 @@ void AddRowsBetween(const TpContext& c, const CollocationProblem& cp, const Prob
   const int half = a < 0.5 ? 0 : 1;
   for (int r = 0; r < limits.size(); ++r) {
     if (!take(r) || !std::isfinite(limits[r])) continue;
-    const double bound = limits[r] * c.LimitScale(j, 2 * k + half, r);
-    const int row = nlp.AddConstraint(-bound, bound, where + c.RowName(r));
+    const auto [lo, hi] = c.RowBounds(r, limits[r] * c.LimitScale(j, 2 * k + half, r));
+    const int row = nlp.AddConstraint(lo, hi, where + c.RowName(r));
     nlp.AddTerm(row, fid, r, 1.0);
   }
 }
@@ -167,13 +168,17 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
                        : MakePointFunction<2, 1, 0>(ArcDynamics{}, 2);
     BoundedFunction terms;
     terms.name = "joint";
-    const ReducedFunctions rf =
-        MakeReducedFunctions(c.model, c.cubics[j], c.energy_weight, jerk, scale);
+    const ReducedFunctions rf = MakeReducedFunctions(c.model, c.cubics[j], c.energy_weight, jerk,
+                                                     scale, c.ToolAccelerationRow() >= 0);
     functions.push_back(rf);
     terms.function = rf.joint_terms;
-    terms.upper = c.Limits();
-    terms.lower = -terms.upper;
-    for (int r = 0; r < terms.upper.size(); ++r) terms.component_names.push_back(c.RowName(r));
+    const Eigen::VectorXd limits = c.Limits();
+    terms.lower.resize(limits.size());
+    terms.upper.resize(limits.size());
+    for (int r = 0; r < limits.size(); ++r) {
+      std::tie(terms.lower[r], terms.upper[r]) = c.RowBounds(r, limits[r]);
+      terms.component_names.push_back(c.RowName(r));
+    }
     ph.path.push_back(terms);
     ph.lagrange = rf.energy;
     if (c.minimize_time && j == phases - 1) ph.mayer = MakeFinalTime(nx, 0);
@@ -204,8 +209,9 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
   const int between = c.options.limit_points_between;
   const Transcription::Extension extend = [&](CollocationProblem& cp, Nlp& nlp) {
     ForEachTightenedLimit(c, cp, [&](int j, int pt, int r, double b) {
-      const int row0 = cp.path_row(j, pt, 0);  // the "joint" terms [tau, qd, qdd]
-      if (row0 >= 0) nlp.SetConstraintBounds(row0 + r, -b, b);
+      const int row0 = cp.path_row(j, pt, 0);  // the "joint" terms [tau, qd, qdd, ...]
+      const auto [lo, hi] = c.RowBounds(r, b);
+      if (row0 >= 0) nlp.SetConstraintBounds(row0 + r, lo, hi);
     });
     AddArcSpeedHullRows(
         c, cp, nlp,
@@ -243,7 +249,9 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
               const Eigen::VectorXd x = ps.State(t), u = ps.Control(t);
               TrajectorySample k{x[0], {}, {}, {}};
               Eigen::VectorXd qdd;
-              JointMotion(c.cubics[j], x[0], x[1], jerk ? x[2] * scale.sdd : u[0], &k.q, &k.qd,
+              // The arc acceleration as the samples move: the slope of sd's interpolant (with a
+              // jerk limit not the sdd state's own interpolant; ReducedTermsBetween).
+              JointMotion(c.cubics[j], x[0], x[1], jerk ? ps.StateRate(t)[1] : u[0], &k.q, &k.qd,
                           &qdd);
               k.tau = models::inverse_dynamics<double>(*c.model, k.q, k.qd, qdd);
               return k;

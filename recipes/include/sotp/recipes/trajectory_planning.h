@@ -96,10 +96,9 @@ struct TrajectoryPlanningOptions {
   /// <= 0 (default): the cruise speed is optimized. A speed some limit forbids on the cruise is
   /// an InputError naming the limit (joint) and s.
   double cruise_speed_mm_s = 0.0;
-  /// Limits the trajectory must respect (n each; +inf for none). JointLimits::
-  /// tool_acceleration_mm_s2 needs the convex formulation, JointLimits::jerk the convex or the
-  /// reduced one; tool_speed_mm_s (like cruise_speed_mm_s) works in every formulation
-  /// (Validate refuses the others).
+  /// Limits the trajectory must respect (n each; +inf for none). JointLimits::jerk and
+  /// tool_acceleration_mm_s2 need the convex or the reduced formulation; tool_speed_mm_s (like
+  /// cruise_speed_mm_s) works in every formulation (Validate refuses the others).
   /// With a jerk limit the TP follows a C2 spline through the PP path (key nodes, midpoints and
   /// more knots where needed to stay within the PP tolerances) instead of the PP cubics, and
   /// the result's phases and key times are those of its pieces.
