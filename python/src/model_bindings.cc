@@ -150,6 +150,16 @@ or a batch (N, n); the result is then stacked along a first axis of length N.)")
           py::arg("q"),
           "Geometric tool Jacobian (6, n): linear rows (m per rad) first, base frame.")
       .def(
+          "tool_acceleration",
+          [](const RobotModel& m, py::handle q, py::handle qd, py::handle qdd) {
+            return Map(m, q, {{qd, "qd"}, {qdd, "qdd"}}, true,
+                       [&](const Eigen::VectorXd& qk, const auto& a) {
+                         return Eigen::MatrixXd(models::tool_acceleration(m, qk, *a[0], *a[1]));
+                       });
+          },
+          py::arg("q"), py::arg("qd"), py::arg("qdd"),
+          "Tool-point acceleration J_p qdd + (dJ_p/dt) qd (3,), m/s^2, base frame.")
+      .def(
           "inverse_dynamics",
           [](const RobotModel& m, py::handle q, py::handle qd, py::handle qdd) {
             return Map(

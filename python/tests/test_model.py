@@ -100,6 +100,21 @@ def test_jacobian_linear_rows_are_fk_derivatives(rocr6):
         np.testing.assert_allclose(J[:3, i], dp_m, atol=1e-8)
 
 
+def test_tool_acceleration_is_the_time_derivative_of_the_tool_velocity(rocr6):
+    q, qd, qdd = (np.asarray(v, dtype=float) for v in (Q, QD, QDD))
+
+    def velocity(t):
+        return rocr6.jacobian(q + qd * t + 0.5 * qdd * t * t)[:3] @ (qd + qdd * t)
+
+    h = 1e-5
+    fd = (velocity(h) - velocity(-h)) / (2 * h)
+    np.testing.assert_allclose(rocr6.tool_acceleration(Q, QD, QDD), fd, rtol=1e-7, atol=1e-9)
+    batch = rocr6.tool_acceleration(np.stack([q, q]), np.stack([qd, qd]), np.stack([qdd, qdd]))
+    assert batch.shape == (2, 3)
+    with pytest.raises(sotp.InputError, match="qdd"):
+        rocr6.tool_acceleration(Q, QD, np.zeros(5))
+
+
 def test_ik_refuses_a_matrix_that_is_no_rotation(rocr6):
     p, R = rocr6.fk(Q)
     with pytest.raises(sotp.InputError, match="rotation: must be finite"):
