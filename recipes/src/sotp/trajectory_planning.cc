@@ -499,12 +499,42 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
     // MUMPS's workspace: Ipopt asks for 1000 % above MUMPS's estimate by default, and zeroing
     // that at every factorization cost a quarter of the circle's solve (CPU 7.2 -> 5.4 s, the
     // same iterates); 100 % is ample here, and Ipopt enlarges it and refactors if not.
+    // Full dual steps (alpha_for_y full): the end game's filter line search cuts the primal step
+    // to 1/16-1/128, and with it, by default, the step of the multipliers, so the dual
+    // infeasibility crawled: the circle's first solve with its 26 predicted whole-interval rows
+    // stopped at 3000 iterations (377 s, tp-failed); with full dual steps it is acceptable in
+    // 109 (9.3 s), at the same duration; the helix and polyline likewise (108, 94 iterations).
+    // They are not always better: the one-joint 200 mm case at 8 intervals per phase ends
+    // locally infeasible with them. So a failed solve (not one the time budget stopped) is
+    // repeated once with Ipopt's primal dual steps, unless the user chose alpha_for_y.
+    const auto& bo = c.options.solver_options.backend_options;
+    const bool user_alpha =
+        std::any_of(bo.begin(), bo.end(), [](const auto& kv) { return kv.first == "alpha_for_y"; });
     internal::AddIpoptDefaults(&c.options, {{"acceptable_obj_change_tol", "1e-5"},
                                             {"acceptable_iter", "5"},
                                             {"acceptable_tol", "1e-4"},
                                             {"acceptable_constr_viol_tol", "1e-6"},
-                                            {"mumps_mem_percent", "100"}});
+                                            {"mumps_mem_percent", "100"},
+                                            {"alpha_for_y", "full"}});
     r = internal::SolveWithLimitCheck(c, internal::PlanFull);
+    if (!r.solved && !user_alpha && c.options.solver == "ipopt" && r.status != "max-time") {
+      if (c.progress) {
+        *c.progress << "TP (full): " << r.status
+                    << " with full dual steps (Ipopt alpha_for_y full); solving again with "
+                       "Ipopt's primal ones\n";
+      }
+      internal::TpContext again = c;
+      again.options.solver_options.backend_options.emplace_back("alpha_for_y", "primal");
+      const TrajectoryPlanningResult first = r;
+      r = internal::SolveWithLimitCheck(again, internal::PlanFull);
+      r.iterations += first.iterations;
+      r.solves += first.solves;
+      r.solve_time_s += first.solve_time_s;
+      r.eval_time_s += first.eval_time_s;
+      r.message += (r.message.empty() ? "" : "; ") + std::string("after a first solve with full "
+                                                                 "dual steps ended ") +
+                   first.status;
+    }
     r.warm_start_time_s = warm_s;
   }
   if (!r.solved && options.cruise_speed_mm_s > 0 && r.status == "infeasible" &&
