@@ -480,6 +480,9 @@ TEST(SotpRecipe, FullFormulationPredictsTheWholeIntervalLimitsFromTheReducedPlan
 // 0.9989 x the limit; docs/sotp.md, "Speed: the full formulation"). It was disabled while the
 // 10 mm case ended locally infeasible; the full form's "acceptable" stop on a stalled objective
 // (trajectory_planning.cc) and the limit check's warm re-solves fixed that.
+// With the full form's default full dual steps (alpha_for_y full): 9.2e-6 (10 mm, 22 s); the
+// 200 mm case ends locally infeasible with them and passes through the retry with the primal
+// steps (9.1e-5).
 TEST(SotpRecipe, OneJointFullFormulationWithMoreIntervals) {
   const OneJointRun cruise = RunOneJoint(200.0, TpFormulation::kFull, 8);
   ExpectClosedForm(cruise, "full_200mm_N8");
