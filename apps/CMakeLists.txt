@@ -7,9 +7,7 @@ find_package(nlohmann_json REQUIRED)
 # library of its own, so that benchmarks run the example configs exactly as the tool does.
 # The plan pipeline (plan_run), its output files (plan_output) and the solve setup (solve_setup)
 # are here too, for the Python bindings.
-set(SOTP_CLI_CONFIG_SOURCES cli/budget.cc cli/config.cc cli/output.cc cli/plan_config.cc
-    cli/plan_output.cc cli/plan_run.cc cli/problem_source.cc cli/solve_setup.cc
-    cli/transcription_choice.cc)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/sources.cmake)  # SOTP_CLI_CONFIG_SOURCES
 add_library(sotp_cli_config STATIC ${SOTP_CLI_CONFIG_SOURCES})
 target_include_directories(sotp_cli_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sotp_cli_config PUBLIC sotp_recipes sotp::examples yaml-cpp

@@ -18,10 +18,10 @@ find_package(sotp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
-set(cli ${SOTP_SOURCE_DIR}/apps/cli)
-add_executable(sotp_config_fuzzer config_fuzzer.cc
-  ${cli}/budget.cc ${cli}/config.cc ${cli}/output.cc ${cli}/plan_config.cc
-  ${cli}/problem_source.cc ${cli}/solve_setup.cc ${cli}/transcription_choice.cc)
+# The CLI's parsing and validation sources, from the list the main build uses as well.
+include(${SOTP_SOURCE_DIR}/apps/cli/sources.cmake)
+list(TRANSFORM SOTP_CLI_PARSE_SOURCES PREPEND ${SOTP_SOURCE_DIR}/apps/)
+add_executable(sotp_config_fuzzer config_fuzzer.cc ${SOTP_CLI_PARSE_SOURCES})
 target_include_directories(sotp_config_fuzzer PRIVATE ${SOTP_SOURCE_DIR}/apps)
 target_link_libraries(sotp_config_fuzzer PRIVATE sotp::recipes sotp::examples sotp::models
                       yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
