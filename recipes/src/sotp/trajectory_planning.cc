@@ -531,8 +531,9 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
       r.solves += first.solves;
       r.solve_time_s += first.solve_time_s;
       r.eval_time_s += first.eval_time_s;
-      r.message += (r.message.empty() ? "" : "; ") + std::string("after a first solve with full "
-                                                                 "dual steps ended ") +
+      r.message += (r.message.empty() ? "" : "; ") +
+                   std::string("after a first solve with full "
+                               "dual steps ended ") +
                    first.status;
     }
     r.warm_start_time_s = warm_s;
