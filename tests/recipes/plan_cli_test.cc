@@ -499,6 +499,24 @@ TEST_F(PlanCli, ReducedHoldsTheJerkLimit) {
   EXPECT_NEAR(tr, tc, 1e-2 * tc);
 }
 
+// The paper's formulation on the paper's example: the full form on the circle. With Ipopt's
+// default (primal-scaled) dual steps its end game crawled to the 3000-iteration limit
+// (`tp-failed`); with the full form's full dual steps it is acceptable in about 110 iterations.
+// The duration is the convex plan's within 0.5 % (the two time-law families differ).
+TEST_F(PlanCli, FullSolvesThePaperCircle) {
+  const auto full = PlanExample("rocr6_circle.yaml", "full", {});
+  EXPECT_EQ(full["status"], "ok");
+  EXPECT_EQ(full["tp"]["limit_check"]["solves"].get<int>(), 1);
+  EXPECT_LE(full["tp"]["iterations"].get<int>(), 500);
+  EXPECT_LE(full["tp"]["limit_check"]["max_ratio"].get<double>(), 1 + 1e-6);
+  const auto convex = PlanExample("rocr6_circle.yaml", "convex", {});
+  const double tf = full["tp"]["duration_s"].get<double>();
+  const double tc = convex["tp"]["duration_s"].get<double>();
+  std::cout << "circle: full " << tf << " s in " << full["tp"]["iterations"]
+            << " iterations, convex " << tc << " s\n";
+  EXPECT_NEAR(tf, tc, 5e-3 * tc);
+}
+
 // The full formulation: a fixed process speed (sd fixed on the cruise, capped on the ramps) and
 // the tool-speed limit as the path constraint |J_p(q) qd| <= limit with the limit check's
 // re-solves, on the 98 mm example line: the fixed-speed durations of the full and reduced forms
