@@ -24,10 +24,17 @@ if(SOTP_SANITIZE)
   add_compile_options(${SOTP_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
   # An uninstrumented interpreter (/usr/bin/python3) can load the sanitized extension only with
-  # the ASan runtime preloaded; CPython's own allocations at exit are not leaks of ours.
+  # the ASan runtime preloaded; CPython's own allocations at exit are not leaks of ours. The C++
+  # runtime is preloaded after it: the interpreter does not link libstdc++, and without it ASan's
+  # __cxa_throw interceptor finds no real function and aborts the first C++ exception the
+  # extension throws ("CHECK failed: ... real___cxa_throw", every Python test that expects an
+  # InputError).
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                   OUTPUT_VARIABLE SOTP_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(SOTP_PYTHON_SANITIZE_ENV LD_PRELOAD=${SOTP_ASAN_RUNTIME} ASAN_OPTIONS=detect_leaks=0)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6
+                  OUTPUT_VARIABLE SOTP_CXX_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(SOTP_PYTHON_SANITIZE_ENV LD_PRELOAD=${SOTP_ASAN_RUNTIME}:${SOTP_CXX_RUNTIME}
+      ASAN_OPTIONS=detect_leaks=0)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

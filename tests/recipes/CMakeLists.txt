@@ -43,8 +43,9 @@ if(TARGET sotp)
     SOTP_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}/plan_cli")
   add_dependencies(plan_cli_test sotp)
   sotp_target_defaults(plan_cli_test)
+  # 300 s: under the sanitizers (make sanitize) the longest cases take up to 100 s (Release: 18 s).
   gtest_discover_tests(plan_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "recipes;cli"
-                       TIMEOUT 120)
+                       TIMEOUT 300)
   foreach(example rocr6_circle rocr6_circle_smooth rocr6_line rocr6_csv rocr6_helix rocr6_polyline)
     add_test(NAME plan_example_${example}
       COMMAND sotp plan ${PROJECT_SOURCE_DIR}/examples/${example}.yaml --no-plots
@@ -62,7 +63,9 @@ if(TARGET sotp_recipes AND TARGET sotp::models)
   add_executable(sotp_recipe_test sotp_recipe_test.cc)
   target_link_libraries(sotp_recipe_test PRIVATE sotp_recipes sotp::models GTest::gtest_main)
   sotp_target_defaults(sotp_recipe_test)
-  gtest_discover_tests(sotp_recipe_test PROPERTIES LABELS recipes TIMEOUT 120)
+  # 300 s: OneJointFullFormulationWithMoreIntervals takes 27 s in Release and ran past 120 s under
+  # the sanitizers.
+  gtest_discover_tests(sotp_recipe_test PROPERTIES LABELS recipes TIMEOUT 300)
 endif()
 
 # The full TP's dynamics residual: its exact structure-exploiting Jacobian and Hessian against
