@@ -391,9 +391,9 @@ struct ReducedTerms {
     EvalCubic(cache->cubic(), z[0], q, dq, ddq);
     models::Vec<T> qd(cache->friction() ? n : 0);
     for (int i = 0; i < n; ++i) {
-      const T A = c(i, 0) + ds * (c(i, 1) + 0.5 * c(i, 2) * ds);
-      const T B = c(i, 3) + ds * (c(i, 4) + 0.5 * c(i, 5) * ds);
-      const T g = c(i, 6) + ds * (c(i, 7) + 0.5 * c(i, 8) * ds);
+      const T A = Taylor(ds, c(i, 0), c(i, 1), c(i, 2));
+      const T B = Taylor(ds, c(i, 3), c(i, 4), c(i, 5));
+      const T g = Taylor(ds, c(i, 6), c(i, 7), c(i, 8));
       tau[i] = A * sdd + B * sd2 + g;
       if (cache->friction()) qd(i) = dq[i] * sd;
     }
@@ -422,6 +422,11 @@ struct ReducedTerms {
     if (cache->tool()) out[(jerk ? 4 : 3) * n] = ToolAccelerationSquared(entry, ds, sd, sdd);
     return true;
   }
+  // The second-order Taylor expansion v + v' ds + v'' ds^2 / 2 of a cached term.
+  template <typename T>
+  static T Taylor(const T& ds, double v, double d1, double d2) {
+    return v + ds * (d1 + 0.5 * d2 * ds);
+  }
   // |p'(s) sdd + p''(s) sd^2|^2, (mm/s^2)^2, at s = entry.s + ds.
   template <typename T>
   static T ToolAccelerationSquared(const ArcTermsCache::Entry& entry, const T& ds, const T& sd,
@@ -429,8 +434,8 @@ struct ReducedTerms {
     const Eigen::Matrix<double, 3, 6>& p = entry.tool_pp;
     T sum = T(0.0);
     for (int r = 0; r < 3; ++r) {
-      const T dp = p(r, 0) + ds * (p(r, 1) + 0.5 * p(r, 2) * ds);
-      const T ddp = p(r, 3) + ds * (p(r, 4) + 0.5 * p(r, 5) * ds);
+      const T dp = Taylor(ds, p(r, 0), p(r, 1), p(r, 2));
+      const T ddp = Taylor(ds, p(r, 3), p(r, 4), p(r, 5));
       const T a = dp * sdd + ddp * (sd * sd);
       sum += a * a;
     }
@@ -560,29 +565,21 @@ std::shared_ptr<NlpFunction> MakeDynamicsResidual(std::shared_ptr<const models::
   return std::make_shared<DynamicsResidual<8>>(std::move(model), layout);
 }
 
-namespace {
-// A tool functor F on the point inputs `index` (its y), AD in the model's workspaces. Declared
-// dense: the tool speed does not depend on a base rotation about a vertical axis
-// (ROCR6's q1), so the detection finds a structural zero there that rounding breaks (-2.6e-16
-// at other points: a failed evaluation in builds that check the structure, found by the
-// sanitized build).
-template <typename F>
-std::shared_ptr<NlpFunction> MakeToolFunction(std::shared_ptr<const models::RobotModel> model,
-                                              std::vector<int> index, int num_inputs) {
-  const int ny = static_cast<int>(index.size());
-  auto ws = std::make_shared<ModelWorkspaces<6>>(*model);
-  auto f = std::make_shared<AutoDiffFunction<F, 6>>(F{std::move(model), std::move(ws)}, ny, 1);
-  f->SetStructure(std::vector<bool>(ny, true), std::vector<bool>(ny * ny, true));
-  return std::make_shared<GatheredFunction>(std::move(f), std::move(index), num_inputs);
-}
-}  // namespace
-
 std::shared_ptr<NlpFunction> MakeToolSpeedSquared(std::shared_ptr<const models::RobotModel> model,
                                                   const FullPointLayout& layout) {
+  const int n = model->dof();
   std::vector<int> index;
-  for (int i = 0; i < layout.n; ++i) index.push_back(layout.q + i);
-  for (int i = 0; i < layout.n; ++i) index.push_back(layout.qd + i);
-  return MakeToolFunction<ToolSpeedSquared>(std::move(model), std::move(index), layout.num_inputs);
+  for (int i = 0; i < n; ++i) index.push_back(layout.q + i);
+  for (int i = 0; i < n; ++i) index.push_back(layout.qd + i);
+  auto ws = std::make_shared<ModelWorkspaces<6>>(*model);
+  auto f = std::make_shared<AutoDiffFunction<ToolSpeedSquared, 6>>(
+      ToolSpeedSquared{std::move(model), std::move(ws)}, 2 * n, 1);
+  // Dense on [q, qd]: the speed does not depend on the base rotation about a vertical axis
+  // (ROCR6's q1), so the detection finds a structural zero there that rounding breaks
+  // (-2.6e-16 at other points: a failed evaluation in builds that check the structure, found by
+  // the sanitized build).
+  f->SetStructure(std::vector<bool>(2 * n, true), std::vector<bool>(4 * n * n, true));
+  return std::make_shared<GatheredFunction>(std::move(f), std::move(index), layout.num_inputs);
 }
 
 std::shared_ptr<NlpFunction> MakeControlEnergy(int nx, int nu, int np, int count, double weight) {

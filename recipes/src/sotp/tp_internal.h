@@ -263,6 +263,8 @@ void FillTrajectory(const std::vector<double>& t, const std::vector<double>& s,
                     const std::vector<Eigen::VectorXd>& q, const std::vector<Eigen::VectorXd>& qd,
                     const std::vector<Eigen::VectorXd>& tau, PlannedTrajectory* out);
 
+/// The user set backend option `key` (solver.options.<key>).
+bool HasBackendOption(const TrajectoryPlanningOptions& options, const std::string& key);
 /// Adds Ipopt backend options the user has not set (no-op for other solvers).
 void AddIpoptDefaults(TrajectoryPlanningOptions* options,
                       std::initializer_list<std::pair<const char*, const char*>> defaults);

@@ -155,15 +155,18 @@ TrajectoryPlanningResult SolveTp(const TpContext& c, const Problem& problem,
   return r;
 }
 
+bool HasBackendOption(const TrajectoryPlanningOptions& options, const std::string& key) {
+  const auto& bo = options.solver_options.backend_options;
+  return std::any_of(bo.begin(), bo.end(), [&](const auto& kv) { return kv.first == key; });
+}
+
 void AddIpoptDefaults(TrajectoryPlanningOptions* options,
                       std::initializer_list<std::pair<const char*, const char*>> defaults) {
   if (options->solver != "ipopt") return;
   auto& bo = options->solver_options.backend_options;
-  for (const auto& entry : defaults) {
-    const std::string key = entry.first;  // (a structured binding cannot be captured in C++17)
-    const bool user =
-        std::any_of(bo.begin(), bo.end(), [&](const auto& kv) { return kv.first == key; });
-    if (!user) bo.insert(bo.begin(), {key, entry.second});  // later entries (the user's) win anyway
+  for (const auto& [key, value] : defaults) {
+    // Later entries (the user's) win anyway.
+    if (!HasBackendOption(*options, key)) bo.insert(bo.begin(), {key, value});
   }
 }
 

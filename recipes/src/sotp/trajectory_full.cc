@@ -135,8 +135,9 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
       BoundedFunction tool;
       tool.name = "tool";
       tool.function = MakeToolSpeedSquared(c.model, lay);
-      tool.lower = Eigen::VectorXd::Constant(1, c.RowBounds(r, limits[r]).first);
-      tool.upper = Eigen::VectorXd::Constant(1, c.RowBounds(r, limits[r]).second);
+      const auto [lo, hi] = c.RowBounds(r, limits[r]);
+      tool.lower = Eigen::VectorXd::Constant(1, lo);
+      tool.upper = Eigen::VectorXd::Constant(1, hi);
       tool.component_names = {c.RowName(r)};
       ph.path.push_back(tool);
     }

@@ -507,9 +507,7 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
     // They are not always better: the one-joint 200 mm case at 8 intervals per phase ends
     // locally infeasible with them. So a failed solve (not one the time budget stopped) is
     // repeated once with Ipopt's primal dual steps, unless the user chose alpha_for_y.
-    const auto& bo = c.options.solver_options.backend_options;
-    const bool user_alpha =
-        std::any_of(bo.begin(), bo.end(), [](const auto& kv) { return kv.first == "alpha_for_y"; });
+    const bool user_alpha = internal::HasBackendOption(c.options, "alpha_for_y");
     internal::AddIpoptDefaults(&c.options, {{"acceptable_obj_change_tol", "1e-5"},
                                             {"acceptable_iter", "5"},
                                             {"acceptable_tol", "1e-4"},
