@@ -29,8 +29,9 @@
 /// than kMinStructureSamples succeed, the pattern is dense (always correct). A function whose
 /// dependence changes with the point is the user's responsibility: declare its pattern with
 /// SetStructure(). Builds with SOTP_CHECK_STRUCTURE (the default when NDEBUG is not defined)
-/// check at every evaluation that an entry called zero is zero; if one is not, the evaluation
-/// prints the entry to stderr and returns false.
+/// check at every evaluation that an entry called zero is zero; if a finite one is not, the
+/// evaluation prints the entry to stderr and returns false (a NaN or inf there is left to the
+/// NLP's check of non-finite values, which names the function, point and output).
 ///
 /// Hessian passes seed only the inputs whose Hessian row is structurally nonzero (those the
 /// function depends on nonlinearly), with Jets as narrow as that set allows (2, 4 or C
@@ -147,7 +148,7 @@ class AutoDiffFunction final : public NlpFunction {
     if (!JacobianPasses(z, out, jac)) return false;
 #if SOTP_CHECK_STRUCTURE
     for (int k = 0; k < m_ * n_; ++k) {
-      if (!jac_structure_[k] && jac[k] != 0.0) {
+      if (!jac_structure_[k] && IsStructuralViolation(jac[k])) {
         return Violation("Jacobian", k / n_, k % n_, jac[k]);
       }
     }
@@ -163,7 +164,7 @@ class AutoDiffFunction final : public NlpFunction {
     for (int j = 0; j < n_; ++j) all[j] = j;
     if (!HessianPasses<kChunk>(z, w, all, false, hess)) return false;
     for (int k = 0; k < n_ * n_; ++k) {
-      if (!hess_structure_[k] && hess[k] != 0.0)
+      if (!hess_structure_[k] && IsStructuralViolation(hess[k]))
         return Violation("Hessian", k / n_, k % n_, hess[k]);
     }
     return true;
@@ -349,6 +350,11 @@ class AutoDiffFunction final : public NlpFunction {
       if (any) seeds_.push_back(a);
     }
   }
+
+  // A finite nonzero where the pattern has a zero. A non-finite entry is not one: NaN or inf
+  // there comes from a non-finite evaluation (0 * inf, a NaN the functor produced), which the
+  // NLP's own evaluation check reports with the function, point and output it came from.
+  static bool IsStructuralViolation(double v) { return v != 0.0 && std::isfinite(v); }
 
   bool Violation(const char* what, int r, int c, double value) const {
     if (!violation_reported_) {
