@@ -679,6 +679,44 @@ TEST(SotpRecipe, TrajectoryDerivativesMatchFiniteDifferences) {
   }
 }
 
+// The equality rows of the reduced TP NLP are independent with a fixed process speed and with a
+// jerk limit: the cruise's sd and sdd are imposed at its first point only. Fixed at every point
+// they left defect rows over fixed variables only (402 equality rows for 331 free variables on
+// the 98 mm line with a jerk limit), and Ipopt relaxed every fixed variable's bounds. The full
+// form has dependent rows by construction (it keeps the links of q and s between phases, which
+// the key nodes fix on both sides, trajectory_full.cc, and its last phase's q rows), and a fixed
+// speed must add none.
+TEST(SotpRecipe, TrajectoryEqualityRowsAreIndependentWithAFixedSpeedAndJerk) {
+  ASSERT_TRUE(Line().pp.converged) << Line().pp.message;
+  // The rank deficiency of the equality Jacobian at the guess (-1: no report).
+  auto deficiency = [](TpFormulation f, double cruise, bool jerk, std::string* log_out) {
+    TrajectoryPlanningOptions o = LineTpOptions(f);
+    o.cruise_speed_mm_s = cruise;
+    if (jerk) o.limits.jerk = Eigen::VectorXd::Constant(6, 500.0);
+    o.check_derivatives = true;
+    o.warm_start_full = false;
+    o.solver_options.max_iterations = 0;
+    std::ostringstream log;
+    PlanTrajectory(Rocr6(), Line().path, Line().orientation, Line().pp, o, &log);
+    *log_out = log.str();
+    const size_t at = log_out->find("TP equality-constraint rank at the guess:");
+    if (at == std::string::npos) return -1;
+    if (log_out->find(": full rank", at) != std::string::npos) return 0;
+    const std::string key = "rank-deficient by ";
+    const size_t d = log_out->find(key, at);
+    return d == std::string::npos ? -1 : std::stoi(log_out->substr(d + key.size()));
+  };
+  std::string log;
+  for (const auto& [cruise, jerk] : {std::pair{100.0, false}, {0.0, true}, {100.0, true}}) {
+    EXPECT_EQ(deficiency(TpFormulation::kReduced, cruise, jerk, &log), 0)
+        << "cruise " << cruise << ", jerk " << jerk << "\n"
+        << log;
+  }
+  const int plain = deficiency(TpFormulation::kFull, 0.0, false, &log);
+  ASSERT_GT(plain, 0) << log;
+  EXPECT_EQ(deficiency(TpFormulation::kFull, 100.0, false, &log), plain) << log;
+}
+
 // --- 5. Bad input. -------------------------------------------------------------------------
 
 TEST(SotpRecipe, PathPlanningRejectsQ0OfTheWrongLength) {

@@ -136,6 +136,18 @@ struct TpContext {
     const int block = row / model->dof();
     return block == 0 || block == (JerkRows() ? 3 : 2);
   }
+  /// Phase j runs at constant speed (tp.speed_profile constant, not a ramp).
+  bool CruisePhase(int j) const {
+    return constant_speed && !ramps.IsRamp(j, static_cast<int>(key_s.size()) - 1);
+  }
+  /// Phase j is the first constant-speed phase. The reduced and full forms hold the arc
+  /// acceleration at 0 on the cruise by a zero control (sdd, or with a jerk limit sddd), and
+  /// impose sdd = 0 (jerk) and a fixed process speed only here, at its first point: the defects
+  /// and links carry them on exactly. Fixing them at every cruise point left their defect rows
+  /// with fixed variables only, more equality rows than free variables (the reduced jerk form
+  /// on the 98 mm line: 402 against 331), which Ipopt meets by relaxing every fixed variable's
+  /// bounds.
+  bool FirstCruisePhase(int j) const { return CruisePhase(j) && (j == 0 || !CruisePhase(j - 1)); }
   /// limit_scale at point `pt` of phase j (1 when empty).
   double LimitScale(int j, int pt, int row) const {
     return limit_scale.empty() ? 1.0 : limit_scale[j](pt, row);

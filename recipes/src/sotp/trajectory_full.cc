@@ -68,7 +68,7 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
   problem.name = "trajectory-planning (full)";
   for (int j = 0; j < phases; ++j) {
     const double s0 = c.key_s[j], s1 = c.key_s[j + 1];
-    const bool cruise = c.constant_speed && !c.ramps.IsRamp(j, phases);
+    const bool cruise = c.CruisePhase(j);
     Phase ph("phase " + std::to_string(j), nx, nu, 0);
     for (const char* kind : {"q", "qd"}) {
       for (int i = 0; i < n; ++i) ph.state_names.push_back(kind + std::to_string(i + 1));
@@ -86,10 +86,13 @@ TrajectoryPlanningResult PlanFull(const TpContext& c) {
     ph.x_upper << lim.position_upper, lim.velocity, s1, kInf;
     ph.u_lower << -lim.torque, -lim.acceleration, cruise ? 0.0 : -kInf;
     ph.u_upper << lim.torque, lim.acceleration, cruise ? 0.0 : kInf;
-    // A fixed process speed on the cruise; the arc-speed caps elsewhere (ArcSpeedCaps: the fixed
-    // speed on the ramps, the tool-speed limit).
+    // A fixed process speed on the cruise (at its first point: sdd = 0 keeps it,
+    // TpContext::FirstCruisePhase); the arc-speed caps elsewhere (ArcSpeedCaps: the fixed speed
+    // on the ramps, the tool-speed limit).
     if (cruise && c.options.cruise_speed_mm_s > 0) {
-      ph.x_lower[lay.sd] = ph.x_upper[lay.sd] = c.options.cruise_speed_mm_s;
+      if (c.FirstCruisePhase(j)) {
+        ph.x0_lower[lay.sd] = ph.x0_upper[lay.sd] = c.options.cruise_speed_mm_s;
+      }
     } else if (j < static_cast<int>(c.sd_upper.size())) {
       ph.x_upper[lay.sd] = std::min(ph.x_upper[lay.sd], c.sd_upper[j]);
     }

@@ -152,17 +152,21 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
       if (j == 0) ph.x0_lower[i] = ph.x0_upper[i] = 0.0;
       if (j == phases - 1) ph.xf_lower[i] = ph.xf_upper[i] = 0.0;
     }
-    if (c.constant_speed && !c.ramps.IsRamp(j, phases)) {
+    const bool cruise = c.CruisePhase(j);
+    const bool fixed_speed = cruise && c.options.cruise_speed_mm_s > 0;
+    if (cruise) {
+      // The control is 0 on the cruise, so the defects keep sd (with jerk, sdd) constant; sdd = 0
+      // and a fixed process speed (vetted by CheckFixedCruiseSpeed) at the first cruise point
+      // only (TpContext::FirstCruisePhase).
       ph.u_lower[0] = ph.u_upper[0] = 0.0;
-      if (jerk) ph.x_lower[2] = ph.x_upper[2] = 0.0;
-      // A fixed process speed: the cruise runs at exactly it (vetted by CheckFixedCruiseSpeed).
-      if (c.options.cruise_speed_mm_s > 0) {
-        ph.x_lower[1] = ph.x_upper[1] = c.options.cruise_speed_mm_s;
+      if (c.FirstCruisePhase(j)) {
+        if (jerk) ph.x0_lower[2] = ph.x0_upper[2] = 0.0;
+        if (fixed_speed) ph.x0_lower[1] = ph.x0_upper[1] = c.options.cruise_speed_mm_s;
       }
     }
-    if (j < static_cast<int>(c.sd_upper.size()) && ph.x_upper[1] > c.sd_upper[j] &&
-        ph.x_lower[1] < ph.x_upper[1]) {
-      ph.x_upper[1] = c.sd_upper[j];  // the fixed speed on the ramps, the tool-speed limit
+    if (j < static_cast<int>(c.sd_upper.size()) && !fixed_speed) {
+      // the fixed speed on the ramps, the tool-speed limit
+      ph.x_upper[1] = std::min(ph.x_upper[1], c.sd_upper[j]);
     }
     ph.dynamics = jerk ? MakePointFunction<3, 1, 0>(ArcJerkDynamics{scale}, 3)
                        : MakePointFunction<2, 1, 0>(ArcDynamics{}, 2);
@@ -193,7 +197,7 @@ TrajectoryPlanningResult PlanReduced(const TpContext& c) {
     for (int k = 0; k < samples; ++k) {
       const double t = ta + (tb - ta) * k / (samples - 1);
       const double s = std::clamp(c.law.ArcLength(t), s0, s1);
-      const double sdd = (c.constant_speed && !c.ramps.IsRamp(j, phases)) ? 0.0 : c.law.Accel(s);
+      const double sdd = c.CruisePhase(j) ? 0.0 : c.law.Accel(s);
       ph.guess.t[k] = t;
       ph.guess.x(0, k) = s;
       ph.guess.x(1, k) = c.law.Speed(s);
