@@ -18,14 +18,15 @@ try:
     elif kind == "plan":
         import os
         cfg = os.path.join(os.environ["SOTP_SOURCE_DIR"], "examples", "rocr6_circle.yaml")
-        sotp.plan(cfg, {"tp.formulation": "full"})  # about 80 s uninterrupted
+        sotp.plan(cfg, {"tp.formulation": "full"})  # about 15 s uninterrupted
     else:
         prob = twins.brachistochrone()
         sotp.solve({"intervals": 3000, "solver": {"options": {"tolerance": 1e-14}}}, problem=prob)
     print("finished without interrupt", flush=True)
     sys.exit(3)
 except KeyboardInterrupt:
-    print(f"interrupted after {time.monotonic() - start:.2f} s", flush=True)
+    caught = time.monotonic()  # CLOCK_MONOTONIC: the parent's clock too
+    print(f"interrupted after {caught - start:.2f} s at {caught:.6f}", flush=True)
 r = sotp.solve({"problem": "block-move", "intervals": 8})
 print("after:", r.status, flush=True)
 sys.exit(0 if r.success else 4)

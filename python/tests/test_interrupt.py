@@ -26,8 +26,7 @@ def test_sigint_interrupts_a_long_solve(kind):
         time.sleep(1.5)  # inside the solve by now
         sent = time.monotonic()
         p.send_signal(signal.SIGINT)
-        out, err = p.communicate(timeout=60)
-        latency = time.monotonic() - sent
+        out, err = p.communicate(timeout=120)
     finally:
         if p.poll() is None:
             p.kill()
@@ -35,4 +34,7 @@ def test_sigint_interrupts_a_long_solve(kind):
     assert "interrupted after" in out and "after: solved" in out, out
     # Interrupted inside the solve (started well after the imports), and promptly.
     assert float(out.split("interrupted after ")[1].split()[0]) >= 1.0, out
-    assert latency < 10.0, latency
+    # The latency from the signal to the KeyboardInterrupt in the child (not to its exit, which
+    # includes the solve after it: under the sanitizers that alone took 15-28 s).
+    latency = float(out.split(" s at ")[1].split()[0]) - sent
+    assert 0.0 <= latency < 10.0, (latency, out)
