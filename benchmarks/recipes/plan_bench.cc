@@ -6,8 +6,11 @@
 // of key nodes.
 //
 //   sotp_plan_bench [--reps R] [--no-full] [--nodes 20,40,80,160,320] [--set key=value ...]
+//                   [--ab key=value ...]
 //
-// Times are the minimum over R repetitions (default 3; the full formulation runs once).
+// Times are the minimum over R repetitions (default 3; the full formulation runs once). With
+// --ab every case also runs with those settings added, right after the plain one (an A/B of
+// options in one process), and gets a second row with its TP time as a ratio of the plain one's.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -37,6 +40,7 @@ struct Case {
   std::vector<std::string> sets;
   int reps = 1;
   bool scaling = false;  // part of the key-node sweep
+  std::string variant;   // "" or the --ab settings it runs with
 };
 
 struct Row {
@@ -124,7 +128,7 @@ int main(int argc, char** argv) {
   int reps = 3;
   bool full = true;
   std::vector<int> nodes = {20, 40, 80, 160, 320};
-  std::vector<std::string> extra;
+  std::vector<std::string> extra, ab;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) {
       reps = std::max(1, std::atoi(argv[++i]));
@@ -134,9 +138,12 @@ int main(int argc, char** argv) {
       nodes = ParseList(argv[++i]);
     } else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) {
       extra.push_back(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--ab") && i + 1 < argc) {
+      ab.push_back(argv[++i]);
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--reps R] [--no-full] [--nodes 20,40,...] [--set key=value]...\n",
+                   "usage: %s [--reps R] [--no-full] [--nodes 20,40,...] [--set key=value]... "
+                   "[--ab key=value]...\n",
                    argv[0]);
       return 2;
     }
@@ -145,7 +152,7 @@ int main(int argc, char** argv) {
   std::vector<Case> cases;
   for (const char* name : {"rocr6_circle", "rocr6_circle_smooth", "rocr6_line", "rocr6_csv",
                            "rocr6_helix", "rocr6_polyline"}) {
-    cases.push_back({name, ex + name + ".yaml", extra, reps, false});
+    cases.push_back({name, ex + name + ".yaml", extra, reps, false, ""});
   }
   // The process limits of issue 13 on the circle, one at a time (convex TP).
   for (const char* set :
@@ -153,7 +160,8 @@ int main(int argc, char** argv) {
         "tp.cruise_speed_mm_s=100", "tp.cruise_speed_mm_s=300", "tp.limits.jerk=500"}) {
     std::vector<std::string> sets = extra;
     sets.push_back(set);
-    cases.push_back({std::string("circle, ") + set, ex + "rocr6_circle.yaml", sets, reps, false});
+    cases.push_back(
+        {std::string("circle, ") + set, ex + "rocr6_circle.yaml", sets, reps, false, ""});
   }
   // Forced key-node counts: a uniform PP mesh with tolerances that hold at once.
   for (int k : nodes) {
@@ -162,12 +170,12 @@ int main(int argc, char** argv) {
     sets.push_back("pp.tol_joint_rad=10");
     sets.push_back("pp.tol_cartesian_mm=1e6");
     cases.push_back({"circle, " + std::to_string(k) + " key nodes", ex + "rocr6_circle.yaml", sets,
-                     reps, true});
+                     reps, true, ""});
   }
   if (full) {
     std::vector<std::string> sets = extra;
     sets.push_back("tp.formulation=full");
-    cases.push_back({"circle, tp.formulation=full", ex + "rocr6_circle.yaml", sets, 1, false});
+    cases.push_back({"circle, tp.formulation=full", ex + "rocr6_circle.yaml", sets, 1, false, ""});
   }
 
   std::printf("# sotp_plan_bench: whole plan (PP + TP + execution check), min of %d run(s)\n\n",
@@ -179,8 +187,27 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> lx, ly;
   bool all_ok = true;
+  std::string ab_label;
+  for (const std::string& a : ab) ab_label += (ab_label.empty() ? "" : ", ") + a;
+  std::vector<Case> runs;
   for (const Case& c : cases) {
-    const Row r = Run(c);
+    runs.push_back(c);
+    if (ab.empty()) continue;
+    Case b = c;
+    b.sets.insert(b.sets.end(), ab.begin(), ab.end());
+    b.variant = ab_label;
+    runs.push_back(b);
+  }
+  double plain_tp_s = 0;
+  for (const Case& c : runs) {
+    Row r = Run(c);
+    if (c.variant.empty()) plain_tp_s = r.ok ? r.tp_s : 0;
+    if (!c.variant.empty()) {
+      char ratio[64] = "";
+      if (r.ok && plain_tp_s > 0)
+        std::snprintf(ratio, sizeof(ratio), ", TP x %.2f", r.tp_s / plain_tp_s);
+      r.name += " [+ " + c.variant + ratio + "]";
+    }
     if (!r.ok) {
       all_ok = false;
       std::printf("| %s | %s | %d | | | %.3f | %.3f | | | | | FAILED: %s |\n", r.name.c_str(),
@@ -195,7 +222,7 @@ int main(int argc, char** argv) {
                 r.duration_s, r.max_ratio, r.deviation_mm, r.jerk, r.tool_speed,
                 r.tool_acceleration);
     std::fflush(stdout);
-    if (c.scaling && r.tp_s > 0) {
+    if (c.scaling && c.variant.empty() && r.tp_s > 0) {
       lx.push_back(std::log(static_cast<double>(r.key_nodes)));
       ly.push_back(std::log(r.tp_s));
     }

@@ -249,7 +249,8 @@ compare_formulations: on
 // the limit check's primal-dual warm start), which fails within 150 iterations on the second.
 // (The limit is 0.38 rad/s: at 0.4 the re-solve converges in 21 iterations since the NLP holds
 // only structural nonzeros, issue 15. With the full form's default full dual steps the re-solve
-// converges as well, so the test keeps Ipopt's primal ones.)
+// converges as well, so the test keeps Ipopt's primal ones; and it keeps MUMPS's automatic
+// ordering: with the reduced warm start's AMD default the first solve already fails here.)
 TEST_F(PlanCli, FailedLimitCheckResolveKeepsThePreviousPlan) {
   const std::string line = R"(model: rocr6
 path: {type: line, start: [350, 350, 300], end: [325, 362, 300]}
@@ -259,7 +260,7 @@ tp: {formulation: full, limits: {velocity: [0.38, 0.38, 0.38, 0.38, 0.38, 0.38]}
 execution: {simulate: false}
 solver: {name: ipopt, options: {max_iterations: 150, mu_init: 1.0e-6, bound_push: 1.0e-6,
                                 bound_frac: 1.0e-6, warm_start_init_point: "no",
-                                alpha_for_y: "primal"}}
+                                alpha_for_y: "primal", mumps_pivot_order: 7}}
 )";
   const RunResult r = RunSotp({"plan", WriteConfig(line), "--out", Out(), "--no-plots"});
   EXPECT_NE(r.output.find("keeping the previous plan"), std::string::npos) << r.output;

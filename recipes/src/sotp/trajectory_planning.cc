@@ -470,6 +470,11 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
     r = internal::PlanConvex(c);
   } else if (options.formulation == TpFormulation::kReduced) {
     if (options.cruise_speed_mm_s > 0) internal::CheckFixedCruiseSpeed(c);
+    // MUMPS with AMD ordering, as the convex form: on the reduced form's KKT systems (many
+    // inequality rows on few variables per point) Ipopt's automatic choice cost 1.3-1.7x the
+    // TP time (docs/sotp.md, "MUMPS ordering in the reduced form"); options the user set win.
+    // (Not for the full form: no gain there, "Speed: the full formulation".)
+    internal::AddIpoptDefaults(&c.options, {{"mumps_pivot_order", "0"}});
     r = internal::SolveWithLimitCheck(c, internal::PlanReduced);
   } else {
     if (options.cruise_speed_mm_s > 0) internal::CheckFixedCruiseSpeed(c);
@@ -480,6 +485,7 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
       // time-law family: its key-node times and speeds make the full problem's guess.
       internal::TpContext cr = c;
       cr.options.formulation = TpFormulation::kReduced;
+      internal::AddIpoptDefaults(&cr.options, {{"mumps_pivot_order", "0"}});  // as above
       cr.solution_out = &reduced;
       const TrajectoryPlanningResult red = internal::PlanReduced(cr);
       warm_s = red.total_time_s;
