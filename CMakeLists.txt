@@ -33,8 +33,9 @@ if(SOTP_SANITIZE)
                   OUTPUT_VARIABLE SOTP_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6
                   OUTPUT_VARIABLE SOTP_CXX_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  # SOTP_SANITIZED: timing assertions (python/tests/test_interrupt.py) allow for the sanitizers.
   set(SOTP_PYTHON_SANITIZE_ENV LD_PRELOAD=${SOTP_ASAN_RUNTIME}:${SOTP_CXX_RUNTIME}
-      ASAN_OPTIONS=detect_leaks=0)
+      ASAN_OPTIONS=detect_leaks=0 SOTP_SANITIZED=1)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -35,6 +35,9 @@ def test_sigint_interrupts_a_long_solve(kind):
     # Interrupted inside the solve (started well after the imports), and promptly.
     assert float(out.split("interrupted after ")[1].split()[0]) >= 1.0, out
     # The latency from the signal to the KeyboardInterrupt in the child (not to its exit, which
-    # includes the solve after it: under the sanitizers that alone took 15-28 s).
+    # includes the solve after it). The solvers poll between iterations, so it is bounded by the
+    # longest stretch between two polls: well under 10 s in Release, 29.6 s in the cart-pole case
+    # under ASan + UBSan (make sanitize sets SOTP_SANITIZED).
     latency = float(out.split(" s at ")[1].split()[0]) - sent
-    assert 0.0 <= latency < 10.0, (latency, out)
+    bound = 60.0 if os.environ.get("SOTP_SANITIZED") else 10.0
+    assert 0.0 <= latency < bound, (latency, out)
