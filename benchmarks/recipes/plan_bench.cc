@@ -201,8 +201,9 @@ int main(int argc, char** argv) {
   double plain_tp_s = 0;
   for (const Case& c : runs) {
     Row r = Run(c);
-    if (c.variant.empty()) plain_tp_s = r.ok ? r.tp_s : 0;
-    if (!c.variant.empty()) {
+    if (c.variant.empty()) {
+      plain_tp_s = r.ok ? r.tp_s : 0;
+    } else {
       char ratio[64] = "";
       if (r.ok && plain_tp_s > 0)
         std::snprintf(ratio, sizeof(ratio), ", TP x %.2f", r.tp_s / plain_tp_s);

@@ -88,11 +88,10 @@ Grid MakeGrid(const TpContext& c, int per_phase) {
   g.s.push_back(c.key_s.back());
   const int M = g.segments();
   // Under a constant profile the phases between the ramps cruise: one b, a = 0.
-  auto cruise_phase = [&](int j) { return c.constant_speed && !c.ramps.IsRamp(j, phases); };
   g.bvar.assign(M + 1, -1);
   int cruise_var = -1;
   for (int i = 1; i < M; ++i) {
-    const bool in_cruise = cruise_phase(g.phase[i - 1]) || cruise_phase(g.phase[i]);
+    const bool in_cruise = c.CruisePhase(g.phase[i - 1]) || c.CruisePhase(g.phase[i]);
     if (in_cruise && cruise_var >= 0) {
       g.bvar[i] = cruise_var;
       continue;
@@ -103,7 +102,7 @@ Grid MakeGrid(const TpContext& c, int per_phase) {
   g.al.assign(M, -1);
   g.ar.assign(M, -1);
   g.cruise.assign(M, 0);
-  for (int i = 0; i < M; ++i) g.cruise[i] = cruise_phase(g.phase[i]);
+  for (int i = 0; i < M; ++i) g.cruise[i] = c.CruisePhase(g.phase[i]);
   g.jerk = c.jerk;
   if (g.jerk) {
     // One a per node between two non-cruise segments; 0 at both ends and at a cruise's ends.
@@ -119,7 +118,7 @@ Grid MakeGrid(const TpContext& c, int per_phase) {
     return g;
   }
   for (int j = 0; j < phases; ++j) {
-    if (cruise_phase(j)) continue;
+    if (c.CruisePhase(j)) continue;
     const int base = g.num_a;
     g.num_a += per_phase + 1;
     for (int k = 0; k < per_phase; ++k) {

@@ -189,7 +189,7 @@ void SamplePhases(const TpContext& c, const Solution& sol, double period, int sp
     const PhaseSolution& ps = sol.phases[j];
     key_times->push_back(ps.t0);
     key_speeds->push_back(ps.x(speed_state, 0));
-    if (c.constant_speed && !c.ramps.IsRamp(j, phases) && *cruise_speed == 0.0) {
+    if (c.CruisePhase(j) && *cruise_speed == 0.0) {
       *cruise_speed = ps.x(speed_state, 0);
     }
     for (double t : PhaseSampleTimes(ps, period, j == 0)) {
@@ -297,8 +297,7 @@ void AddArcSpeedHullRows(const TpContext& c, const CollocationProblem& cp, Nlp& 
                          const std::function<int(int, int, int)>& sd_index, double sdd_scale) {
   const int phases = static_cast<int>(c.key_s.size()) - 1;
   for (int j = 0; j < phases && j < static_cast<int>(c.sd_upper.size()); ++j) {
-    const bool fixed =
-        c.options.cruise_speed_mm_s > 0 && c.constant_speed && !c.ramps.IsRamp(j, phases);
+    const bool fixed = c.options.cruise_speed_mm_s > 0 && c.CruisePhase(j);
     if (fixed || !std::isfinite(c.sd_upper[j])) continue;
     const Mesh& mesh = cp.meshes()[j];
     for (int k = 0; k < mesh.intervals(); ++k) {
@@ -462,6 +461,15 @@ TrajectoryPlanningResult PlanTrajectory(std::shared_ptr<const models::RobotModel
 }
 
 namespace {
+// The reduced form's Ipopt defaults (for its plan and the full form's warm start): MUMPS with
+// AMD ordering, as the convex form; on the reduced form's KKT systems (many inequality rows on
+// few variables per point) Ipopt's automatic choice cost 1.07-1.62x the TP time (docs/sotp.md,
+// "MUMPS ordering in the reduced form"); options the user set win. (Not for the full form: no
+// gain there, "Speed: the full formulation".)
+void AddReducedIpoptDefaults(internal::TpContext* c) {
+  internal::AddIpoptDefaults(&c->options, {{"mumps_pivot_order", "0"}});
+}
+
 TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal::TpContext* cp) {
   internal::TpContext& c = *cp;
   const TrajectoryPlanningOptions& options = c.options;
@@ -470,11 +478,7 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
     r = internal::PlanConvex(c);
   } else if (options.formulation == TpFormulation::kReduced) {
     if (options.cruise_speed_mm_s > 0) internal::CheckFixedCruiseSpeed(c);
-    // MUMPS with AMD ordering, as the convex form: on the reduced form's KKT systems (many
-    // inequality rows on few variables per point) Ipopt's automatic choice cost 1.3-1.7x the
-    // TP time (docs/sotp.md, "MUMPS ordering in the reduced form"); options the user set win.
-    // (Not for the full form: no gain there, "Speed: the full formulation".)
-    internal::AddIpoptDefaults(&c.options, {{"mumps_pivot_order", "0"}});
+    AddReducedIpoptDefaults(&c);
     r = internal::SolveWithLimitCheck(c, internal::PlanReduced);
   } else {
     if (options.cruise_speed_mm_s > 0) internal::CheckFixedCruiseSpeed(c);
@@ -485,7 +489,7 @@ TrajectoryPlanningResult PlanFormulation(const PathPlanningResult& pp, internal:
       // time-law family: its key-node times and speeds make the full problem's guess.
       internal::TpContext cr = c;
       cr.options.formulation = TpFormulation::kReduced;
-      internal::AddIpoptDefaults(&cr.options, {{"mumps_pivot_order", "0"}});  // as above
+      AddReducedIpoptDefaults(&cr);
       cr.solution_out = &reduced;
       const TrajectoryPlanningResult red = internal::PlanReduced(cr);
       warm_s = red.total_time_s;
